@@ -62,22 +62,37 @@ MovementCounter::MovementCounter(const std::vector<CountedMovement>& movements, 
     }
 }
 
-void MovementCounter::observe(const std::string& vehicle, const std::string& road, double time) {
-    m_now = time;
-    step(m_vehicles[vehicle], road, time);
+void MovementCounter::departed(const std::string& vehicle, Route route) {
+    VehicleState& state = m_vehicles[vehicle];
+    state = VehicleState{};
+    state.route = std::move(route);
 }
 
-void MovementCounter::step(VehicleState& state, const std::string& road, double time) {
-    if (road == state.road || road.empty()) return;  // unchanged, or teleporting (keep the state)
-    bool was_normal = !state.road.empty() && state.road[0] != ':';
-    // The first step off a normal edge is its exit time (onto an internal lane, or straight onto
-    // the next edge in a net without internal links).
-    if (was_normal) {
-        state.history.push_back({state.road, time});
-        if (state.history.size() > m_history) state.history.erase(state.history.begin());
+void MovementCounter::observe(const std::string& vehicle, const Position& position, double time) {
+    m_now = time;
+    auto it = m_vehicles.find(vehicle);
+    if (it != m_vehicles.end()) step(it->second, position, time);
+}
+
+void MovementCounter::step(VehicleState& state, const Position& position, double time) {
+    if (position.road.empty() || !state.route) return;  // teleporting: keep the state
+    const auto& route = *state.route;
+    bool internal = position.road[0] == ':';
+    int index = std::min(position.route_index, static_cast<int>(route.size()) - 1);
+    if (index > state.route_index) {
+        // Every edge from route[route_index] up to the one before route[index] was left by now;
+        // the first at its recorded stop-line time if the vehicle was seen on the junction.
+        for (int k = state.route_index; k < index; ++k) {
+            double exit = (k == state.route_index && state.left_at >= 0) ? state.left_at : time;
+            state.history.push_back({route[static_cast<size_t>(k)], exit});
+            if (state.history.size() > m_history) state.history.erase(state.history.begin());
+            entered(state, route[static_cast<size_t>(k) + 1]);
+        }
+        state.route_index = index;
+        state.left_at = internal ? time : -1;
+    } else if (internal && state.left_at < 0) {
+        state.left_at = time;  // the first step past the stop line of route[route_index]
     }
-    state.road = road;
-    if (road[0] != ':') entered(state, road);
 }
 
 void MovementCounter::entered(VehicleState& state, const std::string& edge) {

@@ -1,12 +1,17 @@
 #pragma once
 // Counting turning movements in a running simulation. SUMO 1.15 has no turning-count output,
-// so the counter watches each vehicle's road: a vehicle that leaves edge A and later enters
-// edge B made movement A -> B. It is counted at the moment it left A (it crossed A's stop
-// line), which is where a camera counts it. A site whose movement spans two junctions (A and B
-// not adjacent) is counted when the vehicle reaches B having left A at most `max_edges_between`
-// normal edges and `max_seconds_between` seconds before.
+// so the counter follows each vehicle along its route: a vehicle whose route index moves from
+// edge A to edge B made movement A -> B. It is counted at the moment it left A (its first step
+// on a junction's internal lane: it crossed A's stop line), which is where a camera counts it.
+// The route index, not the road a vehicle is seen on, drives the count because a vehicle can
+// cross an edge shorter than one step's travel without ever being on it at a step (OSM splits
+// roads into 5-10 m edges next to junctions; at 13 m/s such an edge is skipped most of the
+// time): edges passed between two steps are left at that step. A site whose movement spans two
+// junctions (A and B not adjacent) is counted when the vehicle reaches B having left A at most
+// `max_edges_between` normal edges and `max_seconds_between` seconds before.
 #include "calib/geh.hpp"
 
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -34,19 +39,28 @@ public:
     MovementCounter(const std::vector<CountedMovement>& movements, std::vector<counts::Interval> intervals,
                     double max_seconds_between = 300);
 
-    // The vehicle is on `road` (a normal or internal edge id; empty while teleporting) at `time`.
-    void observe(const std::string& vehicle, const std::string& road, double time);
+    using Route = std::shared_ptr<const std::vector<std::string>>;
+    // Where a vehicle is at a step: its road (a normal or internal edge id; empty while
+    // teleporting) and the index in its route of the last normal edge it reached.
+    struct Position {
+        std::string road;
+        int route_index = 0;
+    };
+
+    // A vehicle entered the simulation on `route` (so observe_all sees it). A vehicle that
+    // departs again under a known id starts afresh.
+    void departed(const std::string& vehicle, Route route);
+    // The vehicle is at `position` at `time`; a vehicle that has not departed is ignored.
+    void observe(const std::string& vehicle, const Position& position, double time);
     // The vehicle left the simulation: drop its state.
     void forget(const std::string& vehicle);
-    // Observes every vehicle the counter knows (observed before and not forgotten), with its
-    // road from `road_of(id)`: one hash lookup less per vehicle and step than observe().
-    template <class RoadOf>
-    void observe_all(RoadOf&& road_of, double time) {
+    // Observes every vehicle the counter knows (departed and not forgotten), with its position
+    // from `position_of(id)`: one hash lookup less per vehicle and step than observe().
+    template <class PositionOf>
+    void observe_all(PositionOf&& position_of, double time) {
         m_now = time;
-        for (auto& [id, state] : m_vehicles) step(state, road_of(id), time);
+        for (auto& [id, state] : m_vehicles) step(state, position_of(id), time);
     }
-    // A vehicle entered the simulation (so observe_all sees it).
-    void departed(const std::string& vehicle) { m_vehicles.try_emplace(vehicle); }
 
     const SimulatedCounts& counts() const { return m_counts; }
     double events() const { return m_events; }  // movements counted inside some interval
@@ -57,10 +71,12 @@ private:
         double exit_time;
     };
     struct VehicleState {
-        std::string road;
+        Route route;
+        int route_index = 0;     // route[route_index] is the last normal edge reached
+        double left_at = -1;     // when it left route[route_index] (first step on an internal lane), or -1
         std::vector<Passage> history;  // normal edges left, most recent last
     };
-    void step(VehicleState& state, const std::string& road, double time);
+    void step(VehicleState& state, const Position& position, double time);
     void entered(VehicleState& state, const std::string& edge);
     void record(const std::string& from, const std::string& to, double time);
 

@@ -9,6 +9,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <memory>
+#include <unordered_map>
 
 namespace crossroads::calib {
 
@@ -34,6 +36,13 @@ RunResult simulate(const sumo::SimulationConfig& config, const std::vector<Count
                    const std::vector<counts::Interval>& intervals, const std::filesystem::path& statistics_file) {
     if (!config.end) throw Error("calib::simulate needs an end time");
     MovementCounter counter(movements, intervals);
+    // Vehicles share named routes: each route's edges are read from SUMO once.
+    std::unordered_map<std::string, MovementCounter::Route> routes;
+    auto route_of = [&routes](const std::string& vehicle) {
+        auto& route = routes[libsumo::Vehicle::getRouteID(vehicle)];
+        if (!route) route = std::make_shared<const std::vector<std::string>>(libsumo::Vehicle::getRoute(vehicle));
+        return route;
+    };
     RunResult result;
     auto started = std::chrono::steady_clock::now();
     double steps = 0;
@@ -52,13 +61,17 @@ RunResult simulate(const sumo::SimulationConfig& config, const std::vector<Count
             // thousands that alone cost more than the simulation. Plain getters are cheaper
             // than subscriptions in-process (sumo-notes.md).
             for (const auto& id : libsumo::Simulation::getDepartedIDList()) {
-                counter.departed(id);
+                counter.departed(id, route_of(id));
                 result.inserted.insert(id);
             }
             auto arrived = libsumo::Simulation::getArrivedIDList();
             for (const auto& id : arrived) counter.forget(id);
             running += static_cast<long>(libsumo::Simulation::getDepartedNumber()) - static_cast<long>(arrived.size());
-            counter.observe_all([](const std::string& id) { return libsumo::Vehicle::getRoadID(id); }, t);
+            counter.observe_all(
+                [](const std::string& id) {
+                    return MovementCounter::Position{libsumo::Vehicle::getRoadID(id), libsumo::Vehicle::getRouteIndex(id)};
+                },
+                t);
             double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
             char detail[128];
             std::snprintf(detail, sizeof detail, "t=%.0f s, %ld vehicles, %.0f steps/s", t, running,

@@ -16,23 +16,36 @@ using namespace crossroads;
 
 namespace {
 const counts::Interval first{0, 300}, second{300, 600};
+
+calib::MovementCounter::Route route(std::vector<std::string> edges) {
+    return std::make_shared<const std::vector<std::string>>(std::move(edges));
 }
+
+// One vehicle's steps: road and route index at each time.
+struct Seen {
+    std::string road;
+    int index;
+    double time;
+};
+void drive(calib::MovementCounter& c, const std::string& vehicle, const std::vector<Seen>& steps) {
+    for (const auto& s : steps) c.observe(vehicle, {s.road, s.index}, s.time);
+}
+} // namespace
 
 TEST(Counter, CountsWhenTheVehicleLeavesTheApproach) {
     calib::MovementCounter c({{"A", "B", 0}, {"A", "C", 0}}, {first, second});
     // Leaves A at t=299 (first step on the internal lane), reaches B at 303: counted at 299.
-    for (double t = 290; t < 299; ++t) c.observe("v1", "A", t);
-    c.observe("v1", ":J_0_0", 299);
-    c.observe("v1", ":J_0_0", 302);
-    c.observe("v1", "B", 303);
-    c.observe("v1", "B", 310);
+    c.departed("v1", route({"A", "B"}));
+    for (double t = 290; t < 299; ++t) c.observe("v1", {"A", 0}, t);
+    drive(c, "v1", {{":J_0_0", 0, 299}, {":J_0_0", 0, 302}, {"B", 1, 303}, {"B", 1, 310}});
     // Without internal links: straight from A to C at 301.
-    c.observe("v2", "A", 300);
-    c.observe("v2", "C", 301);
+    c.departed("v2", route({"A", "C"}));
+    drive(c, "v2", {{"A", 0, 300}, {"C", 1, 301}});
     // Goes A -> D: not a counted movement.
-    c.observe("v3", "A", 10);
-    c.observe("v3", ":J_2_0", 11);
-    c.observe("v3", "D", 12);
+    c.departed("v3", route({"A", "D"}));
+    drive(c, "v3", {{"A", 0, 10}, {":J_2_0", 0, 11}, {"D", 1, 12}});
+    // Not departed: ignored.
+    drive(c, "v4", {{"A", 0, 10}, {"B", 1, 12}});
     EXPECT_DOUBLE_EQ(c.counts().get("A", "B", first), 1);
     EXPECT_DOUBLE_EQ(c.counts().get("A", "B", second), 0);
     EXPECT_DOUBLE_EQ(c.counts().get("A", "C", second), 1);
@@ -40,34 +53,55 @@ TEST(Counter, CountsWhenTheVehicleLeavesTheApproach) {
     EXPECT_DOUBLE_EQ(c.events(), 2);
 }
 
+TEST(Counter, CountsAnEdgeCrossedBetweenTwoSteps) {
+    // B is 6 m long: the vehicle is on A's junction at 10, on B's junction at 11 and on C at 12,
+    // never on B itself. A -> B counts when it left A (10), B -> C when it left B (11).
+    calib::MovementCounter c({{"A", "B", 0}, {"B", "C", 0}}, {first});
+    c.departed("v", route({"A", "B", "C"}));
+    drive(c, "v", {{"A", 0, 9}, {":J1_0_0", 0, 10}, {":J2_0_0", 1, 11}, {"C", 2, 12}});
+    EXPECT_DOUBLE_EQ(c.counts().get("A", "B", first), 1);
+    EXPECT_DOUBLE_EQ(c.counts().get("B", "C", first), 1);
+    // Straight from A to C between two steps (no internal lane seen): both at that step.
+    calib::MovementCounter jump({{"A", "B", 0}, {"B", "C", 0}}, {first, second});
+    jump.departed("w", route({"A", "B", "C"}));
+    drive(jump, "w", {{"A", 0, 299}, {"C", 2, 300}});
+    EXPECT_DOUBLE_EQ(jump.counts().get("A", "B", second), 1);
+    EXPECT_DOUBLE_EQ(jump.counts().get("B", "C", second), 1);
+    EXPECT_DOUBLE_EQ(jump.counts().get("A", "B", first), 0);
+}
+
 TEST(Counter, MovementAcrossTwoJunctions) {
     // A site whose movement spans two junctions: A -> X -> B, X not counted.
     calib::MovementCounter c({{"A", "B", 1}, {"X", "B", 0}}, {first}, 60);
-    for (auto [road, t] : std::vector<std::pair<std::string, double>>{
-             {"A", 1}, {":J1_0", 5}, {"X", 7}, {":J2_0", 9}, {"B", 10}}) c.observe("v", road, t);
+    c.departed("v", route({"A", "X", "B"}));
+    drive(c, "v", {{"A", 0, 1}, {":J1_0", 0, 5}, {"X", 1, 7}, {":J2_0", 1, 9}, {"B", 2, 10}});
     EXPECT_DOUBLE_EQ(c.counts().get("A", "B", first), 1);  // counted at 5, when it left A
     EXPECT_DOUBLE_EQ(c.counts().get("X", "B", first), 1);
     // A gap of 1 edge does not admit two edges between A and B.
     calib::MovementCounter strict({{"A", "B", 1}}, {first});
-    for (auto [road, t] : std::vector<std::pair<std::string, double>>{{"A", 1}, {"X", 5}, {"Y", 7}, {"B", 10}})
-        strict.observe("v", road, t);
+    strict.departed("v", route({"A", "X", "Y", "B"}));
+    drive(strict, "v", {{"A", 0, 1}, {"X", 1, 5}, {"Y", 2, 7}, {"B", 3, 10}});
     EXPECT_DOUBLE_EQ(strict.counts().get("A", "B", first), 0);
     // Too long between leaving A and reaching B (more than 60 s): not this movement.
     calib::MovementCounter slow({{"A", "B", 1}}, {first}, 60);
-    for (auto [road, t] : std::vector<std::pair<std::string, double>>{{"A", 1}, {"X", 5}, {"B", 100}})
-        slow.observe("v", road, t);
+    slow.departed("v", route({"A", "X", "B"}));
+    drive(slow, "v", {{"A", 0, 1}, {"X", 1, 5}, {"B", 2, 100}});
     EXPECT_DOUBLE_EQ(slow.counts().get("A", "B", first), 0);
 }
 
 TEST(Counter, TeleportKeepsStateAndForgetDropsIt) {
     calib::MovementCounter c({{"A", "B", 0}}, {first});
-    c.observe("v", "A", 1);
-    c.observe("v", "", 2);  // teleporting
-    c.observe("v", "B", 3);
+    c.departed("v", route({"A", "B"}));
+    drive(c, "v", {{"A", 0, 1}, {"", 0, 2}, {"B", 1, 3}});  // teleporting at 2
     EXPECT_DOUBLE_EQ(c.counts().get("A", "B", first), 1);
-    c.observe("w", "A", 4);
+    c.departed("w", route({"A", "B"}));
+    drive(c, "w", {{"A", 0, 4}});
     c.forget("w");
-    c.observe("w", "B", 5);  // a new vehicle with a reused id has no history
+    drive(c, "w", {{"B", 1, 5}});  // forgotten: no longer followed
+    EXPECT_DOUBLE_EQ(c.counts().get("A", "B", first), 1);
+    // Departing again under the same id starts afresh, at the new route's start.
+    c.departed("w", route({"B", "A"}));
+    drive(c, "w", {{"B", 0, 6}, {"A", 1, 7}});
     EXPECT_DOUBLE_EQ(c.counts().get("A", "B", first), 1);
 }
 
