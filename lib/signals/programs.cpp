@@ -35,7 +35,8 @@ struct Stage {
     double all_red = 0;
     double min_green = 0;
     double max_green = 0;
-    bool fixed = false;
+    bool fixed = false;        // pretimed or maximum recall: always its green
+    bool coordinated = false;  // holds a coordinated (reference) phase of an actuated-coordinated plan
     std::string name;
 };
 
@@ -378,7 +379,7 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
                 if (pretimed) s.fixed = true;
                 if (coordinated && std::any_of(s.phases.begin(), s.phases.end(),
                                                [&](int p) { return contains(tp.reference_phases, p); }))
-                    s.fixed = true;
+                    s.coordinated = true;
                 s.name = join(s.phases, "+");
             }
             stages.insert(stages.end(), local.begin(), local.end());
@@ -468,6 +469,11 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
         program.program_id = options.program_id;
         program.offset = tp.offset;
         program.cycle = tp.cycle;
+        // The time the actuated stages can give back by gapping out: an actuated-coordinated
+        // controller hands it to the coordinated phases, so they may run that much longer.
+        double slack = 0;
+        for (const auto& s : stages)
+            if (!s.fixed && !s.coordinated) slack += s.green - std::min(s.min_green, s.green);
         std::vector<ProgramPhase> sequence;
         for (size_t i = 0; i < stages.size(); ++i) {
             const Stage& s = stages[i];
@@ -475,8 +481,15 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
             const std::string& next = states[(i + 1) % stages.size()];
             ProgramPhase green;
             green.duration = s.green;
-            green.min_duration = s.fixed ? s.green : std::min(s.min_green, s.green);
-            green.max_duration = s.fixed ? s.green : std::max(s.max_green, s.green);
+            if (s.fixed) {
+                green.min_duration = green.max_duration = s.green;
+            } else if (s.coordinated) {
+                green.min_duration = s.green;
+                green.max_duration = s.green + slack;
+            } else {
+                green.min_duration = std::min(s.min_green, s.green);
+                green.max_duration = std::max(s.max_green, s.green);
+            }
             green.state = cur;
             green.name = s.name;
             green.nema = s.phases;

@@ -16,14 +16,19 @@
 //   stage, with a warning.
 // - Actuation: a green stage gets minDur = the longest MinGreen of the phases that start in
 //   it and maxDur = its MaxGreen; SUMO's per-lane `max-gap:LANE` params take the phase's VehExt.
-//   Stages holding a coordinated (reference) phase of an actuated-coordinated plan, phases on
-//   maximum recall, and pretimed plans (control type 0) run fixed (minDur = maxDur = duration),
-//   so the nominal cycle is kept when the side streets use their maxima and shortened when they
-//   gap out. The sequence starts with the first stage in which a coordinated (reference) phase
-//   turns green, and the tlLogic offset is Synchro's offset, so in SUMO (where phase 0 of a
-//   program begins at time = offset) that green starts at the offset, cycle after cycle while
-//   no phase gaps out early; actuation that ends side phases early shortens the cycle and the
-//   coordination drifts (SUMO 1.15's `coordinated` actuated mode is not used).
+//   Phases on maximum recall and pretimed plans (control type 0) run fixed (minDur = maxDur =
+//   duration). A stage holding a coordinated (reference) phase of an actuated-coordinated plan
+//   gets at least its split (minDur = duration) and may extend by the time the actuated stages
+//   can give back (maxDur = duration + the sum of their duration - minDur), as the controller
+//   hands unused side-street time to the coordinated phases; so the nominal cycle is kept when
+//   the side streets use their maxima, and the main road keeps the green when they gap out
+//   while it still has traffic. (Held fixed, the coordinated green was about 0.19 of the cycle
+//   at Gunbarrel Rd, under its PM through volume; the change raised the PM simulated GEH < 5
+//   share from 81.8% to 83.9%.) The sequence starts with the first stage in which a coordinated
+//   phase turns green, and the tlLogic offset is Synchro's offset, so in SUMO (where phase 0
+//   of a program begins at time = offset) that green starts at the offset while the cycle
+//   keeps its nominal length; actuation changes the cycle and the coordination drifts (SUMO
+//   1.15's `coordinated` actuated mode is not used).
 // - Link states: a link whose movement is protected in a running phase is 'G', permitted is
 //   'g'; a green link that conflicts (net foes) with a 'G' through link is lowered to 'g'.
 //   Right turns on red are 's' (stop, then go when clear) where Allow RTOR = 1, 'r' otherwise.

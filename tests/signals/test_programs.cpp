@@ -122,9 +122,12 @@ TEST(Programs, TheCycleIsThePlansAndTheSequenceStartsAtTheCoordinatedPhases) {
     EXPECT_NEAR(p.phases[0].duration, 56.0 - 16.0 - 6.0, 1e-9);
     EXPECT_NEAR(p.phases[1].duration, 4.0, 1e-9);  // yellow
     EXPECT_NEAR(p.phases[2].duration, 2.0, 1e-9);  // all-red
-    // The coordinated phases run fixed; the others are actuated between Min and MaxGreen.
+    // The coordinated phases get at least their split and may take what the actuated stages
+    // give back: 1+5 runs 4-12 s, 4+8 6-28 s, so up to 8 + 22 = 30 s more. The others are
+    // actuated between Min and MaxGreen.
     EXPECT_DOUBLE_EQ(p.phases[0].min_duration, p.phases[0].duration);
-    EXPECT_DOUBLE_EQ(p.phases[0].max_duration, p.phases[0].duration);
+    EXPECT_NEAR(p.phases[0].max_duration, p.phases[0].duration + 30.0, 1e-9);
+    EXPECT_NEAR(green_phase(p, "1+5")->min_duration, 4.0, 1e-9);
     const signals::ProgramPhase* side = green_phase(p, "4+8");
     EXPECT_NEAR(side->duration, 28.0, 1e-9);
     EXPECT_NEAR(side->min_duration, 6.0, 1e-9);
