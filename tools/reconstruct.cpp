@@ -35,7 +35,9 @@ int main(int argc, char** argv) {
     input->add_option("--sites", config.sites, "where the count sites are: intersection,junction | osm_node | lat,lon");
     input->add_option("--signals", config.signals,
                       "signal timing (Synchro UTDF CSV, or a directory with Lanes.csv, Phases.csv, Timing.csv): "
-                      "writes tls.add.xml");
+                      "writes tls.add.xml and widens approaches to its stop-bar lanes ([Lanes])");
+    input->add_flag("--keep-map-lanes", config.keep_map_lanes,
+                    "with --signals: keep the map's lanes (do not widen approaches to the timing's stop-bar lanes)");
     auto* output = app.add_option_group("Output");
     output->add_option("--out", config.out, "the scenario directory to write")->required();
     auto* time = app.add_option_group("Time");

@@ -89,7 +89,8 @@ std::vector<movements::SiteJunction> resolve_sites(const net::Network& net, cons
 }
 
 nlohmann::json reconstruct_log(const movements::MovementTable& table, const std::vector<movements::SiteJunction>& sites,
-                               const counts::Table& counts, const std::vector<std::string>& warnings) {
+                               const counts::Table& counts, const std::vector<std::string>& warnings,
+                               const std::vector<signals::WidenedApproach>& widened) {
     nlohmann::json intersections = nlohmann::json::array();
     for (const auto& s : table.summary) {
         nlohmann::json entry{{"intersection", s.intersection},
@@ -114,8 +115,19 @@ nlohmann::json reconstruct_log(const movements::MovementTable& table, const std:
         for (const auto& u : table.uncovered)
             if (u.intersection == s.intersection)
                 uncovered.push_back({{"from_edge", u.from_edge}, {"to_edge", u.to_edge}, {"dir", std::string(1, u.dir)}});
+        nlohmann::json lanes = nlohmann::json::array();
+        for (const auto& w : widened)
+            if (w.intersection == s.intersection)
+                lanes.push_back({{"approach", w.approach},
+                                 {"edge", w.edge},
+                                 {"lanes_before", w.lanes_before},
+                                 {"lanes_after", w.lanes_after},
+                                 {"left", w.left},
+                                 {"through", w.through},
+                                 {"right", w.right}});
         entry["unmatched"] = std::move(unmatched);
         entry["uncovered"] = std::move(uncovered);
+        entry["widened_approaches"] = std::move(lanes);
         intersections.push_back(std::move(entry));
     }
     std::vector<std::string> all = warnings;
@@ -198,6 +210,22 @@ Result run(const ReconstructConfig& config) {
               std::to_string(crop.stubs.size()) + " entry/exit stubs)");
     }
 
+    // stage: stop-bar lanes (lib/signals) from the timing's [Lanes]: approaches with fewer lanes
+    // than the field are widened; sites and movements are resolved again on the widened net
+    // (edge ids are kept).
+    if (timing && !config.keep_map_lanes) {
+        signals::LanePlan lanes = signals::plan_stop_bar_lanes(net, result.sites, *timing, movements::classify_site);
+        if (!lanes.empty()) {
+            signals::apply_lane_plan(net, lanes, staged.net());
+            net = net::Network::load(staged.net());
+            result.sites = resolve_sites(net, inputs, config);
+            result.movements = movements::map_movements(net, inputs.counts, result.sites);
+        }
+        stage("stop-bar lanes from " + config.signals.string() + ": " + std::to_string(lanes.approaches.size()) +
+              " approaches widened");
+        result.widened = std::move(lanes.approaches);
+    }
+
     // stage: demand (lib/demand): candidate routes, the fit (or jtrrouter), routes.rou.xml, fit.json
     demand::DemandOptions demand_options = config.demand;
     demand_options.begin = config.begin;
@@ -228,7 +256,7 @@ Result run(const ReconstructConfig& config) {
     write_file_atomic(staged.movements(), movements::to_csv(result.movements));
     write_file_atomic(staged.counts(), counts::to_long_csv(inputs.counts));
     write_file_atomic(staged.reconstruct_log(),
-                      reconstruct_log(result.movements, result.sites, inputs.counts, result.warnings).dump(2) + "\n");
+                      reconstruct_log(result.movements, result.sites, inputs.counts, result.warnings, result.widened).dump(2) + "\n");
     nlohmann::json manifest_json = manifest(config, build);
     // demand (lib/demand): its options and seed, and the fit's headline figures
     manifest_json["options"]["demand"] = demand::options_json(config.demand);

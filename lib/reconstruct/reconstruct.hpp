@@ -9,6 +9,7 @@
 #include "mapbuild/mapbuild.hpp"
 #include "movements/movements.hpp"
 #include "net/network.hpp"
+#include "signals/lanes.hpp"
 #include "sites/sites.hpp"
 
 #include <nlohmann/json.hpp>
@@ -35,6 +36,8 @@ struct ReconstructConfig {
     // stage options: demand (lib/demand), calibration (lib/calib), signals (lib/signals)
     demand::DemandOptions demand;  // --router, --endpoints, --main-road, --departures, --seed, ... (begin/end from above)
     std::filesystem::path signals;   // --signals: UTDF signal timing (Synchro CSV, or a directory of its files)
+    // --keep-map-lanes: do not widen approaches to the timing's stop-bar lanes (signals::plan_stop_bar_lanes)
+    bool keep_map_lanes = false;
     // calibration (lib/calib): --calibrate K rounds of simulate/compare/correct after the write
     // stage; --crop-corridor crops the net to the counted corridor before the demand.
     int calibrate_rounds = 0;
@@ -71,12 +74,14 @@ struct Result {
     std::vector<movements::SiteJunction> sites;
     std::vector<std::string> warnings;
     demand::DemandFigures demand;  // the demand stage's figures (fit.json has the details)
+    std::vector<signals::WidenedApproach> widened;  // approaches given the timing's stop-bar lanes
 };
 
 // reconstruct.json: per intersection the junction, share mapped, unmatched counts with why,
-// uncovered network movements; plus the warnings.
+// uncovered network movements, approaches widened to the timing's lanes; plus the warnings.
 nlohmann::json reconstruct_log(const movements::MovementTable& table, const std::vector<movements::SiteJunction>& sites,
-                               const counts::Table& counts, const std::vector<std::string>& warnings);
+                               const counts::Table& counts, const std::vector<std::string>& warnings,
+                               const std::vector<signals::WidenedApproach>& widened = {});
 
 // manifest.json: inputs with sha256, SUMO version, options.
 nlohmann::json manifest(const ReconstructConfig& config, const mapbuild::BuildResult& build);

@@ -1,5 +1,6 @@
-# UTDF timing reading and SUMO program writing. Only the movement types come from lib/movements
-# (the classifier is passed in), so the module builds before the mapping library exists.
+# UTDF timing reading, SUMO program writing and stop-bar lanes. Only the movement types come from
+# lib/movements (the classifier is passed in), so the module builds before the mapping library
+# exists; netconvert (lib/sumo) applies the lanes.
 crossroads_module(signals
-  SOURCES utdf.cpp programs.cpp
-  DEPS crossroads_net crossroads_report crossroads_core)
+  SOURCES utdf.cpp programs.cpp lanes.cpp
+  DEPS crossroads_net crossroads_sumo crossroads_report crossroads_core)

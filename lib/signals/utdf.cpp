@@ -133,6 +133,38 @@ const Section& require(const std::map<std::string, Section>& sections, const std
     return it->second;
 }
 
+// One Lanes, Shared, Storage or StLanes row into the intersection's lane counts. Counts are
+// whole numbers (Lanes up to 8, Shared 0-3); Storage is a length in feet.
+void read_lane_geometry(const Section& s, const Row& row, const std::string& key,
+                        const std::map<size_t, std::pair<std::string, char>>& columns, Intersection& in) {
+    for (auto& [c, group] : columns) {
+        const std::string& text = row.at(c);
+        if (text.empty()) continue;
+        LaneCount& count = in.lane_counts[group.first + group.second];
+        const std::string& column = s.header[c];
+        if (key == "storage") {
+            double feet = number(s, row, c, "Storage");
+            if (feet < 0) throw InputError(s.file, row.line, column, "Storage must not be negative, not '" + text + "'");
+            count.storage_ft = feet;
+            continue;
+        }
+        auto value = parse_integer(text);
+        long most = key == "shared" ? 3 : 8;
+        if (!value || *value < 0 || *value > most)
+            throw InputError(s.file, row.line, column,
+                             row.at(0) + " must be a whole number from 0 to " + std::to_string(most) + ", not '" + text + "'");
+        int v = static_cast<int>(*value);
+        if (key == "lanes") {
+            count.lanes = v;
+            count.origin = {s.file, row.line};
+        } else if (key == "shared") {
+            count.shared = v;
+        } else {
+            count.storage_lanes = v;
+        }
+    }
+}
+
 void read_lanes(const Section& s, Timing& timing, std::map<std::string, long>& first_line) {
     // Column index -> lane group key.
     std::map<size_t, std::pair<std::string, char>> columns;
@@ -150,6 +182,12 @@ void read_lanes(const Section& s, Timing& timing, std::map<std::string, long>& f
         bool is_protected = key.rfind("phase", 0) == 0 && parse_integer(key.substr(5)).has_value();
         bool is_permitted = key.rfind("permphase", 0) == 0 && parse_integer(key.substr(9)).has_value();
         bool is_rtor = key == "allow rtor";
+        if (key == "lanes" || key == "shared" || key == "storage" || key == "stlanes") {
+            Intersection& in = timing.intersections[intid];
+            in.id = intid;
+            read_lane_geometry(s, row, key, columns, in);
+            continue;
+        }
         if (!is_protected && !is_permitted && !is_rtor) continue;
         for (size_t c = 2; c < row.fields.size(); ++c) {
             const std::string& text = row.fields[c];

@@ -26,6 +26,18 @@ struct LaneGroup {
     std::string name() const { return approach + turn; }
 };
 
+// The lane geometry of one [Lanes] column (NBL, NBT, ...) at the stop bar. A lane shared by
+// two movements is counted once, in the through column, whose `shared` code says with which
+// turn it is shared (UTDF: 0 none, 1 left, 2 right, 3 both); a turn that only uses a shared
+// lane has 0 lanes of its own.
+struct LaneCount {
+    int lanes = 0;
+    int shared = 0;
+    double storage_ft = 0;   // length of a turn pocket (Storage), 0 when the lanes run through
+    int storage_lanes = 0;   // how many of the lanes are pocket lanes (StLanes)
+    Origin origin;           // the Lanes row
+};
+
 // One NEMA phase D1..D8 of [Phases].
 struct PhaseTiming {
     int number = 0;   // 1..8 (D1..D8)
@@ -60,6 +72,9 @@ struct Intersection {
     // Allow RTOR of every right-turn column, also of those without a phase of their own (a
     // right turn sharing the through lane group, which Synchro writes with empty phases).
     std::map<std::string, bool> allow_rtor;  // "EBR" -> 1/0
+    // The Lanes, Shared, Storage and StLanes rows by column ("WBT"), for every column that has a
+    // Lanes value.
+    std::map<std::string, LaneCount> lane_counts;
     std::map<int, PhaseTiming> phases;      // by phase number, only phases with a BRP
     TimingPlan plan;
     const LaneGroup* find_group(const std::string& approach, char turn) const;

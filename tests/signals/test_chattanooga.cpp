@@ -1,6 +1,7 @@
 // The real corridor: the Synchro timing of all six Chattanooga intersections becomes programs on
 // a network built from OSM by lib/mapbuild, every phase opens exactly its movements' links, and
 // SUMO loads the result.
+#include "signals/lanes.hpp"
 #include "signals/programs.hpp"
 
 #include "core/output.hpp"
@@ -209,4 +210,42 @@ TEST(ChattanoogaSignals, SumoLoadsTheCorridorWithTheProgramsActive) {
         std::string active = "id=\"" + p.tl_id + "\" programID=\"utdf\"";
         EXPECT_NE(states.find(active), std::string::npos) << p.tl_id;
     }
+}
+
+TEST(ChattanoogaSignals, StopBarLanesComeFromSynchro) {
+    const Corridor& c = corridor();
+    auto plan = signals::plan_stop_bar_lanes(c.net, c.sites, c.timing, movements::classify_site);
+    auto find = [&](const std::string& site, const std::string& approach) -> const signals::WidenedApproach* {
+        for (const auto& w : plan.approaches)
+            if (w.intersection == site && w.approach == approach) return &w;
+        return nullptr;
+    };
+    // 0415 westbound: OSM has 2 lanes; Synchro a left pocket and 4 through lanes (the right turn
+    // shares the rightmost). 0414 westbound: 3 through lanes and a right-turn lane.
+    const auto* wb15 = find("0415", "WB");
+    ASSERT_NE(wb15, nullptr);
+    EXPECT_EQ(wb15->lanes_before, 2);
+    EXPECT_EQ(wb15->lanes_after, 5);
+    EXPECT_EQ(wb15->lanes_of.at('L'), (std::vector<int>{4}));
+    EXPECT_EQ(wb15->lanes_of.at('R'), (std::vector<int>{0}));
+    const auto* wb14 = find("0414", "WB");
+    ASSERT_NE(wb14, nullptr);
+    EXPECT_EQ(wb14->lanes_after, 4);
+    EXPECT_EQ(wb14->lanes_of.at('R'), (std::vector<int>{0}));
+    EXPECT_EQ(wb14->lanes_of.at('T'), (std::vector<int>{1, 2, 3}));
+    // 0413's approaches already have Synchro's lanes in OSM.
+    for (const auto& w : plan.approaches) EXPECT_NE(w.intersection, "0413") << w.approach;
+    // The widened net keeps every edge id and has the new lanes; 0415's four through lanes
+    // continue one to one onto 0414's four lanes.
+    fs::path out = c.dir / "lanes.net.xml";
+    signals::apply_lane_plan(c.net, plan, out);
+    auto net = net::Network::load(out);
+    for (const auto& e : c.net.edges())
+        if (!e.is_internal()) EXPECT_NE(net.find_edge(e.id), nullptr) << e.id;
+    EXPECT_EQ(net.find_edge(wb15->edge)->lanes.size(), 5u);
+    EXPECT_EQ(net.find_edge(wb14->edge)->lanes.size(), 4u);
+    std::set<std::pair<int, int>> through;
+    for (const auto* k : net.connections_from(wb15->edge))
+        if (k->to == wb14->edge) through.insert({k->from_lane, k->to_lane});
+    EXPECT_EQ(through, (std::set<std::pair<int, int>>{{0, 0}, {1, 1}, {2, 2}, {3, 3}}));
 }

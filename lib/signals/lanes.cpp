@@ -1,0 +1,232 @@
+#include "signals/lanes.hpp"
+
+#include "core/errors.hpp"
+#include "core/output.hpp"
+#include "report/svg.hpp"
+#include "sumo/tools.hpp"
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+namespace crossroads::signals {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The approach edge of one approach: the edge of its through movement, else of its left, else
+// of its right (a channelised right turn on an edge of its own is not the approach).
+std::string approach_edge(const std::vector<const movements::MappedMovement*>& moves) {
+    for (char turn : {'T', 'L', 'R', 'U'})
+        for (const auto* m : moves)
+            if (m->movement == turn) return m->from_edge;
+    return moves.front()->from_edge;
+}
+
+std::vector<int> range(int from, int to) {
+    std::vector<int> out;
+    for (int i = from; i < to; ++i) out.push_back(i);
+    return out;
+}
+
+// Synchro's lane groups laid out from the right: right-turn lanes, through lanes, left lanes.
+std::map<char, std::vector<int>> lay_out(int left, int through, int right, int shared) {
+    int n = left + through + right;
+    std::vector<int> R = range(0, right), T = range(right, right + through), L = range(right + through, n);
+    std::map<char, std::vector<int>> lanes{{'R', R}, {'T', T}, {'L', L}, {'U', {n - 1}}};
+    if (!T.empty() && ((shared & 2) || R.empty())) lanes['R'].push_back(T.front());
+    if (!T.empty() && ((shared & 1) || L.empty())) lanes['L'].push_back(T.back());
+    if (lanes['R'].empty()) lanes['R'] = {0};
+    if (lanes['L'].empty()) lanes['L'] = {n - 1};
+    if (T.empty()) {
+        // No through lane group: a through movement shares the turn lanes next to the middle.
+        if (!R.empty()) lanes['T'].push_back(R.back());
+        if (!L.empty()) lanes['T'].push_back(L.front());
+    }
+    for (auto& [turn, list] : lanes) {
+        std::sort(list.begin(), list.end());
+        list.erase(std::unique(list.begin(), list.end()), list.end());
+    }
+    return lanes;
+}
+
+char movement_of(const net::Connection& c) {
+    auto turn = net::turn_from_dir(c.dir);
+    return turn ? net::turn_letter(*turn) : 'T';
+}
+
+struct LaneLink {
+    std::string from;
+    std::string to;
+    int from_lane;
+    int to_lane;
+    bool operator<(const LaneLink& o) const {
+        return std::tie(from, to, from_lane, to_lane) < std::tie(o.from, o.to, o.from_lane, o.to_lane);
+    }
+};
+
+// The lane-to-lane links of one movement: `from` lanes (sorted, rightmost first) onto an exit
+// edge of `exit_lanes` lanes. Spread: the lanes spread evenly over the exit's lanes (fanning
+// out onto a wider exit, merging onto a narrower one), as through lanes do and as every
+// movement does onto a widened approach (vehicles cannot change lanes on it in time for their
+// next turn). Otherwise turns keep to their side: left onto the exit's left lanes, right onto
+// its right lanes.
+std::vector<std::pair<int, int>> lane_links(char movement, const std::vector<int>& from, int exit_lanes, bool spread) {
+    std::vector<std::pair<int, int>> out;
+    int k = static_cast<int>(from.size());
+    if (movement == 'T' || spread) {
+        if (k <= exit_lanes)
+            for (int j = 0; j < exit_lanes; ++j) out.emplace_back(from[static_cast<size_t>(j * k / exit_lanes)], j);
+        else
+            for (int i = 0; i < k; ++i) out.emplace_back(from[static_cast<size_t>(i)], i * exit_lanes / k);
+        return out;
+    }
+    for (int i = 0; i < k; ++i) {
+        int to = movement == 'R' ? std::min(i, exit_lanes - 1) : std::max(0, exit_lanes - k + i);
+        out.emplace_back(from[static_cast<size_t>(i)], to);
+    }
+    return out;
+}
+
+} // namespace
+
+LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
+                             const Timing& timing, const Classifier& classify) {
+    LanePlan plan;
+    for (const auto& site : sites) {
+        if (site.signal_id.empty()) continue;
+        const Intersection* in = timing.find(site.signal_id);
+        if (!in || in->lane_counts.empty()) continue;
+        auto moves = classify(net, site);
+        std::map<std::string, std::vector<const movements::MappedMovement*>> by_approach;
+        for (const auto& m : moves) by_approach[m.approach].push_back(&m);
+        for (const auto& [approach, list] : by_approach) {
+            auto count = [&](char turn) -> const LaneCount* {
+                auto it = in->lane_counts.find(approach + turn);
+                return it == in->lane_counts.end() ? nullptr : &it->second;
+            };
+            const LaneCount *l = count('L'), *t = count('T'), *r = count('R');
+            if (!l && !t && !r) continue;  // the timing says nothing about this approach's lanes
+            std::string edge_id = approach_edge(list);
+            const net::Edge* edge = net.find_edge(edge_id);
+            if (!edge) continue;
+            // A turn leaving from an edge of its own (a channelised right) keeps that edge.
+            auto on_edge = [&](char turn) {
+                return std::any_of(list.begin(), list.end(),
+                                   [&](const auto* m) { return m->movement == turn && m->from_edge == edge_id; });
+            };
+            WidenedApproach w;
+            w.intersection = site.intersection;
+            w.signal_id = site.signal_id;
+            w.approach = approach;
+            w.edge = edge_id;
+            w.left = l && on_edge('L') ? l->lanes : 0;
+            w.through = t ? t->lanes : 0;
+            w.right = r && on_edge('R') ? r->lanes : 0;
+            w.lanes_before = static_cast<int>(edge->lanes.size());
+            w.lanes_after = w.left + w.through + w.right;
+            w.origin = t ? t->origin : l ? l->origin : r->origin;
+            if (w.lanes_after <= w.lanes_before) continue;
+            w.lanes_of = lay_out(w.left, w.through, w.right, t ? t->shared : 0);
+            plan.approaches.push_back(std::move(w));
+        }
+    }
+    return plan;
+}
+
+LanePatch lane_patch(const net::Network& net, const LanePlan& plan) {
+    std::map<std::string, const WidenedApproach*> widened;
+    for (const auto& w : plan.approaches) widened[w.edge] = &w;
+    auto lanes_after = [&](const std::string& edge) {
+        auto it = widened.find(edge);
+        if (it != widened.end()) return it->second->lanes_after;
+        const net::Edge* e = net.find_edge(edge);
+        return e ? static_cast<int>(e->lanes.size()) : 1;
+    };
+
+    std::set<LaneLink> removed, added;
+    for (const auto& w : plan.approaches) {
+        // Out of the widened edge: each movement from its lanes.
+        for (const auto* c : net.connections_from(w.edge)) {
+            removed.insert({c->from, c->to, c->from_lane, c->to_lane});
+            char m = movement_of(*c);
+            auto lanes = w.lanes_of.find(m);
+            if (lanes == w.lanes_of.end() || lanes->second.empty()) continue;
+            for (auto [from_lane, to_lane] : lane_links(m, lanes->second, lanes_after(c->to), widened.count(c->to) > 0))
+                added.insert({c->from, c->to, from_lane, to_lane});
+        }
+        // Into it, from edges that are not widened themselves (those connect from their lanes):
+        // each movement's lanes spread over all of its lanes.
+        std::map<std::pair<std::string, char>, std::set<int>> into;  // (from edge, movement) -> its lanes
+        for (const auto& c : net.connections()) {
+            if (c.to != w.edge || widened.count(c.from)) continue;
+            const net::Edge* from = net.find_edge(c.from);
+            if (!from || from->is_internal()) continue;
+            removed.insert({c.from, c.to, c.from_lane, c.to_lane});
+            into[{c.from, movement_of(c)}].insert(c.from_lane);
+        }
+        for (const auto& [key, lane_set] : into)
+            for (auto [from_lane, to_lane] : lane_links(key.second, {lane_set.begin(), lane_set.end()}, w.lanes_after, true))
+                added.insert({key.first, w.edge, from_lane, to_lane});
+    }
+
+    LanePatch patch;
+    std::ostringstream edges;
+    edges << "<edges>\n";
+    for (const auto& w : plan.approaches) {
+        const net::Edge* e = net.find_edge(w.edge);
+        edges << "    <edge id=\"" << report::xml_escape(w.edge) << "\" numLanes=\"" << w.lanes_after << "\">\n";
+        // New lanes take the permissions of the edge's rightmost lane.
+        const net::Lane& model = e->lanes.front();
+        for (int i = w.lanes_before; i < w.lanes_after; ++i) {
+            edges << "        <lane index=\"" << i << "\"";
+            if (!model.allow.empty()) edges << " allow=\"" << report::xml_escape(model.allow) << "\"";
+            if (!model.disallow.empty()) edges << " disallow=\"" << report::xml_escape(model.disallow) << "\"";
+            edges << "/>\n";
+        }
+        edges << "    </edge>\n";
+    }
+    edges << "</edges>\n";
+    patch.edges_xml = edges.str();
+
+    std::ostringstream con;
+    con << "<connections>\n";
+    auto attributes = [](const LaneLink& l) {
+        return "from=\"" + report::xml_escape(l.from) + "\" to=\"" + report::xml_escape(l.to) + "\" fromLane=\"" +
+               std::to_string(l.from_lane) + "\" toLane=\"" + std::to_string(l.to_lane) + "\"";
+    };
+    for (const auto& l : removed) con << "    <delete " << attributes(l) << "/>\n";
+    for (const auto& l : added) con << "    <connection " << attributes(l) << "/>\n";
+    con << "</connections>\n";
+    patch.connections_xml = con.str();
+    return patch;
+}
+
+void apply_lane_plan(const net::Network& net, const LanePlan& plan, const fs::path& out_net) {
+    LanePatch patch = lane_patch(net, plan);
+    std::string stem = ".lanes-" + std::to_string(getpid());
+    fs::path dir = out_net.parent_path();
+    fs::path edges = dir / (stem + ".edg.xml"), connections = dir / (stem + ".con.xml"),
+             tmp_net = dir / (stem + ".net.xml");
+    auto clean = [&] {
+        fs::remove(edges);
+        fs::remove(connections);
+        fs::remove(tmp_net);
+    };
+    try {
+        write_file_atomic(edges, patch.edges_xml);
+        write_file_atomic(connections, patch.connections_xml);
+        sumo::run_tool("netconvert", {"--sumo-net-file", net.path().string(), "--edge-files", edges.string(),
+                                      "--connection-files", connections.string(), "--output-file", tmp_net.string(),
+                                      "--output.original-names", "true", "--output.street-names", "true",
+                                      "--no-warnings", "true"});
+        fs::rename(tmp_net, out_net);
+    } catch (...) {
+        clean();
+        throw;
+    }
+    clean();
+}
+
+} // namespace crossroads::signals

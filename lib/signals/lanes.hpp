@@ -1,0 +1,69 @@
+#pragma once
+// Stop-bar lanes from the timing file's [Lanes] rows, applied to the network.
+//
+// OpenStreetMap often gives a signalised approach two lanes where the field has turn pockets
+// and three to five lanes at the stop bar (Chattanooga: 0414 westbound 2 -> 4, 0415 westbound
+// 2 -> 5), and a shared left lane that blocks the through traffic behind a waiting left turn.
+// The capacity that costs is what keeps a simulation from carrying the counted volumes.
+//
+// For every approach of a timed site whose Lanes (left + through + right, a shared lane counted
+// once) exceed the approach edge's lanes, the edge is given that many lanes over its whole
+// length, laid out from the right as Synchro's lane groups: the right-turn lanes, the through
+// lanes, the left-turn lanes. A turn without lanes of its own uses the through lane beside it
+// (Shared), or the outermost lane when there is no through lane; a U-turn uses the leftmost.
+// Through lanes spread evenly over the exit edge's lanes (fanning out onto a wider exit, merging
+// onto a narrower one); left turns go onto the exit's left lanes, right turns onto its right
+// lanes. Onto a widened edge (the connections into it are rebuilt too) every movement spreads
+// over all its lanes, because a vehicle has no room to change lanes on the short approach edges
+// OSM leaves between junctions: it must reach the lane of its next turn at the junction before. Approaches that already have enough lanes are left as the map has them.
+#include "movements/movements.hpp"
+#include "net/network.hpp"
+#include "signals/programs.hpp"
+#include "signals/utdf.hpp"
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace crossroads::signals {
+
+struct WidenedApproach {
+    std::string intersection;  // site id
+    std::string signal_id;     // INTID
+    std::string approach;      // NB ...
+    std::string edge;          // the approach edge
+    int lanes_before = 0;
+    int lanes_after = 0;
+    int left = 0;  // the lane groups' own lanes (Synchro's Lanes)
+    int through = 0;
+    int right = 0;
+    // The lanes (0 = rightmost) each movement of the approach may use: 'L', 'T', 'R', 'U'.
+    std::map<char, std::vector<int>> lanes_of;
+    Origin origin;  // the Lanes row
+};
+
+struct LanePlan {
+    std::vector<WidenedApproach> approaches;
+    std::vector<std::string> warnings;
+    bool empty() const { return approaches.empty(); }
+};
+
+// Which approaches of the timed sites get more lanes, and how they are laid out. Sites without
+// a signal_id or without timing are left out (build_programs warns about them).
+LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
+                             const Timing& timing, const Classifier& classify);
+
+// The netconvert patch for `plan` on `net`: an edge file (the new lane counts) and a connection
+// file (the old connections of and into each widened edge deleted, the new ones added).
+struct LanePatch {
+    std::string edges_xml;
+    std::string connections_xml;
+};
+LanePatch lane_patch(const net::Network& net, const LanePlan& plan);
+
+// Writes `net` with `plan` applied to `out_net` (netconvert; a temporary name until complete).
+// `out_net` may be net.path() itself.
+void apply_lane_plan(const net::Network& net, const LanePlan& plan, const std::filesystem::path& out_net);
+
+} // namespace crossroads::signals

@@ -1,0 +1,128 @@
+// Stop-bar lanes from [Lanes] on the fixture cross (two lanes on every arm): the rows are read
+// with their origin, approaches with more lanes in the timing are widened and laid out as the
+// lane groups, the connections follow that layout, and bad values name file, line and column.
+#include "signals/lanes.hpp"
+
+#include "core/errors.hpp"
+#include "core/output.hpp"
+#include "movements/movements.hpp"
+#include "net/network.hpp"
+#include "support/fixtures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace fs = std::filesystem;
+using namespace crossroads;
+
+namespace {
+
+fs::path fixture(const std::string& name) { return test::source_dir() / "data" / "fixtures" / "signals" / name; }
+
+// cross-lanes.utdf.csv, INTID 7:
+//   NB: L 0, T 1 shared with the left, R 1  -> 2 lanes (as the map): unchanged
+//   SB: L 1, T 2 shared with the right      -> 3 lanes
+//   EB: L 1, T 2, R 1                        -> 4 lanes
+//   WB: L 1, T 1 shared with the right      -> 2 lanes: unchanged
+struct Cross {
+    net::Network net = net::Network::load(test::fixture_net("cross"));
+    signals::Timing timing = signals::read_utdf(fixture("cross-lanes.utdf.csv"));
+    std::vector<movements::SiteJunction> sites{{"site-c", "C", {}, "7"}};
+    signals::LanePlan plan() const { return signals::plan_stop_bar_lanes(net, sites, timing, movements::classify_site); }
+};
+
+const signals::WidenedApproach* find(const signals::LanePlan& plan, const std::string& approach) {
+    for (const auto& w : plan.approaches)
+        if (w.approach == approach) return &w;
+    return nullptr;
+}
+
+// The (from lane, to lane) pairs from `from` to `to`.
+std::set<std::pair<int, int>> lane_pairs(const net::Network& net, const std::string& from, const std::string& to) {
+    std::set<std::pair<int, int>> out;
+    for (const auto* c : net.connections_from(from))
+        if (c->to == to) out.insert({c->from_lane, c->to_lane});
+    return out;
+}
+
+} // namespace
+
+TEST(Lanes, ReadsLanesSharedAndStorageWithTheirOrigin) {
+    Cross cross;
+    const signals::Intersection* in = cross.timing.find("7");
+    ASSERT_NE(in, nullptr);
+    const auto& eb_left = in->lane_counts.at("EBL");
+    EXPECT_EQ(eb_left.lanes, 1);
+    EXPECT_DOUBLE_EQ(eb_left.storage_ft, 200);
+    EXPECT_EQ(eb_left.storage_lanes, 1);
+    EXPECT_EQ(in->lane_counts.at("EBT").lanes, 2);
+    EXPECT_EQ(in->lane_counts.at("SBT").shared, 2);
+    EXPECT_EQ(in->lane_counts.at("NBT").shared, 1);
+    EXPECT_EQ(in->lane_counts.at("NBL").lanes, 0);
+    EXPECT_EQ(eb_left.origin.line, 5);  // the Lanes row
+}
+
+TEST(Lanes, WidensOnlyTheApproachesWithMoreLanesInTheTiming) {
+    Cross cross;
+    auto plan = cross.plan();
+    ASSERT_EQ(plan.approaches.size(), 2u);
+    const auto* eb = find(plan, "EB");
+    ASSERT_NE(eb, nullptr);
+    EXPECT_EQ(eb->edge, "W2C");
+    EXPECT_EQ(eb->lanes_before, 2);
+    EXPECT_EQ(eb->lanes_after, 4);
+    // From the right: the right-turn lane, two through lanes, the left-turn lane.
+    EXPECT_EQ(eb->lanes_of.at('R'), (std::vector<int>{0}));
+    EXPECT_EQ(eb->lanes_of.at('T'), (std::vector<int>{1, 2}));
+    EXPECT_EQ(eb->lanes_of.at('L'), (std::vector<int>{3}));
+    const auto* sb = find(plan, "SB");
+    ASSERT_NE(sb, nullptr);
+    EXPECT_EQ(sb->edge, "N2C");
+    EXPECT_EQ(sb->lanes_after, 3);
+    // The right turn shares the rightmost through lane.
+    EXPECT_EQ(sb->lanes_of.at('R'), (std::vector<int>{0}));
+    EXPECT_EQ(sb->lanes_of.at('T'), (std::vector<int>{0, 1}));
+    EXPECT_EQ(sb->lanes_of.at('L'), (std::vector<int>{2}));
+    EXPECT_EQ(find(plan, "NB"), nullptr);
+    EXPECT_EQ(find(plan, "WB"), nullptr);
+}
+
+TEST(Lanes, TheWidenedNetConnectsEachLaneAsTheLaneGroups) {
+    Cross cross;
+    fs::path dir = test::scratch_dir("signals_lanes");
+    signals::apply_lane_plan(cross.net, cross.plan(), dir / "net.net.xml");
+    auto net = net::Network::load(dir / "net.net.xml");
+    EXPECT_EQ(net.find_edge("W2C")->lanes.size(), 4u);
+    EXPECT_EQ(net.find_edge("N2C")->lanes.size(), 3u);
+    EXPECT_EQ(net.find_edge("S2C")->lanes.size(), 2u);
+    // Eastbound (W2C): right onto C2S from lane 0 only, through onto C2E from lanes 1 and 2
+    // (one exit lane each), left onto C2N from lane 3 onto its left lane.
+    EXPECT_EQ(lane_pairs(net, "W2C", "C2S"), (std::set<std::pair<int, int>>{{0, 0}}));
+    EXPECT_EQ(lane_pairs(net, "W2C", "C2E"), (std::set<std::pair<int, int>>{{1, 0}, {2, 1}}));
+    EXPECT_EQ(lane_pairs(net, "W2C", "C2N"), (std::set<std::pair<int, int>>{{3, 1}}));
+    // Southbound (N2C): right (west, C2W) and through (C2S) share lane 0.
+    EXPECT_EQ(lane_pairs(net, "N2C", "C2W"), (std::set<std::pair<int, int>>{{0, 0}}));
+    EXPECT_EQ(lane_pairs(net, "N2C", "C2S"), (std::set<std::pair<int, int>>{{0, 0}, {1, 1}}));
+    EXPECT_EQ(lane_pairs(net, "N2C", "C2E"), (std::set<std::pair<int, int>>{{2, 1}}));
+    // The approaches the timing leaves alone keep the map's connections.
+    EXPECT_EQ(lane_pairs(net, "S2C", "C2N"), lane_pairs(cross.net, "S2C", "C2N"));
+    // The new lanes keep the edge's permissions.
+    EXPECT_EQ(net.find_edge("W2C")->lanes[3].disallow, cross.net.find_edge("W2C")->lanes[0].disallow);
+    EXPECT_EQ(net.find_edge("W2C")->lanes[3].allow, cross.net.find_edge("W2C")->lanes[0].allow);
+}
+
+TEST(Lanes, ABadLaneCountNamesFileLineAndColumn) {
+    fs::path dir = test::scratch_dir("signals_lanes_bad");
+    std::string text = read_file(fixture("cross-lanes.utdf.csv"));
+    text.replace(text.find("Shared,7,0,1,"), 13, "Shared,7,0,5,");
+    std::ofstream(dir / "bad.csv") << text;
+    try {
+        signals::read_utdf(dir / "bad.csv");
+        FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.line(), 6);
+        EXPECT_EQ(e.field(), "NBT");
+        EXPECT_NE(std::string(e.what()).find("from 0 to 3"), std::string::npos) << e.what();
+    }
+}
