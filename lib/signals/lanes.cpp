@@ -166,9 +166,20 @@ LanePatch lane_patch(const net::Network& net, const LanePlan& plan) {
             removed.insert({c.from, c.to, c.from_lane, c.to_lane});
             into[{c.from, movement_of(c)}].insert(c.from_lane);
         }
-        for (const auto& [key, lane_set] : into)
+        for (auto& [key, lane_set] : into) {
+            // A lane of the edge before that leads nowhere (OSM's extra lane ending at a lane
+            // drop) continues straight on now that the widened edge has room for it.
+            if (key.second == 'T') {
+                std::set<int> connected;
+                for (const auto* c : net.connections_from(key.first)) connected.insert(c->from_lane);
+                int lanes = static_cast<int>(net.find_edge(key.first)->lanes.size());
+                for (int lane = 0; lane < lanes; ++lane)
+                    if (!connected.count(lane) && net.find_edge(key.first)->lanes[static_cast<size_t>(lane)].allows_passenger())
+                        lane_set.insert(lane);
+            }
             for (auto [from_lane, to_lane] : lane_links(key.second, {lane_set.begin(), lane_set.end()}, w.lanes_after, true))
                 added.insert({key.first, w.edge, from_lane, to_lane});
+        }
     }
 
     LanePatch patch;
