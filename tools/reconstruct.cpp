@@ -36,6 +36,9 @@ int main(int argc, char** argv) {
     input->add_option("--signals", config.signals,
                       "signal timing (Synchro UTDF CSV, or a directory with Lanes.csv, Phases.csv, Timing.csv): "
                       "writes tls.add.xml and widens approaches to its stop-bar lanes ([Lanes])");
+    input->add_flag("--resplit", config.resplit,
+                    "with --signals: re-time each site's splits for its counted flows in the period (cycle, phase "
+                    "order, minimum greens and clearances kept)");
     input->add_flag("--keep-map-lanes", config.keep_map_lanes,
                     "with --signals: keep the map's lanes (do not widen approaches to the timing's stop-bar lanes)");
     auto* output = app.add_option_group("Output");

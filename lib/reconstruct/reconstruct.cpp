@@ -15,6 +15,7 @@
 #include <ctime>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace crossroads::reconstruct {
@@ -86,6 +87,20 @@ std::vector<movements::SiteJunction> resolve_sites(const net::Network& net, cons
     sites::ResolveOptions options;
     options.snap_radius = config.snap_radius;
     return sites::resolve(net, inputs.sites, inputs.counts, options);
+}
+
+signals::GroupVolumes counted_flows(const counts::Table& counts, const std::string& intersection) {
+    signals::GroupVolumes flows;
+    std::set<counts::Interval> intervals;
+    for (const auto& r : counts.rows)
+        if (r.intersection == intersection) {
+            flows[r.approach + r.movement] += r.count;
+            intervals.insert({r.begin, r.end});
+        }
+    double hours = 0;
+    for (const auto& i : intervals) hours += (i.end - i.begin) / 3600.0;
+    for (auto& [column, vehicles] : flows) vehicles = hours > 0 ? vehicles / hours : 0;
+    return flows;
 }
 
 nlohmann::json reconstruct_log(const movements::MovementTable& table, const std::vector<movements::SiteJunction>& sites,
@@ -243,6 +258,16 @@ Result run(const ReconstructConfig& config) {
     // stage: signals (lib/signals): programs from the timing as tls.add.xml; a site whose timing
     // cannot be mapped keeps netconvert's program, with a warning that says why
     if (timing) {
+        if (config.resplit) {
+            std::vector<std::string> notes;
+            for (const auto& site : result.sites) {
+                auto it = timing->intersections.find(site.signal_id.empty() ? site.intersection : site.signal_id);
+                if (it == timing->intersections.end()) continue;
+                it->second = signals::resplit(it->second, counted_flows(inputs.counts, site.intersection), {}, notes);
+            }
+            for (const auto& n : notes) stage("signals: " + n);
+            result.warnings.insert(result.warnings.end(), notes.begin(), notes.end());
+        }
         stage("signal programs from " + config.signals.string());
         signals::ProgramSet programs = signals::build_programs(net, result.sites, *timing, movements::classify_site);
         signals::write_tls(programs, staged.tls());

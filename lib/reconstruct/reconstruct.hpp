@@ -10,6 +10,7 @@
 #include "movements/movements.hpp"
 #include "net/network.hpp"
 #include "signals/lanes.hpp"
+#include "signals/resplit.hpp"
 #include "sites/sites.hpp"
 
 #include <nlohmann/json.hpp>
@@ -38,6 +39,8 @@ struct ReconstructConfig {
     std::filesystem::path signals;   // --signals: UTDF signal timing (Synchro CSV, or a directory of its files)
     // --keep-map-lanes: do not widen approaches to the timing's stop-bar lanes (signals::plan_stop_bar_lanes)
     bool keep_map_lanes = false;
+    // --resplit: re-time each timed site's splits for its counted flows in the period (signals::resplit)
+    bool resplit = false;
     // calibration (lib/calib): --calibrate K rounds of simulate/compare/correct after the write
     // stage; --crop-corridor crops the net to the counted corridor before the demand.
     int calibrate_rounds = 0;
@@ -82,6 +85,10 @@ struct Result {
 nlohmann::json reconstruct_log(const movements::MovementTable& table, const std::vector<movements::SiteJunction>& sites,
                                const counts::Table& counts, const std::vector<std::string>& warnings,
                                const std::vector<signals::WidenedApproach>& widened = {});
+
+// The counted flow (veh/h over the intervals read) of each approach and movement of one site,
+// keyed as the timing's lane group columns ("NBL").
+signals::GroupVolumes counted_flows(const counts::Table& counts, const std::string& intersection);
 
 // manifest.json: inputs with sha256, SUMO version, options.
 nlohmann::json manifest(const ReconstructConfig& config, const mapbuild::BuildResult& build);

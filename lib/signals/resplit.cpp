@@ -1,0 +1,102 @@
+#include "signals/resplit.hpp"
+
+#include "report/csv.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace crossroads::signals {
+
+namespace {
+
+int lanes_of(const Intersection& in, const std::string& column) {
+    auto it = in.lane_counts.find(column);
+    return it == in.lane_counts.end() ? -1 : it->second.lanes;  // -1: the file does not say
+}
+
+// Counted flow of each lane group the timing has, with shared turns folded into their through.
+std::map<std::string, double> group_flows(const Intersection& in, const GroupVolumes& volumes) {
+    std::map<std::string, double> flow;
+    for (const char* approach : {"NB", "EB", "SB", "WB", "NE", "NW", "SE", "SW"}) {
+        std::string a = approach;
+        auto volume = [&](char turn) {
+            auto it = volumes.find(a + turn);
+            return it == volumes.end() ? 0.0 : it->second;
+        };
+        double left = volume('L') + volume('U'), through = volume('T'), right = volume('R');
+        bool has_through = lanes_of(in, a + "T") > 0;
+        if (has_through && lanes_of(in, a + "L") == 0) through += left, left = 0;
+        if (has_through && lanes_of(in, a + "R") == 0) through += right, right = 0;
+        flow[a + "L"] = left;
+        flow[a + "T"] = through;
+        flow[a + "R"] = right;
+    }
+    return flow;
+}
+
+} // namespace
+
+Intersection resplit(const Intersection& in, const GroupVolumes& volumes, const ResplitOptions& options,
+                     std::vector<std::string>& notes) {
+    const std::string where = "INTID " + in.id + ": ";
+    auto flows = group_flows(in, volumes);
+    // A phase's flow ratio: the largest of the lane groups it protects.
+    std::map<int, double> ratio;
+    for (const auto& g : in.lane_groups) {
+        int lanes = std::max(1, lanes_of(in, g.name()));
+        double y = flows[g.name()] / (lanes * options.saturation_per_lane);
+        for (int p : g.protected_phases) ratio[p] = std::max(ratio[p], y);
+    }
+    // The phases that run (a BRP and some green), by barrier and ring.
+    std::map<int, std::map<int, std::vector<int>>> rings;  // barrier -> ring -> phases
+    for (const auto& [n, t] : in.phases)
+        if (t.max_green > 0) rings[t.barrier][t.ring].push_back(n);
+    double total_ratio = 0, minimum_cycle = 0;
+    std::map<int, double> barrier_min, barrier_ratio;
+    for (const auto& [b, by_ring] : rings) {
+        for (const auto& [r, phases] : by_ring) {
+            double min = 0, y = 0;
+            for (int p : phases) {
+                const PhaseTiming& t = in.phases.at(p);
+                min += t.min_green + t.yellow + t.all_red;
+                y += ratio[p];
+            }
+            barrier_min[b] = std::max(barrier_min[b], min);
+            barrier_ratio[b] = std::max(barrier_ratio[b], y);
+        }
+        minimum_cycle += barrier_min[b];
+        total_ratio += barrier_ratio[b];
+    }
+    double spare = in.plan.cycle - minimum_cycle;
+    if (total_ratio <= 0 || spare <= 0) {
+        notes.push_back(where + (total_ratio <= 0 ? "no counted flow on its phases" : "its minimum greens fill the cycle") +
+                        "; the plan's splits are kept");
+        return in;
+    }
+    Intersection out = in;
+    std::string changes;
+    for (const auto& [b, by_ring] : rings) {
+        double barrier = barrier_min[b] + spare * barrier_ratio[b] / total_ratio;
+        for (const auto& [r, phases] : by_ring) {
+            double min = 0, y = 0;
+            for (int p : phases) {
+                const PhaseTiming& t = in.phases.at(p);
+                min += t.min_green + t.yellow + t.all_red;
+                y += ratio[p];
+            }
+            double extra = barrier - min;  // this ring's green beyond the minimum greens
+            for (int p : phases) {
+                const PhaseTiming& t = in.phases.at(p);
+                double share = y > 0 ? ratio[p] / y : 1.0 / static_cast<double>(phases.size());
+                double green = t.min_green + extra * share;
+                out.phases.at(p).max_green = green;
+                changes += (changes.empty() ? "" : ", ") + std::string("D") + std::to_string(p) + " " +
+                           report::csv_number(t.max_green, 1) + " -> " + report::csv_number(green, 1) + " s";
+            }
+        }
+    }
+    notes.push_back(where + "splits re-timed for the counted flows (MaxGreen " + changes + ")");
+    return out;
+}
+
+} // namespace crossroads::signals

@@ -1,0 +1,40 @@
+#pragma once
+// Re-timing a plan's splits for counted volumes, as Synchro's split optimiser does for its own
+// volumes: the cycle, the ring-and-barrier structure, the phase order, the minimum greens and
+// the clearances stay; the green is shared out by the flow ratios of the counted period.
+//
+// A timing file is often a single design plan made for other volumes (the Chattanooga file: one
+// plan, its Volume rows "from a different, older peak-hour study"), and its splits can then
+// hold less than the counted flow: at the I-75 SB ramps the off-ramp phase has 23 s of 100,
+// about 300 veh/h for a single left-turn lane that counts 425 veh/h in the PM peak.
+//
+// Flow ratios: each lane group's counted flow (veh/h, U-turns with the left) over its lanes
+// times `saturation_per_lane`; a turn without lanes of its own joins the through group it
+// shares (Lanes, Shared). A phase's ratio is the largest of the groups it protects (permitted
+// movements are left out). Each barrier gets its minimum (per ring, the minimum greens plus
+// the clearances; the larger ring counts) plus a share of the rest of the cycle in proportion
+// to its critical ring's summed ratios; inside the barrier each ring's phases get their
+// minimum green plus a share of the ring's remaining green in proportion to their ratios. The
+// result is written as MaxGreen, from which the programs are built (programs.hpp).
+#include "signals/utdf.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace crossroads::signals {
+
+// Counted flow per lane group column of one intersection ("NBL" -> veh/h).
+using GroupVolumes = std::map<std::string, double>;
+
+struct ResplitOptions {
+    double saturation_per_lane = 1800;  // veh/h of green per lane
+};
+
+// `in` with its MaxGreens re-timed for `volumes`. Returns `in` unchanged, with a note, when
+// the counted volumes give no phase any flow, or when the minimum greens and clearances
+// already fill the cycle. `notes` gets one line per changed intersection (old -> new greens).
+Intersection resplit(const Intersection& in, const GroupVolumes& volumes, const ResplitOptions& options,
+                     std::vector<std::string>& notes);
+
+} // namespace crossroads::signals
