@@ -76,10 +76,13 @@ std::vector<std::pair<int, int>> lane_links(char movement, const std::vector<int
     std::vector<std::pair<int, int>> out;
     int k = static_cast<int>(from.size());
     if (movement == 'T' || spread) {
-        if (k <= exit_lanes)
-            for (int j = 0; j < exit_lanes; ++j) out.emplace_back(from[static_cast<size_t>(j * k / exit_lanes)], j);
-        else
-            for (int i = 0; i < k; ++i) out.emplace_back(from[static_cast<size_t>(i)], i * exit_lanes / k);
+        // Lane i covers the exit lanes under its share [i, i + 1) * exit_lanes / k of the width,
+        // so 3 lanes onto 2 give 0 -> 0, 1 -> 0 and 1, 2 -> 1: no exit lane takes two lanes
+        // that have no other way, and vehicles pick the freer lane where there is a choice.
+        for (int i = 0; i < k; ++i) {
+            int first = i * exit_lanes / k, last = ((i + 1) * exit_lanes + k - 1) / k - 1;
+            for (int to = first; to <= std::max(first, last); ++to) out.emplace_back(from[static_cast<size_t>(i)], to);
+        }
         return out;
     }
     for (int i = 0; i < k; ++i) {

@@ -11,8 +11,8 @@
 // length, laid out from the right as Synchro's lane groups: the right-turn lanes, the through
 // lanes, the left-turn lanes. A turn without lanes of its own uses the through lane beside it
 // (Shared), or the outermost lane when there is no through lane; a U-turn uses the leftmost.
-// Through lanes spread evenly over the exit edge's lanes (fanning out onto a wider exit, merging
-// onto a narrower one); left turns go onto the exit's left lanes, right turns onto its right
+// Through lanes spread evenly over the exit edge's lanes, each lane onto the exit lanes under its
+// share of the width (2 onto 5: 0 -> 0-2, 1 -> 2-4; 3 onto 2: 0 -> 0, 1 -> 0 and 1, 2 -> 1); left turns go onto the exit's left lanes, right turns onto its right
 // lanes. Onto a widened edge (the connections into it are rebuilt too) every movement spreads
 // over all its lanes, because a vehicle has no room to change lanes on the short approach edges
 // OSM leaves between junctions: it must reach the lane of its next turn at the junction before. Approaches that already have enough lanes are left as the map has them.
