@@ -536,7 +536,8 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
             }
             program.links.push_back(role);
         }
-        // Vehicle extension: SUMO's gap on each lane is the VehExt of the phases serving it.
+        // Vehicle extension: SUMO's gap on each lane is the VehExt of the phases serving it, plus
+        // the detector occupancy (BuildOptions::gap_occupancy).
         std::map<std::string, double> gaps;
         for (int i = 0; i < n_links; ++i) {
             const LinkPlan& link = plan[static_cast<size_t>(i)];
@@ -550,7 +551,8 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
                     }
             }
         }
-        for (const auto& [lane, gap] : gaps) program.params.push_back({"max-gap:" + lane, format_seconds(gap)});
+        for (const auto& [lane, gap] : gaps)
+            program.params.push_back({"max-gap:" + lane, format_seconds(gap + options.gap_occupancy)});
         programmed_tls.insert(tl);
         set.programs.push_back(std::move(program));
     }

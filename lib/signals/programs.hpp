@@ -15,7 +15,8 @@
 //   cycle exactly. Any difference between that sum and Cycle Length goes to the coordinated
 //   stage, with a warning.
 // - Actuation: a green stage gets minDur = the longest MinGreen of the phases that start in
-//   it and maxDur = its MaxGreen; SUMO's per-lane `max-gap:LANE` params take the phase's VehExt.
+//   it and maxDur = its MaxGreen; SUMO's per-lane `max-gap:LANE` params take the phase's VehExt
+//   plus the time a vehicle occupies the detector (BuildOptions::gap_occupancy).
 //   Phases on maximum recall and pretimed plans (control type 0) run fixed (minDur = maxDur =
 //   duration). A stage holding a coordinated (reference) phase of an actuated-coordinated plan
 //   gets at least its split (minDur = duration) and may extend by the time the actuated stages
@@ -56,6 +57,12 @@ using Classifier =
 struct BuildOptions {
     std::string program_id = "utdf";  // the programID of the new programs (loaded last, so active)
     bool right_turn_on_red = true;    // 's' for right turns on red where the timing allows RTOR
+    // Added to VehExt for SUMO's max-gap. A controller's VehExt (passage time) is the time its
+    // detector may stay empty; SUMO's max-gap is a time gap between successive vehicles, which
+    // also holds the time a car occupies the detector. A discharging queue has about 2 s between
+    // vehicles, so a 1 s VehExt taken as it is ends the green after its minimum under a full
+    // queue (0413's off-ramp left: 233 of 425 veh/h served).
+    double gap_occupancy = 2.0;  // s
 };
 
 struct ProgramPhase {

@@ -139,14 +139,19 @@ TEST(Programs, TheCycleIsThePlansAndTheSequenceStartsAtTheCoordinatedPhases) {
         if (main[i] == 'G' || main[i] == 'g') EXPECT_EQ(yellow[i], 'y') << i;
         else EXPECT_EQ(yellow[i], main[i]) << i;
     }
-    // Vehicle extension becomes SUMO's per-lane max-gap: EB through lanes serve phase 2 (3 s).
+    // Vehicle extension becomes SUMO's per-lane max-gap, plus 2 s of detector occupancy: EB
+    // through lanes serve phase 2 (VehExt 3 s).
     bool found = false;
     for (const auto& [key, value] : p.params)
         if (key == "max-gap:W2C_0") {
             found = true;
-            EXPECT_EQ(value, "3");
+            EXPECT_EQ(value, "5");
         }
     EXPECT_TRUE(found);
+    signals::BuildOptions as_written;
+    as_written.gap_occupancy = 0;
+    for (const auto& [key, value] : cross.build(as_written).programs.at(0).params)
+        if (key == "max-gap:W2C_0") EXPECT_EQ(value, "3");
 }
 
 TEST(Programs, WithoutRightTurnOnRedRightTurnsWaitForTheirPhase) {
