@@ -69,13 +69,12 @@ $(addprefix networks/,$(addsuffix /manifest.json,$(GENERATED))): networks/%/mani
 
 # The real corridor, read where it lies (never copied in). Its count sites are the GRIDSMART ids;
 # intersections.csv names their OSM nodes and Synchro INTIDs, and the site list is derived from it
-# here. The pack runs the field's Synchro timing and stop-bar lanes (--signals; PM peak simulated
-# GEH < 5 before calibration: 76.4% with the Synchro programs on OSM's lanes, 87.3% with
-# Synchro's lanes as well, 2 seeds). Lifestyle Way (OSM node 1717049926) is signalised in the
-# field but not tagged in OSM, so netconvert is told to make it a traffic light.
+# here. The pack runs the field's Synchro timing with its stop-bar lanes and its IdealFlow as
+# the drivers' saturation flow (--signals), the splits re-timed for the counted PM flows
+# (--resplit: the file is one design plan made for older volumes), and up to 3 calibration
+# rounds (the best is kept). Lifestyle Way (OSM node 1717049926) is signalised in the field but
+# not tagged in OSM, so netconvert is told to make it a traffic light.
 CHATT_NETCONVERT := --tls.set 1717049926
-# The Synchro file also widens the approaches to its stop-bar lanes, and up to 3 calibration
-# rounds correct the route flows against the simulated counts (the best round is kept).
 CHATT_CALIBRATE ?= 3
 
 $(PACK_WORK)/chattanooga-sites.csv: $(CHATT)/intersections.csv
@@ -88,7 +87,7 @@ networks/chattanooga/manifest.json: $(CHATT)/osm/shallowford.osm.xml $(CHATT)/tm
     $(CHATT)/signal/Synchro_signal.csv $(PACK_WORK)/chattanooga-sites.csv $(RECONSTRUCT)
 	$(RECONSTRUCT) --map $(CHATT)/osm/shallowford.osm.xml --counts $(CHATT)/tmc_15min_long.csv \
 	  --sites $(PACK_WORK)/chattanooga-sites.csv --signals $(CHATT)/signal/Synchro_signal.csv \
-	  --calibrate $(CHATT_CALIBRATE) $(PERIOD) $(PACK_RECONSTRUCT_OPTIONS) --out networks/chattanooga -- $(CHATT_NETCONVERT)
+	  --resplit --calibrate $(CHATT_CALIBRATE) $(PERIOD) $(PACK_RECONSTRUCT_OPTIONS) --out networks/chattanooga -- $(CHATT_NETCONVERT)
 
 # --- mix and the GEH report: the same for every pack -----------------------------------------
 networks/%/mix.json: networks/%/manifest.json $(MIX)

@@ -39,6 +39,9 @@ int main(int argc, char** argv) {
     input->add_flag("--resplit", config.resplit,
                     "with --signals: re-time each site's splits for its counted flows in the period (cycle, phase "
                     "order, minimum greens and clearances kept)");
+    input->add_option("--saturation-flow", config.saturation_flow,
+                      "calibrate the drivers (SUMO's sigma) to this queue discharge rate, veh/h per lane; 0 keeps "
+                      "SUMO's default drivers (default: the timing file's IdealFlow with --signals, else 0)");
     input->add_flag("--keep-map-lanes", config.keep_map_lanes,
                     "with --signals: keep the map's lanes (do not widen approaches to the timing's stop-bar lanes)");
     auto* output = app.add_option_group("Output");

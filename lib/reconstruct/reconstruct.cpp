@@ -255,6 +255,25 @@ Result run(const ReconstructConfig& config) {
         std::filesystem::remove_all(work);
     }
 
+    // stage: drivers (lib/calib): SUMO's default car calibrated to the saturation flow, as the
+    // default vType of routes.rou.xml (read before any vehicle, kept by calibration rounds)
+    double saturation = config.saturation_flow < 0 ? (timing ? timing->ideal_flow() : 0.0) : config.saturation_flow;
+    if (saturation > 0) {
+        fs::path work = staging.path() / ".drivers";
+        result.drivers = calib::calibrate_sigma(saturation, work);
+        fs::remove_all(work);
+        demand::RouteFile routes = demand::read_routes(staged.routes());
+        routes.other_elements.insert(routes.other_elements.begin(), calib::default_vtype_xml(*result.drivers));
+        demand::write_routes(staged.routes(), routes,
+                             "crossroads demand; drivers: sigma " + report::csv_number(result.drivers->sigma, 3) +
+                                 " discharges a queue at " + report::csv_number(result.drivers->measured, 0) +
+                                 " veh/h per lane (target " + report::csv_number(saturation, 0) + ")");
+        stage("drivers: sigma " + report::csv_number(result.drivers->sigma, 3) + " for a saturation flow of " +
+              report::csv_number(saturation, 0) + " veh/h per lane (measured " +
+              report::csv_number(result.drivers->measured, 0) + ")" +
+              (result.drivers->clamped ? "; the target is beyond what sigma 0-1 reaches" : ""));
+    }
+
     // stage: signals (lib/signals): programs from the timing as tls.add.xml; a site whose timing
     // cannot be mapped keeps netconvert's program, with a warning that says why
     if (timing) {
@@ -285,6 +304,11 @@ Result run(const ReconstructConfig& config) {
     nlohmann::json manifest_json = manifest(config, build);
     // demand (lib/demand): its options and seed, and the fit's headline figures
     manifest_json["options"]["demand"] = demand::options_json(config.demand);
+    if (result.drivers)
+        manifest_json["drivers"] = {{"saturation_flow_target", result.drivers->target},
+                                    {"sigma", result.drivers->sigma},
+                                    {"saturation_flow_measured", result.drivers->measured},
+                                    {"clamped", result.drivers->clamped}};
     manifest_json["seed"] = config.demand.seed;
     manifest_json["fit_summary"] = {{"file", "fit.json"},
                                     {"vehicles", result.demand.vehicles},

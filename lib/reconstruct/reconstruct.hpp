@@ -4,6 +4,7 @@
 // so later stages (demand, calibration, signals) slot in with small edits:
 //   load inputs -> build net -> load net -> resolve sites -> map movements -> [demand] -> write.
 #include "core/scenario.hpp"
+#include "calib/drivers.hpp"
 #include "counts/counts.hpp"
 #include "demand/demand.hpp"
 #include "mapbuild/mapbuild.hpp"
@@ -41,6 +42,10 @@ struct ReconstructConfig {
     bool keep_map_lanes = false;
     // --resplit: re-time each timed site's splits for its counted flows in the period (signals::resplit)
     bool resplit = false;
+    // --saturation-flow: calibrate the drivers' sigma to this queue discharge rate (veh/h per
+    // lane, calib::calibrate_sigma). Negative: the timing file's IdealFlow when --signals gives
+    // one, else SUMO's default drivers; 0: SUMO's default drivers.
+    double saturation_flow = -1;
     // calibration (lib/calib): --calibrate K rounds of simulate/compare/correct after the write
     // stage; --crop-corridor crops the net to the counted corridor before the demand.
     int calibrate_rounds = 0;
@@ -78,6 +83,7 @@ struct Result {
     std::vector<std::string> warnings;
     demand::DemandFigures demand;  // the demand stage's figures (fit.json has the details)
     std::vector<signals::WidenedApproach> widened;  // approaches given the timing's stop-bar lanes
+    std::optional<calib::DriverCalibration> drivers;  // when the drivers were calibrated
 };
 
 // reconstruct.json: per intersection the junction, share mapped, unmatched counts with why,

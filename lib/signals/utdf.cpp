@@ -133,8 +133,9 @@ const Section& require(const std::map<std::string, Section>& sections, const std
     return it->second;
 }
 
-// One Lanes, Shared, Storage or StLanes row into the intersection's lane counts. Counts are
-// whole numbers (Lanes up to 8, Shared 0-3); Storage is a length in feet.
+// One Lanes, Shared, Storage, StLanes or IdealFlow row into the intersection's lane counts.
+// Counts are whole numbers (Lanes up to 8, Shared 0-3); Storage is a length in feet, IdealFlow
+// veh/h per lane.
 void read_lane_geometry(const Section& s, const Row& row, const std::string& key,
                         const std::map<size_t, std::pair<std::string, char>>& columns, Intersection& in) {
     for (auto& [c, group] : columns) {
@@ -142,10 +143,10 @@ void read_lane_geometry(const Section& s, const Row& row, const std::string& key
         if (text.empty()) continue;
         LaneCount& count = in.lane_counts[group.first + group.second];
         const std::string& column = s.header[c];
-        if (key == "storage") {
-            double feet = number(s, row, c, "Storage");
-            if (feet < 0) throw InputError(s.file, row.line, column, "Storage must not be negative, not '" + text + "'");
-            count.storage_ft = feet;
+        if (key == "storage" || key == "idealflow") {
+            double value = number(s, row, c, row.at(0));
+            if (value < 0) throw InputError(s.file, row.line, column, row.at(0) + " must not be negative, not '" + text + "'");
+            (key == "storage" ? count.storage_ft : count.ideal_flow) = value;
             continue;
         }
         auto value = parse_integer(text);
@@ -182,7 +183,7 @@ void read_lanes(const Section& s, Timing& timing, std::map<std::string, long>& f
         bool is_protected = key.rfind("phase", 0) == 0 && parse_integer(key.substr(5)).has_value();
         bool is_permitted = key.rfind("permphase", 0) == 0 && parse_integer(key.substr(9)).has_value();
         bool is_rtor = key == "allow rtor";
-        if (key == "lanes" || key == "shared" || key == "storage" || key == "stlanes") {
+        if (key == "lanes" || key == "shared" || key == "storage" || key == "stlanes" || key == "idealflow") {
             Intersection& in = timing.intersections[intid];
             in.id = intid;
             read_lane_geometry(s, row, key, columns, in);
@@ -418,6 +419,17 @@ Timing read_utdf(const fs::path& path) {
     }
     if (timing.intersections.empty()) throw InputError(where, "the timing file describes no intersection");
     return timing;
+}
+
+double Timing::ideal_flow() const {
+    std::vector<double> flows;
+    for (const auto& [id, in] : intersections)
+        for (const auto& [column, count] : in.lane_counts)
+            if (count.ideal_flow > 0) flows.push_back(count.ideal_flow);
+    if (flows.empty()) return 0;
+    std::sort(flows.begin(), flows.end());
+    size_t n = flows.size();
+    return n % 2 ? flows[n / 2] : (flows[n / 2 - 1] + flows[n / 2]) / 2;
 }
 
 } // namespace crossroads::signals

@@ -35,6 +35,7 @@ struct LaneCount {
     int shared = 0;
     double storage_ft = 0;   // length of a turn pocket (Storage), 0 when the lanes run through
     int storage_lanes = 0;   // how many of the lanes are pocket lanes (StLanes)
+    double ideal_flow = 0;   // IdealFlow: saturation flow per lane under ideal conditions (veh/h), 0 when not given
     Origin origin;           // the Lanes row
 };
 
@@ -87,6 +88,8 @@ struct Timing {
     std::map<std::string, Intersection> intersections;  // by INTID
     std::vector<std::string> warnings;
     const Intersection* find(const std::string& id) const;
+    // The median IdealFlow over every lane group that gives one (veh/h per lane), 0 when none does.
+    double ideal_flow() const;
 };
 
 // Reads a combined UTDF CSV file, or a directory with the separate files. Throws InputError

@@ -180,4 +180,10 @@ TEST(Utdf, ReadsTheChattanoogaSynchroFile) {
     ASSERT_NE(nbr, nullptr);
     EXPECT_EQ(nbr->protected_phases, std::vector<int>{1});
     EXPECT_EQ(nbr->permitted_phases, std::vector<int>{8});
+    // Lane geometry: 0415 (INTID 22) westbound has a left pocket and four through lanes, the
+    // right turn sharing the through; every lane group's IdealFlow is 1900 veh/h per lane.
+    EXPECT_EQ(t.find("22")->lane_counts.at("WBT").lanes, 4);
+    EXPECT_EQ(t.find("22")->lane_counts.at("WBT").shared, 2);
+    EXPECT_DOUBLE_EQ(t.find("22")->lane_counts.at("WBL").storage_ft, 100);
+    EXPECT_DOUBLE_EQ(t.ideal_flow(), 1900);
 }
