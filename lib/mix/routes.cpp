@@ -46,6 +46,8 @@ RouteFile RouteFile::read(const fs::path& path) {
             doc.vehicle_nodes.push_back(node);
         } else if (tag == "flow" || tag == "trip" || tag == "personFlow" || tag == "person") {
             throw InputError(name, line, "", "<" + tag + "> found: mix needs the individual <vehicle>s that reconstruct writes");
+        } else if (tag == "vType" && std::string(node.attribute("id").value()) == "DEFAULT_VEHTYPE") {
+            continue;  // reconstruct's calibrated drivers for untyped vehicles; hv and rv are mix's own
         } else if (tag == "vType" || tag == "vTypeDistribution") {
             throw InputError(name, line, "", "<" + tag + "> found: the fitted demand has no types; mix writes hv and rv");
         }

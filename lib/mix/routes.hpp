@@ -24,8 +24,10 @@ class RouteFile {
 public:
     // Throws InputError (file, line, field) for what demand::read_routes rejects (XML errors, a
     // vehicle without a known route or a numeric depart) and for what mix cannot type exactly:
-    // <flow>/<trip> elements (mix needs individual vehicles), vTypes, a vehicle that already has
-    // a type, a file without vehicles.
+    // <flow>/<trip> elements (mix needs individual vehicles), vTypes other than the
+    // DEFAULT_VEHTYPE that reconstruct's driver calibration writes (kept in the typed copy, where
+    // every vehicle has type hv or rv and so does not use it), a vehicle that already has a type,
+    // a file without vehicles.
     static RouteFile read(const std::filesystem::path& path);
     ~RouteFile();
     RouteFile(RouteFile&&) noexcept;

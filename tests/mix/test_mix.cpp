@@ -8,6 +8,8 @@
 #include "support/fixtures.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <pugixml.hpp>
 
 #include <cmath>
@@ -165,6 +167,30 @@ TEST(Mix, SumoInsertsTheWrittenTypes) {
     EXPECT_EQ(total, 41);
     EXPECT_EQ(rvs, 12);
     for (const auto& [key, c] : inserted) EXPECT_LT(std::fabs(c.second - 0.3 * c.first), 1.0) << key;
+}
+
+TEST(Mix, TheCalibratedDefaultDriversStayAndOtherTypesAreRefused) {
+    // reconstruct's driver calibration writes a DEFAULT_VEHTYPE: mix keeps it (every vehicle gets
+    // hv or rv, so none uses it); any other vType is an error naming its line.
+    auto dir = make_pack("mix_default_vtype");
+    std::string routes = read_file(dir / "routes.rou.xml");
+    auto at = routes.find("<routes>") + std::string("<routes>").size();
+    write_file_atomic(dir / "routes.rou.xml",
+                      routes.substr(0, at) + "\n    <vType id=\"DEFAULT_VEHTYPE\" sigma=\"0.342\"/>" + routes.substr(at));
+    mix::run({dir, {0.5}, 1, {}, {}});
+    auto typed = read_flows(dir / "rv-050" / "flows.rou.xml");
+    EXPECT_EQ(typed.vtypes["DEFAULT_VEHTYPE"]["sigma"], "0.342");
+    for (const auto& [id, type] : typed.type_of) EXPECT_TRUE(type == "hv" || type == "rv") << id;
+    write_file_atomic(dir / "routes.rou.xml",
+                      routes.substr(0, at) + "\n    <vType id=\"car\" sigma=\"0.3\"/>" + routes.substr(at));
+    try {
+        mix::run({dir, {0.5}, 1, {}, {}});
+        FAIL() << "expected an InputError";
+    } catch (const InputError& e) {
+        long routes_line = 1 + static_cast<long>(std::count(routes.begin(), routes.begin() + static_cast<long>(at), '\n'));
+        EXPECT_EQ(e.line(), routes_line + 1);
+        EXPECT_NE(std::string(e.what()).find("vType"), std::string::npos);
+    }
 }
 
 TEST(Mix, BadOptionsAndInputsWriteNothing) {
