@@ -22,6 +22,14 @@ double go_speed(double speed, double lane_speed_limit, double dt = 1.0);
 // at the line. An RV already standing short of the line (behind a vehicle that has since gone)
 // creeps up to it at a speed that covers at most half the remaining distance per step: the
 // paper's formula alone (a = 0 at v = 0) would leave it standing wherever it first halted.
+// The creep halves the remaining distance each step, so a held RV's commanded speed only tends to
+// 0 and SUMO keeps registering its approach at the junction for some steps (HVs on minor links
+// and inside the junction go on yielding to it). Both alternatives measured worse or no better
+// on the blackout runs with 50% RVs (blackout at step 100, 4x demand, 3000 steps, seeds 42-44:
+// now 1.39/1.59/1.31 m/s): an exact halt 1 m before the line (the approach withdrawn at once,
+// minor HVs flood in) 1.21 against 1.71 m/s on seed 42 over 1000 steps, and 1.25/1.36/0.84
+// against 1.14/0.96/1.10 at 4.5x; a request kept while held (HVs waiting inside for it never
+// leave) 0.56/0.65/0.53.
 double stop_speed(double speed, double distance, double dt = 1.0);
 
 } // namespace crossroads::eval

@@ -23,6 +23,12 @@
 // were gone before they arrived. Priority scores come from the truth stats whatever the
 // observation source: the mechanism stands for the RVs' negotiation at the entrance, where the
 // contenders see each other.
+// Reading tried and not taken (blackout at step 100, 50% RVs, 4x demand, 3000 steps, seeds 42-44):
+// letting an RV that step 1 holds still contend in step 2, so that a waiting stream with the
+// higher priority makes the conflicting RVs Stop until the junction clears for it (the paper's
+// "the others must wait"), lowered the zone speed from 1.39/1.59/1.31 to 0.58/0.59/0.68 m/s: the
+// HVs of the stream inside do not see the reservation and keep the junction occupied, so both
+// streams' RVs end up standing.
 #include "policy/controller.hpp"
 #include "policy/observation.hpp"
 
