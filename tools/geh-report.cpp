@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
     app.add_option("-b,--begin", begin, "start of the compared period (time of day; default: first count interval)");
     app.add_option("-e,--end", end, "end of the compared period (time of day; default: end of the last count interval)");
     app.add_option("--time-to-teleport", config.time_to_teleport, "SUMO's --time-to-teleport (s; -1 disables teleports)");
+    app.add_option("--drain", config.drain,
+                   "s simulated after the period without counting, so late departures can still be inserted")
+        ->capture_default_str()->check(CLI::NonNegativeNumber);
     app.add_option("--min-share-geh5", config.acceptance.min_share_geh5,
                    "acceptance: least share of movement-intervals with GEH < 5")
         ->check(CLI::Range(0.0, 1.0));

@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
     demand_group->add_option("--departures", config.demand.departures, "uniform or poisson departures inside each interval")
         ->transform(CLI::CheckedTransformer(departures, CLI::ignore_case))->default_str("uniform");
     demand_group->add_option("--seed", config.demand.seed, "random seed (departures, jtrrouter)")->capture_default_str();
+    demand_group->add_flag("--driveway-left-turns", config.demand.candidates.driveway_left_turns,
+                           "let routes turn left out of and into uncounted junctions (driveways); by default they "
+                           "enter and leave there by right turns only");
     demand_group->add_flag("--travel-time-shift", config.demand.travel_time_shift,
                            "match a downstream count with vehicles that entered earlier by the free-flow travel time");
     demand_group->add_option("--fit-penalty", config.demand.fit.penalty,

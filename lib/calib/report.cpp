@@ -155,7 +155,7 @@ std::string plausibility_lines(const Report& r, const char* row_start, const cha
     row("vehicles inserted (mean over seeds)", fixed(inserted, 1));
     row("sum of the compared counts (a vehicle is counted at every site it passes)", fixed(r.counts_total, 0));
     row("inserted per counted vehicle", r.counts_total > 0 ? fixed(inserted / r.counts_total, 3) : "-");
-    row("insertion backlog (never inserted)", fixed(mean_of(r.runs, &RunStats::backlog), 1));
+    row("insertion backlog (never inserted, " + fixed(r.drain, 0) + " s after the period)", fixed(mean_of(r.runs, &RunStats::backlog), 1));
     row("teleports", fixed(mean_of(r.runs, &RunStats::teleports), 1));
     row("mean route length of completed trips (m)", fixed(mean_of(r.runs, &RunStats::mean_route_length), 1));
     row("mean time loss of completed trips (s)", fixed(mean_of(r.runs, &RunStats::mean_time_loss), 1));
@@ -223,7 +223,8 @@ Report evaluate(const GehReportConfig& config) {
     sim.route_files = {paths.routes()};
     if (fs::is_regular_file(paths.tls())) sim.additional_files = {paths.tls()};
     sim.begin = report.begin;
-    sim.end = report.end;
+    report.drain = std::max(0.0, config.drain);
+    sim.end = report.end + report.drain;
     sim.seed = config.seed;
     sim.time_to_teleport = config.time_to_teleport;
     if (config.write_scenario_config) sumo::write_sumocfg(sim, paths.dir / ScenarioPaths::config_file());
@@ -277,6 +278,7 @@ std::string summary_json(const Report& r) {
                      {"counts_total", r.counts_total},
                      {"inserted_per_counted", r.counts_total > 0 ? mean_of(r.runs, &RunStats::inserted) / r.counts_total : 0},
                      {"backlog", mean_of(r.runs, &RunStats::backlog)},
+                     {"drain_seconds", r.drain},
                      {"running_at_end", mean_of(r.runs, &RunStats::running)}};
     j["teleports"] = mean_of(r.runs, &RunStats::teleports);
     j["mean_route_length_m"] = mean_of(r.runs, &RunStats::mean_route_length);

@@ -35,6 +35,10 @@ struct GehReportConfig {
     std::optional<double> begin;               // seconds since midnight; default: the counts' first interval
     std::optional<double> end;                 // default: the counts' last interval end
     double time_to_teleport = 300;             // SUMO's default
+    // s the simulation runs on after the period, counting nothing, so that vehicles departing
+    // in its last minutes can still be inserted (a vehicle due at 17:59:50 waits for a gap like
+    // any other); "never inserted" is what is still waiting after it.
+    double drain = 300;
     Acceptance acceptance;
     bool write_scenario_config = true;         // DIR/scenario.sumocfg
 };
@@ -52,6 +56,7 @@ struct Report {
     std::vector<RunStats> runs;
     std::unordered_set<std::string> inserted;  // vehicles the first seed's run inserted
     double route_vehicles = 0;  // vehicles in the route file departing in [begin, end)
+    double drain = 0;           // s simulated after the period (GehReportConfig::drain)
     double counts_total = 0;    // sum of the compared counts (each vehicle counted at every site)
     Verdict verdict;
 };

@@ -461,6 +461,23 @@ std::vector<Route> enumerate_routes(const net::Network& net, const movements::Mo
         if (!ep.entry)
             if (auto i = graph.index(ep.edge)) is_exit[*i] = 1;
 
+    // Left (and U-) turns out of and into driveways, unless allowed (CandidateOptions).
+    std::set<std::pair<size_t, size_t>> forbidden;
+    auto is_left = [](char dir) { return dir == 'l' || dir == 'L' || dir == 't'; };
+    if (!options.driveway_left_turns)
+        for (const auto& ep : corridor.endpoints) {
+            if (ep.kind != EndpointKind::uncounted) continue;
+            auto attach = graph.index(ep.attach_edge);
+            if (!attach) continue;
+            if (ep.entry) {
+                for (size_t n : graph.successors(*attach))
+                    if (is_left(graph.dir(*attach, n))) forbidden.insert({*attach, n});
+            } else {
+                for (size_t p : graph.predecessors(*attach))
+                    if (is_left(graph.dir(p, *attach))) forbidden.insert({p, *attach});
+            }
+        }
+
     std::vector<Route> routes;
     std::vector<size_t> path;
     std::vector<char> on_path(graph.size(), 0);
@@ -497,7 +514,7 @@ std::vector<Route> enumerate_routes(const net::Network& net, const movements::Mo
             return;
         }
         for (size_t n : graph.onward(e)) {
-            if (!allowed[n] || on_path[n]) continue;
+            if (!allowed[n] || on_path[n] || forbidden.count({e, n})) continue;
             path.push_back(n);
             on_path[n] = 1;
             walk(n, carried);

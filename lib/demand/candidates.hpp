@@ -31,6 +31,13 @@ struct CandidateOptions {
     // A side street's approach is followed upstream through plain nodes (one way in, one way
     // out) up to the previous junction, but not further than this (m).
     double max_side_extension = 500;
+    // Vehicles enter and leave the corridor at uncounted junctions (driveways) by right turns
+    // only unless this is set: a left turn out of a driveway across both directions of a busy
+    // main road waits for gaps that rarely come, and into one it holds the through lane. On the
+    // Chattanooga PM peak the fit sent 116 vehicles left out of two mall driveways beside 0415
+    // and 0416; they waited 300 s, teleported, and on one seed of three set off a gridlock
+    // (GEH < 5 90.5% against 95.8%).
+    bool driveway_left_turns = false;
     size_t max_routes = 50000;  // enumeration limit (an error beyond, not a silent cut)
 };
 

@@ -224,6 +224,7 @@ json options_json(const DemandOptions& o) {
     j["endpoints"] = endpoints_name(o.candidates.endpoints);
     j["main_road"] = o.candidates.main_road;
     j["max_extension"] = o.candidates.max_extension;
+    j["driveway_left_turns"] = o.candidates.driveway_left_turns;
     j["departures"] = departures_name(o.departures);
     j["seed"] = o.seed;
     j["travel_time_shift"] = o.travel_time_shift;
