@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# geh-report on the Chattanooga PM peak (16:00-18:00) scenario, side by side with SUMO alone:
+# geh-report on the Chattanooga PM peak (16:00-18:00) scenario, built as `make packs` builds it
+# (Synchro timing, lanes and drivers, re-timed splits), side by side with SUMO alone:
 #   1. geh-report (libsumo in-process, movements counted every step)
 #   2. the same scenario with plain `sumo -c DIR/scenario.sumocfg` (what SUMO itself costs)
 #   3. sumo -c with --vehroute-output --vehroute-output.exit-times (the other way to count
@@ -15,10 +16,11 @@ if [ ! -d "$CHATT" ]; then echo "geh-report bench: $CHATT not found, skipped"; e
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 python3 -c "import csv,sys; rows=list(csv.DictReader(open(sys.argv[1]))); \
-  open(sys.argv[2],'w').write('intersection,osm_node\n' + ''.join('%s,%s\n' % (r['gridsmart_id'], r['osm_node_id']) for r in rows))" \
+  open(sys.argv[2],'w').write('intersection,osm_node,signal_id\n' + ''.join('%s,%s,%s\n' % (r['gridsmart_id'], r['osm_node_id'], r['synchro_intid']) for r in rows))" \
   "$CHATT/intersections.csv" "$work/sites.csv"
 "$BIN/reconstruct" --map "$CHATT/osm/shallowford.osm.xml" --counts "$CHATT/tmc_15min_long.csv" \
-  --sites "$work/sites.csv" -b 16:00 -e 18:00 --out "$work/scenario" > "$work/reconstruct.log" 2>&1
+  --sites "$work/sites.csv" --signals "$CHATT/signal/Synchro_signal.csv" --resplit -b 16:00 -e 18:00 \
+  --out "$work/scenario" -- --tls.set 1717049926 > "$work/reconstruct.log" 2>&1
 if [ ! -f "$work/scenario/routes.rou.xml" ]; then
   echo "geh-report bench: reconstruct wrote no routes.rou.xml (demand stage missing), skipped"; exit 0
 fi
