@@ -161,6 +161,10 @@ nlohmann::json manifest(const ReconstructConfig& config, const mapbuild::BuildRe
                            {"netconvert_command", build.netconvert_args}};
     options["begin"] = config.begin ? nlohmann::json(format_time_of_day(*config.begin)) : nlohmann::json(nullptr);
     options["end"] = config.end ? nlohmann::json(format_time_of_day(*config.end)) : nlohmann::json(nullptr);
+    options["crop_corridor"] = config.crop_corridor;
+    options["keep_map_lanes"] = config.keep_map_lanes;
+    options["resplit"] = config.resplit;
+    options["saturation_flow"] = config.saturation_flow;
     return {{"tool", "crossroads reconstruct"},
             {"created", utc_now()},
             {"sumo_version", sumo::version()},
@@ -280,12 +284,12 @@ Result run(const ReconstructConfig& config) {
         if (config.resplit) {
             std::vector<std::string> notes;
             for (const auto& site : result.sites) {
-                auto it = timing->intersections.find(site.signal_id.empty() ? site.intersection : site.signal_id);
+                auto it = timing->intersections.find(signals::timing_id(site));
                 if (it == timing->intersections.end()) continue;
                 it->second = signals::resplit(it->second, counted_flows(inputs.counts, site.intersection), {}, notes);
             }
             for (const auto& n : notes) stage("signals: " + n);
-            result.warnings.insert(result.warnings.end(), notes.begin(), notes.end());
+            result.resplit_notes = std::move(notes);
         }
         stage("signal programs from " + config.signals.string());
         signals::ProgramSet programs = signals::build_programs(net, result.sites, *timing, movements::classify_site);
@@ -304,6 +308,7 @@ Result run(const ReconstructConfig& config) {
     nlohmann::json manifest_json = manifest(config, build);
     // demand (lib/demand): its options and seed, and the fit's headline figures
     manifest_json["options"]["demand"] = demand::options_json(config.demand);
+    if (config.resplit) manifest_json["resplit"] = result.resplit_notes;
     if (result.drivers)
         manifest_json["drivers"] = {{"saturation_flow_target", result.drivers->target},
                                     {"sigma", result.drivers->sigma},

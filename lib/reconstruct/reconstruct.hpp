@@ -84,6 +84,7 @@ struct Result {
     demand::DemandFigures demand;  // the demand stage's figures (fit.json has the details)
     std::vector<signals::WidenedApproach> widened;  // approaches given the timing's stop-bar lanes
     std::optional<calib::DriverCalibration> drivers;  // when the drivers were calibrated
+    std::vector<std::string> resplit_notes;           // --resplit: per intersection, old -> new greens
 };
 
 // reconstruct.json: per intersection the junction, share mapped, unmatched counts with why,

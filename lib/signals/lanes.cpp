@@ -98,8 +98,7 @@ LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movement
                              const Timing& timing, const Classifier& classify) {
     LanePlan plan;
     for (const auto& site : sites) {
-        if (site.signal_id.empty()) continue;
-        const Intersection* in = timing.find(site.signal_id);
+        const Intersection* in = timing.find(timing_id(site));
         if (!in || in->lane_counts.empty()) continue;
         auto moves = classify(net, site);
         std::map<std::string, std::vector<const movements::MappedMovement*>> by_approach;
@@ -121,7 +120,7 @@ LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movement
             };
             WidenedApproach w;
             w.intersection = site.intersection;
-            w.signal_id = site.signal_id;
+            w.signal_id = timing_id(site);
             w.approach = approach;
             w.edge = edge_id;
             w.left = l && on_edge('L') ? l->lanes : 0;

@@ -50,7 +50,7 @@ struct LanePlan {
 };
 
 // Which approaches of the timed sites get more lanes, and how they are laid out. Sites without
-// a signal_id or without timing are left out (build_programs warns about them).
+// timing (timing_id) are left out (build_programs warns about them).
 LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
                              const Timing& timing, const Classifier& classify);
 

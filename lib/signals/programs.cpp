@@ -122,13 +122,17 @@ double TlProgram::total_duration() const {
                            [](double sum, const ProgramPhase& p) { return sum + p.duration; });
 }
 
+std::string timing_id(const movements::SiteJunction& site) {
+    return site.signal_id.empty() ? site.intersection : site.signal_id;
+}
+
 ProgramSet build_programs(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
                           const Timing& timing, const Classifier& classify, const BuildOptions& options) {
     ProgramSet set;
     if (!timing.files.empty()) set.source = timing.files.front().string();
     std::set<std::string> programmed_tls;
     for (const auto& site : sites) {
-        const std::string signal_id = site.signal_id.empty() ? site.intersection : site.signal_id;
+        const std::string signal_id = timing_id(site);
         auto keep = [&](const std::string& reason) {
             set.kept.push_back({site.intersection, site.junction, signal_id, reason});
             set.warnings.push_back("signals: intersection " + site.intersection + " (junction " + site.junction +

@@ -54,6 +54,10 @@ namespace crossroads::signals {
 using Classifier =
     std::function<std::vector<movements::MappedMovement>(const net::Network&, const movements::SiteJunction&)>;
 
+// The id a site's timing is filed under in the timing file: its signal_id (the sites file's
+// column), or else its intersection id.
+std::string timing_id(const movements::SiteJunction& site);
+
 struct BuildOptions {
     std::string program_id = "utdf";  // the programID of the new programs (loaded last, so active)
     bool right_turn_on_red = true;    // 's' for right turns on red where the timing allows RTOR

@@ -8,6 +8,7 @@
 #include "support/fixtures.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <fstream>
 
@@ -67,4 +68,40 @@ TEST(ReconstructSignals, ABadTimingFileFailsWithNoScenarioLeft) {
         EXPECT_EQ(e.code(), ExitCode::input);
     }
     EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(ReconstructSignals, LanesDriversAndSplitsFromTheTimingAreRecorded) {
+    fs::path dir = test::scratch_dir("reconstruct_signals_lanes");
+    // The crossing's timing with two through lanes eastbound and westbound (the map has one per
+    // direction on that road, plus the left lane) and Synchro's IdealFlow.
+    std::string text = read_file(fixture("signals/crossing.utdf.csv"));
+    const std::string lanes = "Lanes,X1,0,1,0,0,1,0,1,1,0,1,1,0";
+    text.replace(text.find(lanes), lanes.size(),
+                 "Lanes,X1,0,1,0,0,1,0,1,2,0,1,2,0\nIdealFlow,X1,1900,1900,1900,1900,1900,1900,1900,1900,1900,1900,1900,1900");
+    std::ofstream(dir / "timing.csv") << text;
+    auto config = crossing_config(dir / "out", dir / "timing.csv");
+    config.resplit = true;
+    auto result = reconstruct::run(config);
+    ASSERT_FALSE(result.widened.empty());
+    for (const auto& w : result.widened) EXPECT_GT(w.lanes_after, w.lanes_before) << w.approach;
+    auto log = nlohmann::json::parse(read_file(result.paths.reconstruct_log()));
+    EXPECT_EQ(log["intersections"][0]["widened_approaches"].size(), result.widened.size());
+    // Drivers calibrated to 1900 veh/h per lane, written as the default vType of the routes.
+    ASSERT_TRUE(result.drivers.has_value());
+    EXPECT_NEAR(result.drivers->measured, 1900, 0.02 * 1900);
+    EXPECT_NE(read_file(result.paths.routes()).find("<vType id=\"DEFAULT_VEHTYPE\" sigma=\""), std::string::npos);
+    auto manifest = nlohmann::json::parse(read_file(result.paths.manifest()));
+    EXPECT_DOUBLE_EQ(manifest["drivers"]["saturation_flow_target"].get<double>(), 1900);
+    EXPECT_TRUE(manifest["options"]["resplit"].get<bool>());
+    ASSERT_EQ(manifest["resplit"].size(), 1u);
+    EXPECT_NE(manifest["resplit"][0].get<std::string>().find("INTID X1"), std::string::npos);
+
+    // --keep-map-lanes and --saturation-flow 0: the map's lanes and SUMO's drivers.
+    config.out = dir / "kept";
+    config.keep_map_lanes = true;
+    config.saturation_flow = 0;
+    auto kept = reconstruct::run(config);
+    EXPECT_TRUE(kept.widened.empty());
+    EXPECT_FALSE(kept.drivers.has_value());
+    EXPECT_EQ(read_file(kept.paths.routes()).find("<vType"), std::string::npos);
 }
