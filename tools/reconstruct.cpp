@@ -49,6 +49,10 @@ int main(int argc, char** argv) {
     auto* time = app.add_option_group("Time");
     time->add_option("-b,--begin", begin, "first time of day to use (HH:MM)");
     time->add_option("-e,--end", end, "end of the period to use (HH:MM, 24:00)");
+    time->add_option("--warmup", config.warmup,
+                     "seconds before --begin whose counts drive a warm-up demand, so the network is loaded when the "
+                     "period starts (counts.csv and the GEH report keep the period)")
+        ->capture_default_str();
     auto* processing = app.add_option_group("Processing");
     processing->add_option("--snap-radius", config.snap_radius, "metres: a lat/lon site snaps to a junction this near")
         ->capture_default_str();

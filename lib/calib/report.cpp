@@ -222,7 +222,9 @@ Report evaluate(const GehReportConfig& config) {
     sim.net_file = paths.net();
     sim.route_files = {paths.routes()};
     if (fs::is_regular_file(paths.tls())) sim.additional_files = {paths.tls()};
+    // A warm-up (vehicles departing before the period, reconstruct --warmup) is simulated too.
     sim.begin = report.begin;
+    for (const auto& v : routes.vehicles) sim.begin = std::min(sim.begin, std::floor(v.depart));
     report.drain = std::max(0.0, config.drain);
     sim.end = report.end + report.drain;
     sim.seed = config.seed;

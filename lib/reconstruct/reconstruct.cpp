@@ -60,6 +60,8 @@ void validate(const ReconstructConfig& config) {
         throw UsageError("-n/--net-file expects a SUMO .net.xml; use --map for " + config.net_file.string());
     if (!fs::exists(map_source(config))) throw UsageError("map not found: " + map_source(config).string());
     if (!fs::exists(config.counts)) throw UsageError("counts not found: " + config.counts.string());
+    if (config.warmup < 0) throw UsageError("--warmup must not be negative");
+    if (config.warmup > 0 && !config.begin) throw UsageError("--warmup needs -b/--begin (the warm-up comes before it)");
     if (!config.sites.empty() && !fs::exists(config.sites)) throw UsageError("sites not found: " + config.sites.string());
 }
 
@@ -69,6 +71,7 @@ Inputs load_inputs(const ReconstructConfig& config) {
     Inputs inputs;
     counts::ReadOptions options;
     options.begin = config.begin;
+    if (options.begin) *options.begin -= config.warmup;  // the warm-up's counts drive its demand
     options.end = config.end;
     inputs.counts = counts::read_counts(config.counts, options);
     if (!config.sites.empty()) inputs.sites = sites::read_sites(config.sites);
@@ -87,6 +90,15 @@ std::vector<movements::SiteJunction> resolve_sites(const net::Network& net, cons
     sites::ResolveOptions options;
     options.snap_radius = config.snap_radius;
     return sites::resolve(net, inputs.sites, inputs.counts, options);
+}
+
+counts::Table period_counts(const counts::Table& counts, const ReconstructConfig& config) {
+    if (config.warmup <= 0 || !config.begin) return counts;
+    counts::Table period = counts;
+    period.rows.clear();
+    for (const auto& r : counts.rows)
+        if (r.begin >= *config.begin) period.rows.push_back(r);
+    return period;
 }
 
 signals::GroupVolumes counted_flows(const counts::Table& counts, const std::string& intersection) {
@@ -161,6 +173,7 @@ nlohmann::json manifest(const ReconstructConfig& config, const mapbuild::BuildRe
                            {"netconvert_command", build.netconvert_args}};
     options["begin"] = config.begin ? nlohmann::json(format_time_of_day(*config.begin)) : nlohmann::json(nullptr);
     options["end"] = config.end ? nlohmann::json(format_time_of_day(*config.end)) : nlohmann::json(nullptr);
+    options["warmup"] = config.warmup;
     options["crop_corridor"] = config.crop_corridor;
     options["keep_map_lanes"] = config.keep_map_lanes;
     options["resplit"] = config.resplit;
@@ -248,6 +261,7 @@ Result run(const ReconstructConfig& config) {
     // stage: demand (lib/demand): candidate routes, the fit (or jtrrouter), routes.rou.xml, fit.json
     demand::DemandOptions demand_options = config.demand;
     demand_options.begin = config.begin;
+    if (demand_options.begin) *demand_options.begin -= config.warmup;
     demand_options.end = config.end;
     stage(std::string("demand: ") + demand::router_name(demand_options.router) + ", endpoints " +
           demand::endpoints_name(demand_options.candidates.endpoints));
@@ -283,10 +297,11 @@ Result run(const ReconstructConfig& config) {
     if (timing) {
         if (config.resplit) {
             std::vector<std::string> notes;
+            const counts::Table period = period_counts(inputs.counts, config);
             for (const auto& site : result.sites) {
                 auto it = timing->intersections.find(signals::timing_id(site));
                 if (it == timing->intersections.end()) continue;
-                it->second = signals::resplit(it->second, counted_flows(inputs.counts, site.intersection), {}, notes);
+                it->second = signals::resplit(it->second, counted_flows(period, site.intersection), {}, notes);
             }
             for (const auto& n : notes) stage("signals: " + n);
             result.resplit_notes = std::move(notes);
@@ -302,7 +317,7 @@ Result run(const ReconstructConfig& config) {
 
     // stage: write
     write_file_atomic(staged.movements(), movements::to_csv(result.movements));
-    write_file_atomic(staged.counts(), counts::to_long_csv(inputs.counts));
+    write_file_atomic(staged.counts(), counts::to_long_csv(period_counts(inputs.counts, config)));
     write_file_atomic(staged.reconstruct_log(),
                       reconstruct_log(result.movements, result.sites, inputs.counts, result.warnings, result.widened).dump(2) + "\n");
     nlohmann::json manifest_json = manifest(config, build);

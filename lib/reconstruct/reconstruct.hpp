@@ -33,6 +33,9 @@ struct ReconstructConfig {
     std::filesystem::path out;       // --out: the scenario directory
     std::optional<double> begin;     // -b/--begin, seconds since midnight
     std::optional<double> end;       // -e/--end
+    // --warmup S: demand is also fitted and written for the S seconds before --begin, so the
+    // network is loaded when the compared period starts (counts.csv keeps only the period).
+    double warmup = 0;
     double snap_radius = 30.0;       // --snap-radius, metres
     std::vector<std::string> netconvert_options;  // --netconvert-option ... and after `--`
     // stage options: demand (lib/demand), calibration (lib/calib), signals (lib/signals)
@@ -92,6 +95,9 @@ struct Result {
 nlohmann::json reconstruct_log(const movements::MovementTable& table, const std::vector<movements::SiteJunction>& sites,
                                const counts::Table& counts, const std::vector<std::string>& warnings,
                                const std::vector<signals::WidenedApproach>& widened = {});
+
+// The counts of the compared period: without the warm-up's intervals.
+counts::Table period_counts(const counts::Table& counts, const ReconstructConfig& config);
 
 // The counted flow (veh/h over the intervals read) of each approach and movement of one site,
 // keyed as the timing's lane group columns ("NBL").

@@ -40,12 +40,14 @@ Intersection resplit(const Intersection& in, const GroupVolumes& volumes, const 
                      std::vector<std::string>& notes) {
     const std::string where = "INTID " + in.id + ": ";
     auto flows = group_flows(in, volumes);
-    // A phase's flow ratio: the largest of the lane groups it protects.
+    // A phase's flow ratio: the largest of the lane groups it serves, protected or permitted (a
+    // permitted left still needs the phase's green, and more of it while it yields).
     std::map<int, double> ratio;
     for (const auto& g : in.lane_groups) {
         int lanes = std::max(1, lanes_of(in, g.name()));
         double y = flows[g.name()] / (lanes * options.saturation_per_lane);
-        for (int p : g.protected_phases) ratio[p] = std::max(ratio[p], y);
+        for (const auto* phases : {&g.protected_phases, &g.permitted_phases})
+            for (int p : *phases) ratio[p] = std::max(ratio[p], y);
     }
     // The phases that run (a BRP and some green), by barrier and ring.
     std::map<int, std::map<int, std::vector<int>>> rings;  // barrier -> ring -> phases

@@ -10,8 +10,8 @@
 //
 // Flow ratios: each lane group's counted flow (veh/h, U-turns with the left) over its lanes
 // times `saturation_per_lane`; a turn without lanes of its own joins the through group it
-// shares (Lanes, Shared). A phase's ratio is the largest of the groups it protects (permitted
-// movements are left out). Each barrier gets its minimum (per ring, the minimum greens plus
+// shares (Lanes, Shared). A phase's ratio is the largest of the groups it serves, protected or
+// permitted. Each barrier gets its minimum (per ring, the minimum greens plus
 // the clearances; the larger ring counts) plus a share of the rest of the cycle in proportion
 // to its critical ring's summed ratios; inside the barrier each ring's phases get their
 // minimum green plus a share of the ring's remaining green in proportion to their ratios. The

@@ -2,7 +2,9 @@
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
+#include "calib/report.hpp"
 #include "core/text.hpp"
+#include "demand/vehicles.hpp"
 #include "sumo/tools.hpp"
 
 #include "support/fixtures.hpp"
@@ -10,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -55,6 +58,48 @@ TEST(Reconstruct, ValidateRejectsBadCombinations) {
     auto missing = config;
     missing.counts = dir / "nope.csv";
     EXPECT_THROW(validate(missing), UsageError);
+    auto warmup_without_begin = config;
+    warmup_without_begin.warmup = 900;
+    EXPECT_THROW(validate(warmup_without_begin), UsageError);
+    auto negative_warmup = config;
+    negative_warmup.begin = 8 * 3600;
+    negative_warmup.warmup = -1;
+    EXPECT_THROW(validate(negative_warmup), UsageError);
+}
+
+TEST(Reconstruct, AWarmupAddsDemandBeforeThePeriodButNoCounts) {
+    // The crossing's counts cover 08:00-08:30; the period is 08:15-08:30 after a 15 min warm-up.
+    fs::path dir = test::scratch_dir("reconstruct_warmup");
+    auto config = crossing_config(dir / "out");
+    config.begin = 8 * 3600 + 900;
+    config.end = 8 * 3600 + 1800;
+    config.warmup = 900;
+    auto result = run(config);
+    auto counts = counts::read_counts(result.paths.counts());
+    ASSERT_FALSE(counts.rows.empty());
+    for (const auto& r : counts.rows) EXPECT_GE(r.begin, 8 * 3600 + 900) << r.line;
+    auto routes = demand::read_routes(result.paths.routes());
+    long warmup = routes.vehicles_between(8 * 3600, 8 * 3600 + 900), period = routes.vehicles_between(8 * 3600 + 900, 8 * 3600 + 1800);
+    EXPECT_GT(warmup, 0);
+    EXPECT_GT(period, 0);
+    EXPECT_EQ(static_cast<size_t>(warmup + period), routes.vehicles.size());
+    // The GEH report simulates the warm-up and compares only the period.
+    calib::GehReportConfig report_config;
+    report_config.scenario = result.paths.dir;
+    auto report = calib::evaluate(report_config);
+    EXPECT_DOUBLE_EQ(report.begin, 8 * 3600 + 900);
+    for (const auto& row : report.rows) EXPECT_GE(row.begin, 8 * 3600 + 900);
+    double first_depart = routes.vehicles.front().depart;
+    EXPECT_LT(first_depart, 8 * 3600 + 900);
+    EXPECT_NE(read_file(result.paths.dir / "scenario.sumocfg")
+                  .find("<begin value=\"" + std::to_string(static_cast<long>(std::floor(first_depart))) + "\"/>"),
+              std::string::npos);
+    // The same period without a warm-up has no vehicles before 08:15.
+    config.out = dir / "cold";
+    config.warmup = 0;
+    auto cold = demand::read_routes(run(config).paths.routes());
+    EXPECT_EQ(cold.vehicles_between(0, 8 * 3600 + 900), 0);
+    EXPECT_EQ(cold.vehicles_between(8 * 3600 + 900, 8 * 3600 + 1800), period);
 }
 
 TEST(Reconstruct, StagesOnTheCrossing) {
