@@ -150,7 +150,8 @@ TEST(Programs, TheCycleIsThePlansAndTheSequenceStartsAtTheCoordinatedPhases) {
     EXPECT_TRUE(found);
     signals::BuildOptions as_written;
     as_written.gap_occupancy = 0;
-    for (const auto& [key, value] : cross.build(as_written).programs.at(0).params)
+    const signals::ProgramSet written = cross.build(as_written);
+    for (const auto& [key, value] : written.programs.at(0).params)
         if (key == "max-gap:W2C_0") EXPECT_EQ(value, "3");
 }
 
