@@ -152,7 +152,8 @@ std::string plausibility_lines(const Report& r, const char* row_start, const cha
     auto row = [&](const std::string& a, const std::string& b) { s << row_start << a << sep << b << row_end; };
     double inserted = mean_of(r.runs, &RunStats::inserted);
     row("vehicles in the route file (departing in the period)", fixed(r.route_vehicles, 0));
-    row("vehicles inserted (mean over seeds)", fixed(inserted, 1));
+    if (r.warmup_vehicles > 0) row("vehicles departing in the warm-up before the period", fixed(r.warmup_vehicles, 0));
+    row("vehicles inserted (mean over seeds; the warm-up's included)", fixed(inserted, 1));
     row("sum of the compared counts (a vehicle is counted at every site it passes)", fixed(r.counts_total, 0));
     row("inserted per counted vehicle", r.counts_total > 0 ? fixed(inserted / r.counts_total, 3) : "-");
     row("insertion backlog (never inserted, " + fixed(r.drain, 0) + " s after the period)", fixed(mean_of(r.runs, &RunStats::backlog), 1));
@@ -251,6 +252,7 @@ Report evaluate(const GehReportConfig& config) {
         for (const auto& one : per_seed)
             report.per_seed.push_back(statistics(compare(table, counts, {one}, report.begin, report.end)));
     report.route_vehicles = static_cast<double>(routes.vehicles_between(report.begin, report.end)) + routes.flow_vehicles;
+    report.warmup_vehicles = static_cast<double>(routes.vehicles_between(0, report.begin));
     report.counts_total = report.overall.observed_vehicles;
     report.verdict = judge(report.overall, config.acceptance);
     return report;
@@ -276,6 +278,7 @@ std::string summary_json(const Report& r) {
     j["seeds"] = r.seeds;
     j["seed"] = r.seeds.empty() ? 0 : r.seeds.front();
     j["vehicles"] = {{"route_file", r.route_vehicles},
+                     {"warmup", r.warmup_vehicles},
                      {"inserted", mean_of(r.runs, &RunStats::inserted)},
                      {"counts_total", r.counts_total},
                      {"inserted_per_counted", r.counts_total > 0 ? mean_of(r.runs, &RunStats::inserted) / r.counts_total : 0},

@@ -57,6 +57,7 @@ struct Report {
     std::unordered_set<std::string> inserted;  // vehicles the first seed's run inserted
     double route_vehicles = 0;  // vehicles in the route file departing in [begin, end)
     double drain = 0;           // s simulated after the period (GehReportConfig::drain)
+    double warmup_vehicles = 0; // vehicles in the route file departing before the period (a warm-up)
     double counts_total = 0;    // sum of the compared counts (each vehicle counted at every site)
     Verdict verdict;
 };

@@ -88,6 +88,8 @@ TEST(Reconstruct, AWarmupAddsDemandBeforeThePeriodButNoCounts) {
     report_config.scenario = result.paths.dir;
     auto report = calib::evaluate(report_config);
     EXPECT_DOUBLE_EQ(report.begin, 8 * 3600 + 900);
+    EXPECT_DOUBLE_EQ(report.warmup_vehicles, static_cast<double>(warmup));
+    EXPECT_DOUBLE_EQ(report.route_vehicles, static_cast<double>(period));
     for (const auto& row : report.rows) EXPECT_GE(row.begin, 8 * 3600 + 900);
     double first_depart = routes.vehicles.front().depart;
     EXPECT_LT(first_depart, 8 * 3600 + 900);
