@@ -1,6 +1,5 @@
 #include "signals/lanes.hpp"
 
-#include "core/errors.hpp"
 #include "core/output.hpp"
 #include "report/svg.hpp"
 #include "sumo/tools.hpp"

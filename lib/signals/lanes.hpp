@@ -45,7 +45,6 @@ struct WidenedApproach {
 
 struct LanePlan {
     std::vector<WidenedApproach> approaches;
-    std::vector<std::string> warnings;
     bool empty() const { return approaches.empty(); }
 };
 
