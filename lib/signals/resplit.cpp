@@ -3,7 +3,6 @@
 #include "report/csv.hpp"
 
 #include <algorithm>
-#include <numeric>
 
 namespace crossroads::signals {
 
@@ -49,22 +48,27 @@ Intersection resplit(const Intersection& in, const GroupVolumes& volumes, const 
         for (const auto* phases : {&g.protected_phases, &g.permitted_phases})
             for (int p : *phases) ratio[p] = std::max(ratio[p], y);
     }
-    // The phases that run (a BRP and some green), by barrier and ring.
-    std::map<int, std::map<int, std::vector<int>>> rings;  // barrier -> ring -> phases
-    for (const auto& [n, t] : in.phases)
-        if (t.max_green > 0) rings[t.barrier][t.ring].push_back(n);
+    // The phases that run (a BRP and some green), by barrier and ring, with each ring's
+    // minimum (MinGreen + Yellow + AllRed of its phases) and summed flow ratio.
+    struct Ring {
+        std::vector<int> phases;
+        double minimum = 0;
+        double ratio = 0;
+    };
+    std::map<int, std::map<int, Ring>> rings;  // barrier -> ring number -> ring
+    for (const auto& [n, t] : in.phases) {
+        if (t.max_green <= 0) continue;
+        Ring& ring = rings[t.barrier][t.ring];
+        ring.phases.push_back(n);
+        ring.minimum += t.min_green + t.yellow + t.all_red;
+        ring.ratio += ratio[n];
+    }
     double total_ratio = 0, minimum_cycle = 0;
     std::map<int, double> barrier_min, barrier_ratio;
     for (const auto& [b, by_ring] : rings) {
-        for (const auto& [r, phases] : by_ring) {
-            double min = 0, y = 0;
-            for (int p : phases) {
-                const PhaseTiming& t = in.phases.at(p);
-                min += t.min_green + t.yellow + t.all_red;
-                y += ratio[p];
-            }
-            barrier_min[b] = std::max(barrier_min[b], min);
-            barrier_ratio[b] = std::max(barrier_ratio[b], y);
+        for (const auto& [r, ring] : by_ring) {
+            barrier_min[b] = std::max(barrier_min[b], ring.minimum);
+            barrier_ratio[b] = std::max(barrier_ratio[b], ring.ratio);
         }
         minimum_cycle += barrier_min[b];
         total_ratio += barrier_ratio[b];
@@ -79,17 +83,11 @@ Intersection resplit(const Intersection& in, const GroupVolumes& volumes, const 
     std::string changes;
     for (const auto& [b, by_ring] : rings) {
         double barrier = barrier_min[b] + spare * barrier_ratio[b] / total_ratio;
-        for (const auto& [r, phases] : by_ring) {
-            double min = 0, y = 0;
-            for (int p : phases) {
+        for (const auto& [r, ring] : by_ring) {
+            double extra = barrier - ring.minimum;  // this ring's green beyond the minimum greens
+            for (int p : ring.phases) {
                 const PhaseTiming& t = in.phases.at(p);
-                min += t.min_green + t.yellow + t.all_red;
-                y += ratio[p];
-            }
-            double extra = barrier - min;  // this ring's green beyond the minimum greens
-            for (int p : phases) {
-                const PhaseTiming& t = in.phases.at(p);
-                double share = y > 0 ? ratio[p] / y : 1.0 / static_cast<double>(phases.size());
+                double share = ring.ratio > 0 ? ratio[p] / ring.ratio : 1.0 / static_cast<double>(ring.phases.size());
                 double green = t.min_green + extra * share;
                 out.phases.at(p).max_green = green;
                 changes += (changes.empty() ? "" : ", ") + std::string("D") + std::to_string(p) + " " +
