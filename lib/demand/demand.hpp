@@ -34,6 +34,8 @@ struct DemandOptions {
     // The period (seconds since midnight); count intervals outside [begin, end) are ignored.
     std::optional<double> begin;
     std::optional<double> end;
+    // <vType> elements written first in routes.rou.xml (reconstruct's calibrated default drivers).
+    std::vector<std::string> vtypes;
 };
 
 struct DemandInputs {

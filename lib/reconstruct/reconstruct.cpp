@@ -258,10 +258,25 @@ Result run(const ReconstructConfig& config) {
         result.widened = std::move(lanes.approaches);
     }
 
+    // stage: drivers (lib/calib): SUMO's default car calibrated to the saturation flow; the
+    // demand stage writes it as the default vType of routes.rou.xml (read before any vehicle,
+    // kept by calibration rounds)
+    double saturation = config.saturation_flow < 0 ? (timing ? timing->ideal_flow() : 0.0) : config.saturation_flow;
+    if (saturation > 0) {
+        fs::path work = staging.path() / ".drivers";
+        result.drivers = calib::calibrate_sigma(saturation, work);
+        fs::remove_all(work);
+        stage("drivers: sigma " + report::csv_number(result.drivers->sigma, 3) + " for a saturation flow of " +
+              report::csv_number(saturation, 0) + " veh/h per lane (measured " +
+              report::csv_number(result.drivers->measured, 0) + ")" +
+              (result.drivers->clamped ? "; the target is beyond what sigma 0-1 reaches" : ""));
+    }
+
     // stage: demand (lib/demand): candidate routes, the fit (or jtrrouter), routes.rou.xml, fit.json
     demand::DemandOptions demand_options = config.demand;
     demand_options.begin = config.begin;
     if (demand_options.begin) *demand_options.begin -= config.warmup;
+    if (result.drivers) demand_options.vtypes = {calib::default_vtype_xml(*result.drivers)};
     demand_options.end = config.end;
     stage(std::string("demand: ") + demand::router_name(demand_options.router) + ", endpoints " +
           demand::endpoints_name(demand_options.candidates.endpoints));
@@ -271,25 +286,6 @@ Result run(const ReconstructConfig& config) {
                                            staging.path(), work)
                             .figures;
         std::filesystem::remove_all(work);
-    }
-
-    // stage: drivers (lib/calib): SUMO's default car calibrated to the saturation flow, as the
-    // default vType of routes.rou.xml (read before any vehicle, kept by calibration rounds)
-    double saturation = config.saturation_flow < 0 ? (timing ? timing->ideal_flow() : 0.0) : config.saturation_flow;
-    if (saturation > 0) {
-        fs::path work = staging.path() / ".drivers";
-        result.drivers = calib::calibrate_sigma(saturation, work);
-        fs::remove_all(work);
-        demand::RouteFile routes = demand::read_routes(staged.routes());
-        routes.other_elements.insert(routes.other_elements.begin(), calib::default_vtype_xml(*result.drivers));
-        demand::write_routes(staged.routes(), routes,
-                             "crossroads demand; drivers: sigma " + report::csv_number(result.drivers->sigma, 3) +
-                                 " discharges a queue at " + report::csv_number(result.drivers->measured, 0) +
-                                 " veh/h per lane (target " + report::csv_number(saturation, 0) + ")");
-        stage("drivers: sigma " + report::csv_number(result.drivers->sigma, 3) + " for a saturation flow of " +
-              report::csv_number(saturation, 0) + " veh/h per lane (measured " +
-              report::csv_number(result.drivers->measured, 0) + ")" +
-              (result.drivers->clamped ? "; the target is beyond what sigma 0-1 reaches" : ""));
     }
 
     // stage: signals (lib/signals): programs from the timing as tls.add.xml; a site whose timing
