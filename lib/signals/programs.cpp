@@ -312,8 +312,12 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
             set.warnings.push_back("signals: intersection " + site.intersection + ": tl " + tl + " links " +
                                    join(red_links, ",") + " belong to no timed movement and stay red");
 
-        // Foe relations for the 'G' check, where the junction's link order is the tl's.
-        const net::Junction* single = group.size() == 1 ? net.find_junction(site.junction) : nullptr;
+        // Foe relations for the 'G' check, where the light controls one junction (a site may
+        // hold more, unsignalised or on other lights) and that junction's link order is the tl's.
+        std::set<std::string> controlled;
+        for (const auto& [index, c] : links)
+            if (const net::Edge* from = net.find_edge(c->from)) controlled.insert(from->to);
+        const net::Junction* single = controlled.size() == 1 ? net.find_junction(*controlled.begin()) : nullptr;
         std::optional<std::map<int, int>> requests;
         if (single) requests = request_index(net, *single, tl);
 
@@ -412,18 +416,35 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
         for (const auto& n : notes)
             set.warnings.push_back("signals: intersection " + site.intersection + " (signal " + signal_id + "): " + n);
 
+        // Whether link i's lane has another link onto the same exit edge.
+        auto fans_out = [&](int i) {
+            auto a = links.find(i);
+            if (a == links.end()) return false;
+            for (const auto& [j, c] : links)
+                if (j != i && c->from == a->second->from && c->from_lane == a->second->from_lane && c->to == a->second->to)
+                    return true;
+            return false;
+        };
         // States: green stages, then yellow and all-red steps towards the next stage.
         auto stage_state = [&](const Stage& s) {
             std::string state(static_cast<size_t>(n_links), 'r');
             for (int i = 0; i < n_links; ++i)
                 state[static_cast<size_t>(i)] = green_state(plan[static_cast<size_t>(i)], s.phases, options.right_turn_on_red);
-            // A green turn that crosses a 'G' through stream yields.
+            // A green turn that crosses a 'G' through stream yields, and so does a green link that
+            // is its lane's only way onto its exit and that the junction's own logic makes yield
+            // to another 'G' link: two lanes that merge into one behind the junction (with both
+            // 'G' SUMO lets them drive into each other and brakes at 9 m/s^2 when it notices;
+            // netconvert's programs make one 'g'). A lane that fans out over several exit lanes
+            // (lanes.hpp) keeps its 'G': its vehicles take the freer exit lane, and yielding
+            // there cost 0414 eastbound a tenth of its through flow.
             if (requests) {
                 for (int i = 0; i < n_links; ++i) {
-                    if (state[static_cast<size_t>(i)] != 'G' || plan[static_cast<size_t>(i)].through) continue;
+                    if (state[static_cast<size_t>(i)] != 'G') continue;
+                    bool turn = !plan[static_cast<size_t>(i)].through;
                     for (int j = 0; j < n_links; ++j) {
-                        if (j == i || state[static_cast<size_t>(j)] != 'G' || !plan[static_cast<size_t>(j)].through) continue;
-                        if (foes(*single, i, j)) {
+                        if (j == i || state[static_cast<size_t>(j)] != 'G') continue;
+                        bool crosses_through = turn && plan[static_cast<size_t>(j)].through && foes(*single, i, j);
+                        if (crosses_through || (responds(*single, i, j) && !fans_out(i))) {
                             state[static_cast<size_t>(i)] = 'g';
                             break;
                         }
@@ -434,6 +455,10 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
         };
         std::vector<std::string> states;
         for (const auto& s : stages) states.push_back(stage_state(s));
+        auto same_approach = [&](int i, int j) {
+            auto a = links.find(i), b = links.find(j);
+            return a != links.end() && b != links.end() && a->second->from == b->second->from;
+        };
         // Two links green together that the junction cannot serve together: crossing throughs
         // (SUMO would let them drive through each other), or links that each yield to the other
         // (SUMO refuses the program: "mutual conflict"). The timing then does not fit this
@@ -446,8 +471,10 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
                     if (!is_green(st[static_cast<size_t>(i)])) continue;
                     for (int j = i + 1; j < n_links; ++j) {
                         if (!is_green(st[static_cast<size_t>(j)])) continue;
+                        // Through lanes of one approach that merge behind the junction are foes
+                        // too, but the one that yields is 'g' (above): they do not cross.
                         bool crossing = plan[static_cast<size_t>(i)].through && plan[static_cast<size_t>(j)].through &&
-                                        foes(*single, i, j);
+                                        foes(*single, i, j) && !same_approach(i, j);
                         bool mutual = responds(*single, i, j) && responds(*single, j, i);
                         if (crossing || mutual) {
                             conflict = "phase " + stages[k].name + " gives links " + std::to_string(i) + " and " +

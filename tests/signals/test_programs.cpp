@@ -245,3 +245,39 @@ TEST(Programs, TimingThatCrossesThroughStreamsKeepsNetconvertsProgram) {
     EXPECT_NE(set.kept[0].reason.find("crossing through movements"), std::string::npos) << set.kept[0].reason;
     EXPECT_NE(set.kept[0].reason.find("phase 2+6"), std::string::npos) << set.kept[0].reason;
 }
+
+TEST(Programs, OfTwoThroughLanesMergingBehindTheJunctionOneYields) {
+    // Both eastbound through lanes feed the one lane of C2E; the junction's logic makes link
+    // W2C_0 yield to W2C_1. Green together, the one that yields is 'g', the other 'G'.
+    Cross cross;
+    cross.net = net::Network::load(test::fixture_net("cross-merge"));
+    signals::ProgramSet set = cross.build();
+    ASSERT_EQ(set.programs.size(), 1u) << (set.kept.empty() ? "" : set.kept.front().reason);
+    const signals::ProgramPhase* main = green_phase(set.programs.front(), "2+6");
+    ASSERT_TRUE(main);
+    int yielding = -1, leading = -1;
+    for (const auto& c : cross.net.connections()) {
+        if (c.from != "W2C" || c.to != "C2E") continue;
+        (c.from_lane == 0 ? yielding : leading) = c.link_index;
+    }
+    ASSERT_GE(yielding, 0);
+    ASSERT_GE(leading, 0);
+    EXPECT_EQ(main->state[static_cast<size_t>(yielding)], 'g') << main->state;
+    EXPECT_EQ(main->state[static_cast<size_t>(leading)], 'G') << main->state;
+
+    // In SUMO the merge then goes without emergency braking (with both 'G' the two streams
+    // notice each other inside the junction and brake at 9 m/s^2).
+    fs::path dir = test::scratch_dir("signals_merge");
+    signals::write_tls(set, dir / "tls.add.xml");
+    std::ofstream(dir / "routes.rou.xml")
+        << "<routes>\n"
+           "  <flow id=\"we\" from=\"W2C\" to=\"C2E\" begin=\"0\" end=\"600\" vehsPerHour=\"1400\" departLane=\"random\"/>\n"
+           "</routes>\n";
+    auto run = sumo::run_tool("sumo", {"-n", test::fixture_net("cross-merge").string(), "-r", "routes.rou.xml",
+                                       "-a", "tls.add.xml", "-e", "700", "--no-step-log", "--seed", "1"},
+                              dir);
+    for (const auto& line : run.output) {
+        EXPECT_EQ(line.find("emergency braking"), std::string::npos) << line;
+        EXPECT_EQ(line.find("collision"), std::string::npos) << line;
+    }
+}

@@ -23,7 +23,10 @@ fs::path fixture_net(const std::string& name) {
     fs::path src = source_dir() / "data" / "fixtures";
     bool stale = !fs::exists(out) || fs::last_write_time(out) < fs::last_write_time(src / (name + ".edg.xml"));
     if (stale) {
-        std::vector<std::string> args{"--node-files", (src / (name + ".nod.xml")).string(), "--edge-files",
+        fs::path nodes = src / (name + ".nod.xml");
+        if (!fs::exists(nodes) && name.find('-') != std::string::npos)
+            nodes = src / (name.substr(0, name.find('-')) + ".nod.xml");
+        std::vector<std::string> args{"--node-files", nodes.string(), "--edge-files",
                                       (src / (name + ".edg.xml")).string()};
         if (fs::exists(src / (name + ".con.xml"))) {
             args.push_back("--connection-files");

@@ -12,7 +12,8 @@ std::filesystem::path shared_dir();   // ../shared
 std::filesystem::path fixture_dir();  // build/fixtures (generated, cached)
 
 // Builds data/fixtures/<name>.nod.xml + .edg.xml (+ .con.xml if present) with netconvert into
-// build/fixtures/<name>.net.xml once per build and returns its path.
+// build/fixtures/<name>.net.xml once per build and returns its path. A variant "<base>-<what>"
+// without nodes of its own takes <base>.nod.xml (the same junctions, other edges or lanes).
 std::filesystem::path fixture_net(const std::string& name);
 
 // A fresh empty scratch directory under build/fixtures/scratch/<name>.
