@@ -151,7 +151,8 @@ nlohmann::json reconstruct_log(const movements::MovementTable& table, const std:
                                  {"lanes_after", w.lanes_after},
                                  {"left", w.left},
                                  {"through", w.through},
-                                 {"right", w.right}});
+                                 {"right", w.right},
+                                 {"exit_stub", w.exit_stub}});
         entry["unmatched"] = std::move(unmatched);
         entry["uncovered"] = std::move(uncovered);
         entry["widened_approaches"] = std::move(lanes);

@@ -133,6 +133,39 @@ LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movement
             plan.approaches.push_back(std::move(w));
         }
     }
+    // Exit stubs, after all approaches are known (an approach is never also a stub).
+    std::set<std::string> approach_edges;
+    for (const auto& w : plan.approaches) approach_edges.insert(w.edge);
+    std::vector<WidenedApproach> stubs;
+    for (const auto& w : plan.approaches) {
+        if (w.through < 2) continue;
+        std::set<std::string> exits;
+        for (const auto* c : net.connections_from(w.edge))
+            if (movement_of(*c) == 'T') exits.insert(c->to);
+        for (const auto& exit_id : exits) {
+            const net::Edge* exit = net.find_edge(exit_id);
+            if (!exit || approach_edges.count(exit_id) || static_cast<int>(exit->lanes.size()) >= w.through) continue;
+            if (exit->length() >= kExitStubLength) continue;
+            int next_lanes = 0;
+            for (const auto* c : net.connections_from(exit_id))
+                if (movement_of(*c) == 'T')
+                    if (const net::Edge* next = net.find_edge(c->to)) next_lanes = std::max(next_lanes, static_cast<int>(next->lanes.size()));
+            if (next_lanes < w.through) continue;
+            WidenedApproach stub;
+            stub.intersection = w.intersection;
+            stub.signal_id = w.signal_id;
+            stub.approach = w.approach + " exit";
+            stub.edge = exit_id;
+            stub.exit_stub = true;
+            stub.lanes_before = static_cast<int>(exit->lanes.size());
+            stub.lanes_after = stub.through = w.through;
+            stub.lanes_of = lay_out(0, w.through, 0, 0);
+            stub.origin = w.origin;
+            stubs.push_back(std::move(stub));
+            approach_edges.insert(exit_id);
+        }
+    }
+    plan.approaches.insert(plan.approaches.end(), stubs.begin(), stubs.end());
     return plan;
 }
 

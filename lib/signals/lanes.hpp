@@ -16,6 +16,17 @@
 // lanes. Onto a widened edge (the connections into it are rebuilt too) every movement spreads
 // over all its lanes, because a vehicle has no room to change lanes on the short approach edges
 // OSM leaves between junctions: it must reach the lane of its next turn at the junction before. Approaches that already have enough lanes are left as the map has them.
+//
+// The exit stub: where a widened approach's through lanes leave onto an exit edge with fewer
+// lanes that is too short for a lane drop (kExitStubLength) and leads onto a road with room for
+// them all (Chattanooga 0414 eastbound: three through lanes onto an 8 m stub of two lanes, then
+// three lanes on), the stub is OSM's lane count ending a few metres late, not a bottleneck; it
+// is given the through lanes (one exit lane per through lane), as if it were an approach with
+// through lanes only. Left as it is, the lanes merge inside the junction.
+//
+// A real lane drop needs a taper (MUTCD: about 100 ft at 30 mph for one lane), so a shorter exit
+// cannot be one.
+constexpr double kExitStubLength = 25.0;  // m
 #include "movements/movements.hpp"
 #include "net/network.hpp"
 #include "signals/programs.hpp"
@@ -41,6 +52,7 @@ struct WidenedApproach {
     // The lanes (0 = rightmost) each movement of the approach may use: 'L', 'T', 'R', 'U'.
     std::map<char, std::vector<int>> lanes_of;
     Origin origin;  // the Lanes row
+    bool exit_stub = false;  // the exit stub of the approach `approach` names (see above)
 };
 
 struct LanePlan {

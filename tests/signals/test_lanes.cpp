@@ -7,6 +7,7 @@
 #include "core/output.hpp"
 #include "movements/movements.hpp"
 #include "net/network.hpp"
+#include "sumo/tools.hpp"
 #include "support/fixtures.hpp"
 
 #include <gtest/gtest.h>
@@ -110,6 +111,38 @@ TEST(Lanes, TheWidenedNetConnectsEachLaneAsTheLaneGroups) {
     // The new lanes keep the edge's permissions.
     EXPECT_EQ(net.find_edge("W2C")->lanes[3].disallow, cross.net.find_edge("W2C")->lanes[0].disallow);
     EXPECT_EQ(net.find_edge("W2C")->lanes[3].allow, cross.net.find_edge("W2C")->lanes[0].allow);
+}
+
+TEST(Lanes, AShortExitStubGetsTheThroughLanesItLeadsOn) {
+    // Eastbound's two through lanes (W2C widened to 4) leave onto C2E, a 10 m stub of one lane
+    // before two lanes go on (E12E): the stub gets two lanes, one for each through lane.
+    Cross cross;
+    cross.net = net::Network::load(test::fixture_net("cross-stub"));
+    auto plan = cross.plan();
+    const auto* stub = find(plan, "EB exit");
+    ASSERT_NE(stub, nullptr);
+    EXPECT_TRUE(stub->exit_stub);
+    EXPECT_EQ(stub->edge, "C2E");
+    EXPECT_EQ(stub->lanes_before, 1);
+    EXPECT_EQ(stub->lanes_after, 2);
+    fs::path dir = test::scratch_dir("signals_lanes_stub");
+    signals::apply_lane_plan(cross.net, plan, dir / "net.net.xml");
+    auto net = net::Network::load(dir / "net.net.xml");
+    EXPECT_EQ(net.find_edge("C2E")->lanes.size(), 2u);
+    EXPECT_EQ(lane_pairs(net, "W2C", "C2E"), (std::set<std::pair<int, int>>{{1, 0}, {2, 1}}));
+    EXPECT_EQ(lane_pairs(net, "C2E", "E12E"), (std::set<std::pair<int, int>>{{0, 0}, {1, 1}}));
+
+    // A stub as long as a lane drop needs is a bottleneck of the map's, and stays.
+    fs::path long_dir = test::scratch_dir("signals_lanes_long_exit");
+    std::string edges = read_file(test::source_dir() / "data" / "fixtures" / "cross-stub.edg.xml");
+    std::string nodes = read_file(test::source_dir() / "data" / "fixtures" / "cross-stub.nod.xml");
+    nodes.replace(nodes.find("x=\"10\""), 6, "x=\"60\"");
+    std::ofstream(long_dir / "n.nod.xml") << nodes;
+    std::ofstream(long_dir / "e.edg.xml") << edges;
+    sumo::run_tool("netconvert", {"-n", (long_dir / "n.nod.xml").string(), "-e", (long_dir / "e.edg.xml").string(), "-o",
+                                  (long_dir / "net.net.xml").string(), "--no-warnings", "true"});
+    cross.net = net::Network::load(long_dir / "net.net.xml");
+    EXPECT_EQ(find(cross.plan(), "EB exit"), nullptr);
 }
 
 TEST(Lanes, ABadLaneCountNamesFileLineAndColumn) {
