@@ -14,27 +14,33 @@ EVAL_WARMUP   ?= 0
 EVAL_SEEDS    ?= 1
 # The blackout runs (README "make eval-demo"): signals for 100 measured steps, then off and `go`
 # takes over, on a network the signals have already loaded (EVAL_BLACKOUT_WARMUP steps of
-# signals before measuring; the pack starts empty at 16:00), for long enough that a gridlock can
-# form (the paper: within 15 min of the lights going off), on 3 seeds, at 4.5x the pack's demand.
-# Why 4.5x: at the pack's own demand (50-60 veh/h per incoming lane, data/demo/README.md) SUMO's
-# right-of-way rules carry the unsignalised corridor (zone speed 9.1 m/s after the blackout), and
-# 4.5x is the lowest demand tried at which the blackout without RVs congests on most seeds. Zone
-# speed after the blackout, seeds 42-47 (congested < 1 m/s), tl without a blackout alongside:
-#   4x:   no RVs 1.13 1.10 1.48 1.38 0.92 1.14 (1/6)  50% 0.71 1.63 1.58 1.54 1.37 1.38 (1/6)  tl 0/6
-#   4.5x: no RVs 0.89 0.98 0.78 0.98 1.09 1.14 (4/6)  50% 1.17 1.06 1.25 0.41 1.22 1.27 (1/6)  tl 3/6
-#   5x:   no RVs 0.58 0.40 0.53 0.61 0.62 0.61 (6/6)  50% 0.44 1.04 0.42 0.42 0.98 0.46 (5/6)  tl 6/6
-# (4.5x, seeds 48-50: no RVs 1.12 0.53 0.73, 50% 1.03 1.14 0.60; 80% and 100% RVs, seeds 42-44:
-# 1.57 1.46 1.51 and 2.06 2.48 2.17.) So the default seeds 42-44 show the paper's contrast, but it
-# is not robust: the unsignalised corridor congests only where the signals reach 1 m/s too, and
-# there a gridlock (junction 1001 over capacity, spilling back into 1002) forms by chance with 50%
-# RVs as well (2 of 9 seeds, against 6 of 9 without RVs). EVAL_BLACKOUT counts from the start of
-# the simulation, warm-up included.
+# signals before measuring; the pack starts empty at 16:00), for an hour after the lights go off
+# (the paper: a gridlock within 15 min), on 3 seeds, at 3.75x the pack's demand.
+# Why 3.75x for 3600 steps: at the pack's own demand (50-60 veh/h per incoming lane,
+# data/demo/README.md) SUMO's right-of-way rules carry the unsignalised corridor (zone speed
+# 9.1 m/s after the blackout). Sweep of demand and length, zone speed after the blackout on seeds
+# 42-50 (congested < 1 m/s; "contrast": congested without RVs and not with 50% RVs):
+#   3.75x 3600: no RVs 0.87 0.83 0.87 1.18 0.85 0.66 0.80 1.29 1.43 (6/9, mean 0.98)
+#               50%    1.52 1.75 1.63 1.34 1.54 1.18 1.54 1.63 0.78 (1/9, mean 1.43)  contrast 6/9
+#   4x 3600:    6/9 and 2/9 congested, contrast 5/9 (seed 42 congests with RVs: 0.46)
+#   4.25x 3600: 9/9 and 4/9, contrast 5/9          4.25x 2400: 3/9 and 1/9, contrast 3/9
+#   4.5x 2400:  6/9 and 2/9, contrast 4/9          4x 2400:    2/9 and 1/9, contrast 2/9
+# So the default seeds show the paper's contrast with a margin (0.83-0.87 against 1.52-1.75
+# m/s), and so does the mean over nine seeds, but seeds 45, 49 and 50 do not. Why a seed fails
+# with RVs (seeds 45 and 50 at 4.5x, traced vehicle by vehicle): an RV at the head of the one
+# left-turn lane of junction 1001's east leg is held by rule 1 of the mechanism for minutes,
+# because HVs turning left from the north leg are inside the junction at every step (SUMO lets
+# its HVs take turns, but an RV in Stop makes no claim the north leg's HVs must respect); its
+# queue spills back to 1002, where HVs enter the junction without room and lock it. Handing a
+# held RV back to SUMO after 30, 60 or 120 s removes those gridlocks but tips other seeds (3/9,
+# 4/9, 2/9 congested with RVs), so the runner keeps the specification's rule 1.
+# EVAL_BLACKOUT counts from the start of the simulation, warm-up included.
 EVAL_BLACKOUT_WARMUP ?= 600
 EVAL_BLACKOUT ?= 700
-EVAL_BLACKOUT_STEPS ?= 2400
+EVAL_BLACKOUT_STEPS ?= 3600
 EVAL_BLACKOUT_SEEDS ?= 3
 EVAL_BLACKOUT_RATES ?= 0,0.5
-EVAL_BLACKOUT_SCALE ?= 4.5
+EVAL_BLACKOUT_SCALE ?= 3.75
 EVAL_JOBS     ?= $(JOBS)
 EVAL_OPTIONS  ?=
 
