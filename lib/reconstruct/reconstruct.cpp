@@ -152,7 +152,8 @@ nlohmann::json reconstruct_log(const movements::MovementTable& table, const std:
                                  {"left", w.left},
                                  {"through", w.through},
                                  {"right", w.right},
-                                 {"exit_stub", w.exit_stub}});
+                                 {"exit_stub", w.exit_stub},
+                                 {"relaid", w.relaid}});
         entry["unmatched"] = std::move(unmatched);
         entry["uncovered"] = std::move(uncovered);
         entry["widened_approaches"] = std::move(lanes);

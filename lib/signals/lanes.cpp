@@ -128,8 +128,23 @@ LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movement
             w.lanes_before = static_cast<int>(edge->lanes.size());
             w.lanes_after = w.left + w.through + w.right;
             w.origin = t ? t->origin : l ? l->origin : r->origin;
-            if (w.lanes_after <= w.lanes_before) continue;
+            if (w.lanes_after < w.lanes_before) continue;
             w.lanes_of = lay_out(w.left, w.through, w.right, t ? t->shared : 0);
+            if (w.lanes_after == w.lanes_before) {
+                // As many lanes as the map: laid out anew only where the timing gives a turn or
+                // the through more lanes than the map's connections do.
+                std::map<char, std::set<int>> mapped;
+                for (const auto* c : net.connections_from(edge_id)) mapped[movement_of(*c)].insert(c->from_lane);
+                bool short_of_lanes = false;
+                for (char turn : {'L', 'T', 'R'}) {
+                    auto mine = w.lanes_of.find(turn);
+                    if (mine != w.lanes_of.end() && mapped.count(turn) &&
+                        mine->second.size() > mapped[turn].size())
+                        short_of_lanes = true;
+                }
+                if (!short_of_lanes) continue;
+                w.relaid = true;
+            }
             plan.approaches.push_back(std::move(w));
         }
     }
@@ -193,6 +208,7 @@ LanePatch lane_patch(const net::Network& net, const LanePlan& plan) {
         // Into it, from edges that are not widened themselves (those connect from their lanes):
         // each movement's lanes spread over all of its lanes.
         std::map<std::pair<std::string, char>, std::set<int>> into;  // (from edge, movement) -> its lanes
+        if (w.relaid) continue;  // its lanes are the map's: the connections into it stay
         for (const auto& c : net.connections()) {
             if (c.to != w.edge || widened.count(c.from)) continue;
             const net::Edge* from = net.find_edge(c.from);

@@ -15,7 +15,12 @@
 // share of the width (2 onto 5: 0 -> 0-2, 1 -> 2-4; 3 onto 2: 0 -> 0, 1 -> 0 and 1, 2 -> 1); left turns go onto the exit's left lanes, right turns onto its right
 // lanes. Onto a widened edge (the connections into it are rebuilt too) every movement spreads
 // over all its lanes, because a vehicle has no room to change lanes on the short approach edges
-// OSM leaves between junctions: it must reach the lane of its next turn at the junction before. Approaches that already have enough lanes are left as the map has them.
+// OSM leaves between junctions: it must reach the lane of its next turn at the junction before.
+// An approach with as many lanes as the timing is laid out anew (its connections out, not its
+// lanes) only where the timing gives a movement more lanes than the map's connections do
+// (Chattanooga 0413 southbound: the off-ramp's left turn on the left lane and the shared
+// through/left lane in the timing, on the left lane alone in the map); otherwise it is left as
+// the map has it.
 //
 // The exit stub: where a widened approach's through lanes leave onto an exit edge with fewer
 // lanes that is too short for a lane drop (kExitStubLength) and leads onto a road with room for
@@ -53,6 +58,7 @@ struct WidenedApproach {
     std::map<char, std::vector<int>> lanes_of;
     Origin origin;  // the Lanes row
     bool exit_stub = false;  // the exit stub of the approach `approach` names (see above)
+    bool relaid = false;     // as many lanes as before, laid out anew (see above)
 };
 
 struct LanePlan {

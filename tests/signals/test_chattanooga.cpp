@@ -233,8 +233,17 @@ TEST(ChattanoogaSignals, StopBarLanesComeFromSynchro) {
     EXPECT_EQ(wb14->lanes_after, 4);
     EXPECT_EQ(wb14->lanes_of.at('R'), (std::vector<int>{0}));
     EXPECT_EQ(wb14->lanes_of.at('T'), (std::vector<int>{1, 2, 3}));
-    // 0413's approaches already have Synchro's lanes in OSM.
-    for (const auto& w : plan.approaches) EXPECT_NE(w.intersection, "0413") << w.approach;
+    // 0413's approaches already have Synchro's lane counts in OSM; only the off-ramp (SB) is laid
+    // out anew: Synchro's left turn has the left lane and the through lane it shares, the map's
+    // the left lane alone.
+    for (const auto& w : plan.approaches)
+        if (w.intersection == "0413") EXPECT_EQ(w.approach, "SB");
+    const auto* sb13 = find("0413", "SB");
+    ASSERT_NE(sb13, nullptr);
+    EXPECT_TRUE(sb13->relaid);
+    EXPECT_EQ(sb13->lanes_after, 3);
+    EXPECT_EQ(sb13->lanes_of.at('L'), (std::vector<int>{1, 2}));
+    EXPECT_EQ(sb13->lanes_of.at('R'), (std::vector<int>{0}));
     // The widened net keeps every edge id and has the new lanes; 0415's four through lanes
     // continue one to one onto 0414's four lanes.
     fs::path out = c.dir / "lanes.net.xml";

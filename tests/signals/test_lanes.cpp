@@ -145,6 +145,36 @@ TEST(Lanes, AShortExitStubGetsTheThroughLanesItLeadsOn) {
     EXPECT_EQ(find(cross.plan(), "EB exit"), nullptr);
 }
 
+TEST(Lanes, AnApproachWithTheTimingsLaneCountIsLaidOutAnewWhereATurnHasMoreLanes) {
+    // Eastbound as one left lane and a through lane shared with the left (Synchro's Shared 1):
+    // two lanes, as the map has, but the left turn on both where the map has it on lane 1 only.
+    Cross cross;
+    fs::path dir = test::scratch_dir("signals_lanes_relaid");
+    std::string text = read_file(fixture("cross-lanes.utdf.csv"));
+    text.replace(text.find("Lanes,7,0,1,1,1,2,0,1,2,1,1,1,0"), 31, "Lanes,7,0,1,1,1,2,0,1,1,0,1,1,0");
+    text.replace(text.find("Shared,7,0,1,,0,2,,0,0,,0,2,"), 28, "Shared,7,0,1,,0,2,,0,1,,0,2,");
+    std::ofstream(dir / "timing.csv") << text;
+    cross.timing = signals::read_utdf(dir / "timing.csv");
+    auto plan = cross.plan();
+    const auto* eb = find(plan, "EB");
+    ASSERT_NE(eb, nullptr);
+    EXPECT_TRUE(eb->relaid);
+    EXPECT_EQ(eb->lanes_before, 2);
+    EXPECT_EQ(eb->lanes_after, 2);
+    EXPECT_EQ(eb->lanes_of.at('L'), (std::vector<int>{0, 1}));
+    signals::apply_lane_plan(cross.net, plan, dir / "net.net.xml");
+    auto net = net::Network::load(dir / "net.net.xml");
+    EXPECT_EQ(net.find_edge("W2C")->lanes.size(), 2u);
+    std::set<int> left_lanes;
+    for (auto [from, to] : lane_pairs(net, "W2C", "C2N")) left_lanes.insert(from);
+    EXPECT_EQ(left_lanes, (std::set<int>{0, 1}));
+    // The connections into it are the map's.
+    EXPECT_EQ(lane_pairs(net, "C2W", "W2C"), lane_pairs(cross.net, "C2W", "W2C"));
+    // The approaches whose movements have their lanes in the map are not touched.
+    EXPECT_EQ(find(plan, "NB"), nullptr);
+    EXPECT_EQ(find(plan, "WB"), nullptr);
+}
+
 TEST(Lanes, ABadLaneCountNamesFileLineAndColumn) {
     fs::path dir = test::scratch_dir("signals_lanes_bad");
     std::string text = read_file(fixture("cross-lanes.utdf.csv"));

@@ -83,7 +83,8 @@ TEST(ReconstructSignals, LanesDriversAndSplitsFromTheTimingAreRecorded) {
     config.resplit = true;
     auto result = reconstruct::run(config);
     ASSERT_FALSE(result.widened.empty());
-    for (const auto& w : result.widened) EXPECT_GT(w.lanes_after, w.lanes_before) << w.approach;
+    for (const auto& w : result.widened)
+        EXPECT_TRUE(w.relaid ? w.lanes_after == w.lanes_before : w.lanes_after > w.lanes_before) << w.approach;
     auto log = nlohmann::json::parse(read_file(result.paths.reconstruct_log()));
     EXPECT_EQ(log["intersections"][0]["widened_approaches"].size(), result.widened.size());
     // Drivers calibrated to 1900 veh/h per lane, written as the default vType of the routes.
