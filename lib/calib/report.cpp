@@ -414,11 +414,15 @@ int run_geh_report(const GehReportConfig& config) {
     auto report = evaluate(config);
     write_report(report, out);
     const auto& s = report.overall;
+    // With several seeds the vehicle figures are means per run: one teleport in three runs is
+    // 0.3, not 0.
+    const bool seeds = report.runs.size() > 1;
     std::fprintf(stderr, "geh-report: %s: GEH < 5 for %.1f%% of %zu movement-intervals, mean GEH %.2f, total GEH %.2f, "
-                         "%.0f inserted, %.0f never inserted, %.0f teleports -> %s\n",
-                 config.scenario.c_str(), 100 * s.share_geh5, s.movement_intervals, s.mean_geh, s.total_geh,
-                 mean_of(report.runs, &RunStats::inserted), mean_of(report.runs, &RunStats::backlog),
-                 mean_of(report.runs, &RunStats::teleports), out.c_str());
+                         "%.*f inserted, %.*f never inserted, %.*f teleports%s -> %s\n",
+                 config.scenario.c_str(), 100 * s.share_geh5, s.movement_intervals, s.mean_geh, s.total_geh, seeds ? 1 : 0,
+                 mean_of(report.runs, &RunStats::inserted), seeds ? 1 : 0, mean_of(report.runs, &RunStats::backlog),
+                 seeds ? 1 : 0, mean_of(report.runs, &RunStats::teleports),
+                 seeds ? (" per run (" + std::to_string(report.runs.size()) + " seeds)").c_str() : "", out.c_str());
     for (const auto& f : report.verdict.failures) std::fprintf(stderr, "geh-report: acceptance failed: %s\n", f.c_str());
     return static_cast<int>(report.verdict.passed ? ExitCode::ok : ExitCode::acceptance);
 }
