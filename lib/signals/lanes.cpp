@@ -5,6 +5,7 @@
 #include "sumo/tools.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <set>
 #include <sstream>
 #include <unistd.h>
@@ -71,9 +72,27 @@ struct LaneLink {
 // movement does onto a widened approach (vehicles cannot change lanes on it in time for their
 // next turn). Otherwise turns keep to their side: left onto the exit's left lanes, right onto
 // its right lanes.
-std::vector<std::pair<int, int>> lane_links(char movement, const std::vector<int>& from, int exit_lanes, bool spread) {
+//
+// Through a signalised junction (`signalised`) two lanes must not share an exit lane where there
+// are enough: both links are 'G' and cannot yield to each other, so SUMO lets the two streams
+// meet inside the junction and brakes at 9 m/s^2 (0414 eastbound, 2 onto 5 with exit lane 2 from
+// both: two dozen emergency brakes a run and the teleports of colliding followers). There the
+// exit lanes are cut into one block per lane (split_lanes). At an unsignalised junction the
+// junction's own right of way settles a shared exit lane, and the overlap leaves vehicles the
+// choice.
+//
+// `goes_on[t]`: whether exit lane t goes straight on at the exit's end (empty: not known).
+std::vector<std::pair<int, int>> lane_links(char movement, const std::vector<int>& from, int exit_lanes, bool spread,
+                                            bool signalised, const std::vector<bool>& goes_on) {
     std::vector<std::pair<int, int>> out;
     int k = static_cast<int>(from.size());
+    if ((movement == 'T' || spread) && signalised && exit_lanes >= k) {
+        std::vector<int> first = split_lanes(k, exit_lanes, goes_on);
+        for (int i = 0; i < k; ++i)
+            for (int to = first[static_cast<size_t>(i)]; to < first[static_cast<size_t>(i) + 1]; ++to)
+                out.emplace_back(from[static_cast<size_t>(i)], to);
+        return out;
+    }
     if (movement == 'T' || spread) {
         // Lane i covers the exit lanes under its share [i, i + 1) * exit_lanes / k of the width,
         // so 3 lanes onto 2 give 0 -> 0, 1 -> 0 and 1, 2 -> 1: no exit lane takes two lanes
@@ -92,6 +111,45 @@ std::vector<std::pair<int, int>> lane_links(char movement, const std::vector<int
 }
 
 } // namespace
+
+std::vector<int> split_lanes(int lanes, int exit_lanes, const std::vector<bool>& goes_on) {
+    // Equal shares: block i starts at the first exit lane whose centre lies in lane i's share.
+    std::vector<int> centre(static_cast<size_t>(lanes) + 1, exit_lanes);
+    centre[0] = 0;
+    for (int i = 1; i < lanes; ++i) {
+        int t = 0;
+        while ((2 * t + 1) * lanes / (2 * exit_lanes) < i) ++t;
+        centre[static_cast<size_t>(i)] = t;
+    }
+    std::vector<int> best = centre, cut(static_cast<size_t>(lanes) + 1);
+    int best_served = -1, best_distance = 0;
+    cut[0] = 0;
+    cut[static_cast<size_t>(lanes)] = exit_lanes;
+    // Every cut: first[1] < ... < first[lanes - 1], each block at least one lane.
+    std::function<void(int)> walk = [&](int i) {
+        if (i == lanes) {
+            int served = 0, distance = 0;
+            for (int b = 0; b < lanes; ++b) {
+                bool any = goes_on.empty();
+                for (int t = cut[static_cast<size_t>(b)]; t < cut[static_cast<size_t>(b) + 1] && !any; ++t) any = goes_on[static_cast<size_t>(t)];
+                served += any;
+                distance += std::abs(cut[static_cast<size_t>(b)] - centre[static_cast<size_t>(b)]);
+            }
+            if (served > best_served || (served == best_served && distance < best_distance)) {
+                best_served = served;
+                best_distance = distance;
+                best = cut;
+            }
+            return;
+        }
+        for (int t = cut[static_cast<size_t>(i) - 1] + 1; t <= exit_lanes - (lanes - i); ++t) {
+            cut[static_cast<size_t>(i)] = t;
+            walk(i + 1);
+        }
+    };
+    walk(1);
+    return best;
+}
 
 LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
                              const Timing& timing, const Classifier& classify) {
@@ -199,10 +257,23 @@ LanePatch lane_patch(const net::Network& net, const LanePlan& plan) {
         // Out of the widened edge: each movement from its lanes.
         for (const auto* c : net.connections_from(w.edge)) {
             removed.insert({c->from, c->to, c->from_lane, c->to_lane});
+            bool signalised = !c->tl.empty();
+            // Which lanes of the exit go straight on at its end: the layout of a widened exit,
+            // else the map's connections.
+            int exit_lanes = lanes_after(c->to);
+            std::vector<bool> goes_on(static_cast<size_t>(exit_lanes), false);
+            if (auto next = widened.find(c->to); next != widened.end()) {
+                if (auto t = next->second->lanes_of.find('T'); t != next->second->lanes_of.end())
+                    for (int lane : t->second) goes_on[static_cast<size_t>(lane)] = true;
+            } else {
+                for (const auto* n : net.connections_from(c->to))
+                    if (movement_of(*n) == 'T' && n->from_lane < exit_lanes) goes_on[static_cast<size_t>(n->from_lane)] = true;
+            }
+            if (std::none_of(goes_on.begin(), goes_on.end(), [](bool b) { return b; })) goes_on.clear();
             char m = movement_of(*c);
             auto lanes = w.lanes_of.find(m);
             if (lanes == w.lanes_of.end() || lanes->second.empty()) continue;
-            for (auto [from_lane, to_lane] : lane_links(m, lanes->second, lanes_after(c->to), widened.count(c->to) > 0))
+            for (auto [from_lane, to_lane] : lane_links(m, lanes->second, exit_lanes, widened.count(c->to) > 0, signalised, goes_on))
                 added.insert({c->from, c->to, from_lane, to_lane});
         }
         // Into it, from edges that are not widened themselves (those connect from their lanes):
@@ -227,7 +298,7 @@ LanePatch lane_patch(const net::Network& net, const LanePlan& plan) {
                     if (!connected.count(lane) && net.find_edge(key.first)->lanes[static_cast<size_t>(lane)].allows_passenger())
                         lane_set.insert(lane);
             }
-            for (auto [from_lane, to_lane] : lane_links(key.second, {lane_set.begin(), lane_set.end()}, w.lanes_after, true))
+            for (auto [from_lane, to_lane] : lane_links(key.second, {lane_set.begin(), lane_set.end()}, w.lanes_after, true, false, {}))
                 added.insert({key.first, w.edge, from_lane, to_lane});
         }
     }

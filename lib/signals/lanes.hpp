@@ -71,6 +71,17 @@ struct LanePlan {
 LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
                              const Timing& timing, const Classifier& classify);
 
+// `exit_lanes` exit lanes cut into `lanes` contiguous blocks, one per lane from the right: block
+// i is [first[i], first[i + 1]) of the result (exit_lanes >= lanes). Of all the cuts, the one in
+// which most lanes have an exit lane that goes straight on at the next junction (`goes_on`, per
+// exit lane; empty: all do), and among those the one nearest equal shares (each exit lane to
+// the lane whose share of the width holds its centre: 2 onto 5 gives 0 -> 0-1, 1 -> 2-4). So
+// where the next junction's through lanes are exit lanes 2 and 3 of R R T T L (0415
+// eastbound), 2 onto 5 gives 0 -> 0-2, 1 -> 3-4: both lanes keep a through lane, where equal
+// shares would feed both through lanes from lane 1 alone. Lanes fanning out through a signalised
+// junction are connected so (see lane_patch).
+std::vector<int> split_lanes(int lanes, int exit_lanes, const std::vector<bool>& goes_on);
+
 // The netconvert patch for `plan` on `net`: an edge file (the new lane counts) and a connection
 // file (the old connections of and into each widened edge deleted, the new ones added).
 struct LanePatch {

@@ -251,6 +251,15 @@ TEST(ChattanoogaSignals, StopBarLanesComeFromSynchro) {
     auto net = net::Network::load(out);
     for (const auto& e : c.net.edges())
         if (!e.is_internal()) EXPECT_NE(net.find_edge(e.id), nullptr) << e.id;
+    // 0414 eastbound's two through lanes fan out onto 0415's five (R R T T L) without sharing an
+    // exit lane, each with a through lane of 0415.
+    const auto* eb14 = find("0414", "EB");
+    const auto* eb15 = find("0415", "EB");
+    ASSERT_TRUE(eb14 && eb15);
+    std::map<int, std::set<int>> fan;
+    for (const auto* con : net.connections_from(eb14->edge))
+        if (con->to == eb15->edge) fan[con->from_lane].insert(con->to_lane);
+    EXPECT_EQ(fan, (std::map<int, std::set<int>>{{0, {0, 1, 2}}, {1, {3, 4}}}));
     EXPECT_EQ(net.find_edge(wb15->edge)->lanes.size(), 5u);
     EXPECT_EQ(net.find_edge(wb14->edge)->lanes.size(), 4u);
     std::set<std::pair<int, int>> through;

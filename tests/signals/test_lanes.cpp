@@ -175,6 +175,22 @@ TEST(Lanes, AnApproachWithTheTimingsLaneCountIsLaidOutAnewWhereATurnHasMoreLanes
     EXPECT_EQ(find(plan, "WB"), nullptr);
 }
 
+TEST(Lanes, LanesFanningOutShareNoExitLaneAndEachKeepsOneThatGoesOn) {
+    // Equal shares: each exit lane to the lane whose share holds its centre.
+    EXPECT_EQ(signals::split_lanes(2, 5, {}), (std::vector<int>{0, 2, 5}));
+    EXPECT_EQ(signals::split_lanes(2, 3, {}), (std::vector<int>{0, 1, 3}));
+    EXPECT_EQ(signals::split_lanes(3, 5, {}), (std::vector<int>{0, 2, 3, 5}));
+    EXPECT_EQ(signals::split_lanes(2, 2, {}), (std::vector<int>{0, 1, 2}));
+    EXPECT_EQ(signals::split_lanes(1, 4, {}), (std::vector<int>{0, 4}));
+    // 0415 eastbound, R R T T L: equal shares would give lane 0 no through lane.
+    EXPECT_EQ(signals::split_lanes(2, 5, {false, false, true, true, false}), (std::vector<int>{0, 3, 5}));
+    // Through lanes on the left: the cut moves the other way.
+    EXPECT_EQ(signals::split_lanes(2, 4, {false, false, true, true}), (std::vector<int>{0, 3, 4}));
+    // One lane that goes on: only one lane can have it, and the shares stay equal.
+    EXPECT_EQ(signals::split_lanes(2, 4, {false, false, false, true}), (std::vector<int>{0, 2, 4}));
+    EXPECT_EQ(signals::split_lanes(2, 4, {true, true, false, false}), (std::vector<int>{0, 1, 4}));
+}
+
 TEST(Lanes, ABadLaneCountNamesFileLineAndColumn) {
     fs::path dir = test::scratch_dir("signals_lanes_bad");
     std::string text = read_file(fixture("cross-lanes.utdf.csv"));
