@@ -13,7 +13,8 @@
 // (Shared), or the outermost lane when there is no through lane; a U-turn uses the leftmost.
 // Through lanes spread evenly over the exit edge's lanes, each lane onto the exit lanes under its
 // share of the width (2 onto 5: 0 -> 0-2, 1 -> 2-4; 3 onto 2: 0 -> 0, 1 -> 0 and 1, 2 -> 1); left turns go onto the exit's left lanes, right turns onto its right
-// lanes. Onto a widened edge (the connections into it are rebuilt too) every movement spreads
+// lanes. Through a signalised junction lanes fanning out onto at least as many exit lanes share
+// none (split_lanes): both links would be 'G', and SUMO lets two 'G' streams meet on one lane. Onto a widened edge (the connections into it are rebuilt too) every movement spreads
 // over all its lanes, because a vehicle has no room to change lanes on the short approach edges
 // OSM leaves between junctions: it must reach the lane of its next turn at the junction before.
 // An approach with as many lanes as the timing is laid out anew (its connections out, not its

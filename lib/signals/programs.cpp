@@ -435,8 +435,9 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
             // to another 'G' link: two lanes that merge into one behind the junction (with both
             // 'G' SUMO lets them drive into each other and brakes at 9 m/s^2 when it notices;
             // netconvert's programs make one 'g'). A lane that fans out over several exit lanes
-            // (lanes.hpp) keeps its 'G': its vehicles take the freer exit lane, and yielding
-            // there cost 0414 eastbound a tenth of its through flow.
+            // keeps its 'G': its vehicles can take the exit lane no other lane feeds (lanes.hpp:
+            // 3 onto 2 gives 0 -> 0, 1 -> 0 and 1, 2 -> 1), and as 'g' it waited for them all (with
+            // the overlapping fan-outs of the time, 0414 eastbound lost a tenth of its through flow).
             if (requests) {
                 for (int i = 0; i < n_links; ++i) {
                     if (state[static_cast<size_t>(i)] != 'G') continue;
