@@ -237,7 +237,9 @@ TEST(ChattanoogaSignals, StopBarLanesComeFromSynchro) {
     // out anew: Synchro's left turn has the left lane and the through lane it shares, the map's
     // the left lane alone.
     for (const auto& w : plan.approaches)
-        if (w.intersection == "0413") EXPECT_EQ(w.approach, "SB");
+        if (w.intersection == "0413") {
+            EXPECT_EQ(w.approach, "SB");
+        }
     const auto* sb13 = find("0413", "SB");
     ASSERT_NE(sb13, nullptr);
     EXPECT_TRUE(sb13->relaid);
@@ -250,7 +252,9 @@ TEST(ChattanoogaSignals, StopBarLanesComeFromSynchro) {
     signals::apply_lane_plan(c.net, plan, out);
     auto net = net::Network::load(out);
     for (const auto& e : c.net.edges())
-        if (!e.is_internal()) EXPECT_NE(net.find_edge(e.id), nullptr) << e.id;
+        if (!e.is_internal()) {
+            EXPECT_NE(net.find_edge(e.id), nullptr) << e.id;
+        }
     // 0414 eastbound's two through lanes fan out onto 0415's five (R R T T L) without sharing an
     // exit lane, each with a through lane of 0415.
     const auto* eb14 = find("0414", "EB");

@@ -152,7 +152,9 @@ TEST(Programs, TheCycleIsThePlansAndTheSequenceStartsAtTheCoordinatedPhases) {
     as_written.gap_occupancy = 0;
     const signals::ProgramSet written = cross.build(as_written);
     for (const auto& [key, value] : written.programs.at(0).params)
-        if (key == "max-gap:W2C_0") EXPECT_EQ(value, "3");
+        if (key == "max-gap:W2C_0") {
+            EXPECT_EQ(value, "3");
+        }
 }
 
 TEST(Programs, WithoutRightTurnOnRedRightTurnsWaitForTheirPhase) {
