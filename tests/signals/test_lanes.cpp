@@ -134,12 +134,9 @@ TEST(Lanes, AShortExitStubGetsTheThroughLanesItLeadsOn) {
 
     // A stub as long as a lane drop needs is a bottleneck of the map's, and stays.
     fs::path long_dir = test::scratch_dir("signals_lanes_long_exit");
-    std::string edges = read_file(test::source_dir() / "data" / "fixtures" / "cross-stub.edg.xml");
-    std::string nodes = read_file(test::source_dir() / "data" / "fixtures" / "cross-stub.nod.xml");
-    nodes.replace(nodes.find("x=\"10\""), 6, "x=\"60\"");
-    std::ofstream(long_dir / "n.nod.xml") << nodes;
-    std::ofstream(long_dir / "e.edg.xml") << edges;
-    sumo::run_tool("netconvert", {"-n", (long_dir / "n.nod.xml").string(), "-e", (long_dir / "e.edg.xml").string(), "-o",
+    fs::path sources = test::source_dir() / "data" / "fixtures";
+    fs::path nodes = test::write_edited(sources / "cross-stub.nod.xml", long_dir / "n.nod.xml", {{"x=\"10\"", "x=\"60\""}});
+    sumo::run_tool("netconvert", {"-n", nodes.string(), "-e", (sources / "cross-stub.edg.xml").string(), "-o",
                                   (long_dir / "net.net.xml").string(), "--no-warnings", "true"});
     cross.net = net::Network::load(long_dir / "net.net.xml");
     EXPECT_EQ(find(cross.plan(), "EB exit"), nullptr);
@@ -150,10 +147,9 @@ TEST(Lanes, AnApproachWithTheTimingsLaneCountIsLaidOutAnewWhereATurnHasMoreLanes
     // two lanes, as the map has, but the left turn on both where the map has it on lane 1 only.
     Cross cross;
     fs::path dir = test::scratch_dir("signals_lanes_relaid");
-    std::string text = read_file(fixture("cross-lanes.utdf.csv"));
-    text.replace(text.find("Lanes,7,0,1,1,1,2,0,1,2,1,1,1,0"), 31, "Lanes,7,0,1,1,1,2,0,1,1,0,1,1,0");
-    text.replace(text.find("Shared,7,0,1,,0,2,,0,0,,0,2,"), 28, "Shared,7,0,1,,0,2,,0,1,,0,2,");
-    std::ofstream(dir / "timing.csv") << text;
+    test::write_edited(fixture("cross-lanes.utdf.csv"), dir / "timing.csv",
+                       {{"Lanes,7,0,1,1,1,2,0,1,2,1,1,1,0", "Lanes,7,0,1,1,1,2,0,1,1,0,1,1,0"},
+                        {"Shared,7,0,1,,0,2,,0,0,,0,2,", "Shared,7,0,1,,0,2,,0,1,,0,2,"}});
     cross.timing = signals::read_utdf(dir / "timing.csv");
     auto plan = cross.plan();
     const auto* eb = find(plan, "EB");
@@ -193,9 +189,7 @@ TEST(Lanes, LanesFanningOutShareNoExitLaneAndEachKeepsOneThatGoesOn) {
 
 TEST(Lanes, ABadLaneCountNamesFileLineAndColumn) {
     fs::path dir = test::scratch_dir("signals_lanes_bad");
-    std::string text = read_file(fixture("cross-lanes.utdf.csv"));
-    text.replace(text.find("Shared,7,0,1,"), 13, "Shared,7,0,5,");
-    std::ofstream(dir / "bad.csv") << text;
+    test::write_edited(fixture("cross-lanes.utdf.csv"), dir / "bad.csv", {{"Shared,7,0,1,", "Shared,7,0,5,"}});
     try {
         signals::read_utdf(dir / "bad.csv");
         FAIL() << "expected an InputError";

@@ -213,10 +213,8 @@ TEST(Programs, AnUnsignalisedJunctionCannotBeMapped) {
 TEST(Programs, TimingWhoseMovementsTheJunctionLacksCannotBeMapped) {
     // Only diagonal approaches: nothing on the cross carries them.
     fs::path dir = test::scratch_dir("signals_diagonal");
-    std::string text = read_file(fixture("cross.utdf.csv"));
-    text.replace(text.find("NBL,NBT,NBR,SBL,SBT,SBR,EBL,EBT,EBR,WBL,WBT,WBR"), 47,
-                 "NEL,NET,NER,SWL,SWT,SWR,SEL,SET,SER,NWL,NWT,NWR");
-    std::ofstream(dir / "timing.csv") << text;
+    test::write_edited(fixture("cross.utdf.csv"), dir / "timing.csv",
+                       {{"NBL,NBT,NBR,SBL,SBT,SBR,EBL,EBT,EBR,WBL,WBT,WBR", "NEL,NET,NER,SWL,SWT,SWR,SEL,SET,SER,NWL,NWT,NWR"}});
     Cross cross;
     cross.timing = signals::read_utdf(dir / "timing.csv");
     signals::ProgramSet set = cross.build();
@@ -236,9 +234,7 @@ TEST(Programs, TheFileNamesTheTlAndTheNewProgram) {
 TEST(Programs, TimingThatCrossesThroughStreamsKeepsNetconvertsProgram) {
     // NBT in phase 2 with EBT: two crossing throughs green together cannot be served.
     fs::path dir = test::scratch_dir("signals_crossing_throughs");
-    std::string text = read_file(fixture("cross.utdf.csv"));
-    text.replace(text.find("Phase1,7,,8,8"), 13, "Phase1,7,,2,8");
-    std::ofstream(dir / "timing.csv") << text;
+    test::write_edited(fixture("cross.utdf.csv"), dir / "timing.csv", {{"Phase1,7,,8,8", "Phase1,7,,2,8"}});
     Cross cross;
     cross.timing = signals::read_utdf(dir / "timing.csv");
     signals::ProgramSet set = cross.build();

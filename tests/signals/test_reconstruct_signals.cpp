@@ -56,9 +56,7 @@ TEST(ReconstructSignals, ATimingFileWithoutTheSiteKeepsNetconvertsProgram) {
 
 TEST(ReconstructSignals, ABadTimingFileFailsWithNoScenarioLeft) {
     fs::path dir = test::scratch_dir("reconstruct_signals_bad");
-    std::string text = read_file(fixture("signals/crossing.utdf.csv"));
-    text.replace(text.find("MaxGreen,X1,10"), 14, "MaxGreen,X1,1o");
-    std::ofstream(dir / "bad.csv") << text;
+    test::write_edited(fixture("signals/crossing.utdf.csv"), dir / "bad.csv", {{"MaxGreen,X1,10", "MaxGreen,X1,1o"}});
     try {
         reconstruct::run(crossing_config(dir / "out", dir / "bad.csv"));
         FAIL() << "expected an InputError";
@@ -74,11 +72,9 @@ TEST(ReconstructSignals, LanesDriversAndSplitsFromTheTimingAreRecorded) {
     fs::path dir = test::scratch_dir("reconstruct_signals_lanes");
     // The crossing's timing with two through lanes eastbound and westbound (the map has one per
     // direction on that road, plus the left lane) and Synchro's IdealFlow.
-    std::string text = read_file(fixture("signals/crossing.utdf.csv"));
-    const std::string lanes = "Lanes,X1,0,1,0,0,1,0,1,1,0,1,1,0";
-    text.replace(text.find(lanes), lanes.size(),
-                 "Lanes,X1,0,1,0,0,1,0,1,2,0,1,2,0\nIdealFlow,X1,1900,1900,1900,1900,1900,1900,1900,1900,1900,1900,1900,1900");
-    std::ofstream(dir / "timing.csv") << text;
+    test::write_edited(fixture("signals/crossing.utdf.csv"), dir / "timing.csv",
+                       {{"Lanes,X1,0,1,0,0,1,0,1,1,0,1,1,0",
+                         "Lanes,X1,0,1,0,0,1,0,1,2,0,1,2,0\nIdealFlow,X1,1900,1900,1900,1900,1900,1900,1900,1900,1900,1900,1900,1900"}});
     auto config = crossing_config(dir / "out", dir / "timing.csv");
     config.resplit = true;
     auto result = reconstruct::run(config);

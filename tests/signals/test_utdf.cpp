@@ -124,9 +124,8 @@ TEST(Utdf, AMalformedBrpIsLocated) {
 TEST(Utdf, APhaseWithoutTimingIsLocatedAtTheLaneGroup) {
     // NBT is served by phase 3, whose BRP is blank.
     fs::path file = variant("utdf_missing_phase", 23, "BRP,7,111,112,,212,121,122,221,222,,,,");
-    std::string text = read_file(file);
     // Also point NBT at phase 3 (line 6 is the Phase1 row).
-    std::ofstream(file) << text.replace(text.find("Phase1,7,,8,8"), 13, "Phase1,7,,3,8");
+    test::write_edited(file, file, {{"Phase1,7,,8,8", "Phase1,7,,3,8"}});
     InputError e = expect_input_error([&] { signals::read_utdf(file); });
     EXPECT_EQ(e.line(), 6);
     EXPECT_EQ(e.field(), "NBT");

@@ -1,6 +1,10 @@
 #include "support/fixtures.hpp"
 
+#include "core/output.hpp"
 #include "sumo/tools.hpp"
+
+#include <fstream>
+#include <stdexcept>
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -51,6 +55,18 @@ fs::path scratch_dir(const std::string& name) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
+}
+
+fs::path write_edited(const fs::path& source, const fs::path& out, const Edits& edits) {
+    std::string text = read_file(source);
+    for (const auto& [from, to] : edits) {
+        auto at = text.find(from);
+        if (at == std::string::npos)
+            throw std::runtime_error("write_edited: '" + from + "' is not in " + source.string());
+        text.replace(at, from.size(), to);
+    }
+    std::ofstream(out) << text;
+    return out;
 }
 
 fs::path chattanooga_dir() { return shared_dir() / "data" / "chattanooga_shallowford"; }

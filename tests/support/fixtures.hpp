@@ -3,6 +3,7 @@
 // paths to the repository and to ../shared, and the rule for the real data.
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace crossroads::test {
@@ -18,6 +19,13 @@ std::filesystem::path fixture_net(const std::string& name);
 
 // A fresh empty scratch directory under build/fixtures/scratch/<name>.
 std::filesystem::path scratch_dir(const std::string& name);
+
+// Writes `source` to `out` (which may be `source`) with each edit's first text replaced by its
+// second, at its first occurrence, and returns `out`. An edit whose text the file lacks throws,
+// so a changed fixture cannot make a test edit nothing.
+using Edits = std::vector<std::pair<std::string, std::string>>;
+std::filesystem::path write_edited(const std::filesystem::path& source, const std::filesystem::path& out,
+                                   const Edits& edits);
 
 // The Chattanooga corridor in ../shared/data/chattanooga_shallowford. Returns an empty path
 // when it is absent; a test then calls GTEST_SKIP() unless CI=true, where it must fail
