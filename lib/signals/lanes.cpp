@@ -252,28 +252,33 @@ LanePatch lane_patch(const net::Network& net, const LanePlan& plan) {
         return e ? static_cast<int>(e->lanes.size()) : 1;
     };
 
+    // Which lanes of an exit go straight on at its end: the layout of a widened exit, else the
+    // map's connections (empty where none does).
+    auto goes_on = [&](const std::string& exit, int exit_lanes) {
+        std::vector<bool> out(static_cast<size_t>(exit_lanes), false);
+        if (auto next = widened.find(exit); next != widened.end()) {
+            if (auto t = next->second->lanes_of.find('T'); t != next->second->lanes_of.end())
+                for (int lane : t->second) out[static_cast<size_t>(lane)] = true;
+        } else {
+            for (const auto* n : net.connections_from(exit))
+                if (movement_of(*n) == 'T' && n->from_lane < exit_lanes) out[static_cast<size_t>(n->from_lane)] = true;
+        }
+        if (std::none_of(out.begin(), out.end(), [](bool b) { return b; })) out.clear();
+        return out;
+    };
+
     std::set<LaneLink> removed, added;
     for (const auto& w : plan.approaches) {
         // Out of the widened edge: each movement from its lanes.
         for (const auto* c : net.connections_from(w.edge)) {
             removed.insert({c->from, c->to, c->from_lane, c->to_lane});
-            bool signalised = !c->tl.empty();
-            // Which lanes of the exit go straight on at its end: the layout of a widened exit,
-            // else the map's connections.
-            int exit_lanes = lanes_after(c->to);
-            std::vector<bool> goes_on(static_cast<size_t>(exit_lanes), false);
-            if (auto next = widened.find(c->to); next != widened.end()) {
-                if (auto t = next->second->lanes_of.find('T'); t != next->second->lanes_of.end())
-                    for (int lane : t->second) goes_on[static_cast<size_t>(lane)] = true;
-            } else {
-                for (const auto* n : net.connections_from(c->to))
-                    if (movement_of(*n) == 'T' && n->from_lane < exit_lanes) goes_on[static_cast<size_t>(n->from_lane)] = true;
-            }
-            if (std::none_of(goes_on.begin(), goes_on.end(), [](bool b) { return b; })) goes_on.clear();
             char m = movement_of(*c);
             auto lanes = w.lanes_of.find(m);
             if (lanes == w.lanes_of.end() || lanes->second.empty()) continue;
-            for (auto [from_lane, to_lane] : lane_links(m, lanes->second, exit_lanes, widened.count(c->to) > 0, signalised, goes_on))
+            bool signalised = !c->tl.empty();
+            int exit_lanes = lanes_after(c->to);
+            for (auto [from_lane, to_lane] : lane_links(m, lanes->second, exit_lanes, widened.count(c->to) > 0, signalised,
+                                                        signalised ? goes_on(c->to, exit_lanes) : std::vector<bool>{}))
                 added.insert({c->from, c->to, from_lane, to_lane});
         }
         // Into it, from edges that are not widened themselves (those connect from their lanes):
