@@ -10,6 +10,7 @@
 #include <numeric>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 namespace crossroads::signals {
 namespace fs = std::filesystem;
@@ -417,14 +418,12 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
             set.warnings.push_back("signals: intersection " + site.intersection + " (signal " + signal_id + "): " + n);
 
         // Whether link i's lane has another link onto the same exit edge.
-        auto fans_out = [&](int i) {
-            auto a = links.find(i);
-            if (a == links.end()) return false;
-            for (const auto& [j, c] : links)
-                if (j != i && c->from == a->second->from && c->from_lane == a->second->from_lane && c->to == a->second->to)
-                    return true;
-            return false;
-        };
+        std::vector<bool> fans_out(static_cast<size_t>(n_links), false);
+        {
+            std::map<std::tuple<std::string, int, std::string>, int> onto;  // (from, lane, to) -> links
+            for (const auto& [i, c] : links) ++onto[{c->from, c->from_lane, c->to}];
+            for (const auto& [i, c] : links) fans_out[static_cast<size_t>(i)] = onto[{c->from, c->from_lane, c->to}] > 1;
+        }
         // States: green stages, then yellow and all-red steps towards the next stage.
         auto stage_state = [&](const Stage& s) {
             std::string state(static_cast<size_t>(n_links), 'r');
@@ -445,7 +444,7 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
                     for (int j = 0; j < n_links; ++j) {
                         if (j == i || state[static_cast<size_t>(j)] != 'G') continue;
                         bool crosses_through = turn && plan[static_cast<size_t>(j)].through && foes(*single, i, j);
-                        if (crosses_through || (responds(*single, i, j) && !fans_out(i))) {
+                        if (crosses_through || (responds(*single, i, j) && !fans_out[static_cast<size_t>(i)])) {
                             state[static_cast<size_t>(i)] = 'g';
                             break;
                         }
