@@ -109,7 +109,8 @@ void write_counted_programs(const net::Network& net, const counts::Table& period
         if (counted.timing.find(signals::timing_id(site))) timed.push_back(site);
     signals::ProgramSet programs = signals::build_programs(net, timed, counted.timing, movements::classify_site, build);
     programs.made_from = "the counted flows (docs/signals.md)";
-    for (auto& w : signals::check_greens(net, programs, false)) result.warnings.push_back(std::move(w));
+    // no two crossing links green together: ours (an error), netconvert's that stay (a warning)
+    for (auto& w : signals::check_greens(net, programs)) result.warnings.push_back(std::move(w));
     signals::write_tls(programs, tls);
     result.warnings.insert(result.warnings.end(), counted.notes.begin(), counted.notes.end());
     result.warnings.insert(result.warnings.end(), programs.warnings.begin(), programs.warnings.end());

@@ -68,7 +68,7 @@ std::vector<ConflictingGreen> conflicting_greens(const net::Network& net, const 
     return out;
 }
 
-std::vector<std::string> check_greens(const net::Network& net, const ProgramSet& set, bool ours_fatal) {
+std::vector<std::string> check_greens(const net::Network& net, const ProgramSet& set) {
     std::vector<std::string> warnings;
     std::set<std::string> replaced;
     for (const auto& program : set.programs) {
@@ -77,11 +77,10 @@ std::vector<std::string> check_greens(const net::Network& net, const ProgramSet&
         for (const auto& phase : program.phases) states.push_back(phase.state);
         auto found = conflicting_greens(net, program.tl_id, program.program_id, states);
         if (found.empty()) continue;
-        std::string message = "signals: the program written for intersection " + program.intersection +
-                              " is wrong (a bug in lib/signals): " + found.front().describe() + " (" +
-                              std::to_string(found.size()) + " such pairs in all)";
-        if (ours_fatal) throw Error(message);
-        warnings.push_back(message);
+        // Exit 1: the program writer broke its own rule (programs.hpp "Link states").
+        throw Error("signals: the program written for intersection " + program.intersection +
+                    " is wrong (a bug in lib/signals): " + found.front().describe() + " (" +
+                    std::to_string(found.size()) + " such pairs in all)");
     }
     for (const auto& logic : net.tl_logics()) {
         if (replaced.count(logic.id)) continue;

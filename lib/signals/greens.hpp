@@ -31,8 +31,7 @@ std::vector<ConflictingGreen> conflicting_greens(const net::Network& net, const 
 // (exit 1). One in the net's own programs (netconvert's, or those of a given .net.xml such as a
 // real-data twin, where 's' right turns meet 'G' foes) is returned as a warning per light, naming
 // the phase and links: the map is the user's, and its collisions are counted and classified.
-// `ours_fatal` false makes a conflict in ours a warning too: the programs timed from the counts
-// (counted.hpp) are new, and one pair at Chattanooga's 0415 is still open (issue 13's note).
-std::vector<std::string> check_greens(const net::Network& net, const ProgramSet& set, bool ours_fatal = true);
+// Ours are those of a timing file and those timed from the counts (counted.hpp) alike.
+std::vector<std::string> check_greens(const net::Network& net, const ProgramSet& set);
 
 } // namespace crossroads::signals

@@ -10,7 +10,6 @@
 #include <numeric>
 #include <optional>
 #include <sstream>
-#include <tuple>
 
 namespace crossroads::signals {
 namespace fs = std::filesystem;
@@ -406,26 +405,20 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
         for (const auto& n : notes)
             set.warnings.push_back("signals: intersection " + site.intersection + " (signal " + signal_id + "): " + n);
 
-        // Whether link i's lane has another link onto the same exit edge.
-        std::vector<bool> fans_out(static_cast<size_t>(n_links), false);
-        {
-            std::map<std::tuple<std::string, int, std::string>, int> onto;  // (from, lane, to) -> links
-            for (const auto& [i, c] : links) ++onto[{c->from, c->from_lane, c->to}];
-            for (const auto& [i, c] : links) fans_out[static_cast<size_t>(i)] = onto[{c->from, c->from_lane, c->to}] > 1;
-        }
         // States: green stages, then yellow and all-red steps towards the next stage.
         auto stage_state = [&](const Stage& s) {
             std::string state(static_cast<size_t>(n_links), 'r');
             for (int i = 0; i < n_links; ++i)
                 state[static_cast<size_t>(i)] = green_state(plan[static_cast<size_t>(i)], s.phases, options.right_turn_on_red);
-            // A green turn that crosses a 'G' through stream yields, and so does a green link that
-            // is its lane's only way onto its exit and that the junction's own logic makes yield
-            // to another 'G' link: two lanes that merge into one behind the junction (with both
-            // 'G' SUMO lets them drive into each other and brakes at 9 m/s^2 when it notices;
-            // netconvert's programs make one 'g'). A lane that fans out over several exit lanes
-            // keeps its 'G': its vehicles can take the exit lane no other lane feeds (lanes.hpp:
-            // 3 onto 2 gives 0 -> 0, 1 -> 0 and 1, 2 -> 1), and as 'g' it waited for them all (with
-            // the overlapping fan-outs of the time, 0414 eastbound lost a tenth of its through flow).
+            // A green turn that crosses a 'G' through stream yields, and so does every green link
+            // that the junction's own logic makes yield to another 'G' link: two lanes that merge
+            // into one exit lane behind the junction (with both 'G' SUMO lets them drive into each
+            // other and brakes at 9 m/s^2 when it notices; netconvert's programs make one 'g').
+            // That holds for a link of a lane that fans out over several exit lanes too: only
+            // the link onto the shared exit lane yields, the lane's other links keep their 'G'
+            // (a map's 2 lanes onto 3 as 0 -> 0 and 1, 1 -> 1 and 2 merge at exit lane 1; the
+            // stop-bar lanes of lanes.hpp fan out onto exit lanes of their own and never yield).
+            // This is the rule greens.hpp checks, so no program we write fails it.
             if (requests) {
                 for (int i = 0; i < n_links; ++i) {
                     if (state[static_cast<size_t>(i)] != 'G') continue;
@@ -433,7 +426,7 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
                     for (int j = 0; j < n_links; ++j) {
                         if (j == i || state[static_cast<size_t>(j)] != 'G') continue;
                         bool crosses_through = turn && plan[static_cast<size_t>(j)].through && single->foes(i, j);
-                        if (crosses_through || (single->yields(i, j) && !fans_out[static_cast<size_t>(i)])) {
+                        if (crosses_through || single->yields(i, j)) {
                             state[static_cast<size_t>(i)] = 'g';
                             break;
                         }

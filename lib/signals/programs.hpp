@@ -31,7 +31,9 @@
 //   keeps its nominal length; actuation changes the cycle and the coordination drifts (SUMO
 //   1.15's `coordinated` actuated mode is not used).
 // - Link states: a link whose movement is protected in a running phase is 'G', permitted is
-//   'g'; a green link that conflicts (net foes) with a 'G' through link is lowered to 'g'.
+//   'g'; a green turn that conflicts (net foes) with a 'G' through link, and any green link
+//   that the junction's <request> makes yield to a 'G' link (lanes merging onto one exit lane),
+//   is lowered to 'g', so that no two foes are 'G' together (the check of greens.hpp).
 //   Right turns on red are 's' (stop, then go when clear) where Allow RTOR = 1, 'r' otherwise.
 //   Links of no timed movement follow a movement of the same approach: a U-turn follows the
 //   left, anything else the through, as 'g' (a right turn that Synchro folds into the through

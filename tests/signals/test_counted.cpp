@@ -2,8 +2,10 @@
 // programs (signals/lights.hpp), against hand computations on the cross fixture.
 #include "signals/counted.hpp"
 
+#include "core/errors.hpp"
 #include "movements/movements.hpp"
 #include "net/network.hpp"
+#include "signals/greens.hpp"
 #include "signals/lanes.hpp"
 #include "signals/lights.hpp"
 #include "signals/programs.hpp"
@@ -14,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace fs = std::filesystem;
 using namespace crossroads;
@@ -155,6 +158,35 @@ TEST(CountedTiming, ProgramsOfTheCrossAddUpAndFollowThePhases) {
     for (const auto& phase : p.phases)
         if (phase.green()) greens.push_back(phase.name);
     EXPECT_EQ(greens, (std::vector<std::string>{"2+5", "2+6", "4+8"}));
+}
+
+TEST(CountedTiming, OverlappingFansOfThroughLanesGreenNoTwoFoes) {
+    // The eastbound lanes fan out as 0 -> 0 and 1, 1 -> 1 and 2 (cross-fan): both reach exit lane
+    // 1, and the junction's logic makes lane 0's link there yield to lane 1's. With both 'G' the
+    // two streams would meet on exit lane 1 (Chattanooga 0415 westbound, links 8 and 9): the link
+    // that yields is 'g', the lanes' other links keep their 'G', and the check passes.
+    auto net = net::Network::load(test::fixture_net("cross-fan"));
+    signals::CountedTimingOptions options;
+    options.add_lanes = false;
+    auto counted = signals::timing_from_counts(net, {kSite}, {{"site-c", kFlows}}, movements::classify_site, options);
+    auto set = signals::build_programs(net, {kSite}, counted.timing, movements::classify_site);
+    ASSERT_EQ(set.programs.size(), 1u) << (set.kept.empty() ? "" : set.kept.front().reason);
+    std::map<std::pair<int, int>, int> link;  // (from lane, to lane) -> tl link index
+    for (const auto& c : net.connections())
+        if (c.from == "W2C" && c.to == "C2E") link[{c.from_lane, c.to_lane}] = c.link_index;
+    ASSERT_EQ(link.size(), 4u);
+    const signals::ProgramPhase* through = nullptr;
+    for (const auto& phase : set.programs[0].phases)
+        if (phase.name == "2+6") through = &phase;
+    ASSERT_TRUE(through);
+    auto state = [&](int from, int to) { return through->state[static_cast<size_t>(link.at({from, to}))]; };
+    EXPECT_EQ(state(0, 1), 'g') << through->state;
+    EXPECT_EQ(state(1, 1), 'G') << through->state;
+    EXPECT_EQ(state(0, 0), 'G') << through->state;
+    EXPECT_EQ(state(1, 2), 'G') << through->state;
+    EXPECT_NO_THROW(signals::check_greens(net, set));
+    for (const auto& phase : set.programs[0].phases)
+        EXPECT_TRUE(signals::conflicting_greens(net, "C", "utdf", {phase.state}).empty()) << phase.name;
 }
 
 TEST(CountedTiming, UnsignalisedSitesGetNoPlan) {
