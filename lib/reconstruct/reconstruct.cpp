@@ -440,6 +440,19 @@ Result run(const ReconstructConfig& config) {
         result.widened = std::move(lanes.approaches);
         result.counted_timing = std::move(counted.sites);
     }
+    // stage: right turn on red (lib/signals/lights.hpp): where our programs let right turns go on
+    // red, netconvert's right-on-red junction logic makes them yield to every foe (every light
+    // re-guessed: netconvert honours the type only for programs it guesses)
+    if (timing || counted_programs) {
+        auto rtor = signals::right_on_red_junctions(net, result.sites, timing ? &*timing : nullptr);
+        if (!rtor.empty()) {
+            signals::relight(net, {}, true, staged.net(), rtor);
+            net = net::Network::load(staged.net());
+            result.sites = resolve_sites(net, inputs, config);
+            result.movements = movements::map_movements(net, inputs.counts, result.sites);
+        }
+        stage("right turn on red: " + std::to_string(rtor.size()) + " junctions get netconvert's right-on-red logic");
+    }
 
     // stage: drivers (lib/calib): SUMO's default car calibrated to the saturation flow; the
     // demand stage writes it as the default vType of routes.rou.xml (read before any vehicle,

@@ -3,9 +3,16 @@
 #include "signals/lanes.hpp"
 #include "signals/programs.hpp"
 
+#include "core/output.hpp"
+#include "report/svg.hpp"
+
+#include <algorithm>
 #include <set>
 
+#include <unistd.h>
+
 namespace crossroads::signals {
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -51,20 +58,52 @@ std::vector<ForeignProgram> foreign_programs(const net::Network& net) {
     return out;
 }
 
+std::vector<std::string> right_on_red_junctions(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
+                                                const Timing* timing) {
+    std::vector<std::string> out;
+    for (const auto& site : sites) {
+        if (site.junction.empty() || !controlled(net, site.junction)) continue;
+        if (timing) {
+            const Intersection* in = timing->find(timing_id(site));
+            if (!in) continue;
+            bool rtor = std::any_of(in->allow_rtor.begin(), in->allow_rtor.end(), [](const auto& e) { return e.second; }) ||
+                        std::any_of(in->lane_groups.begin(), in->lane_groups.end(),
+                                    [](const LaneGroup& g) { return g.allow_rtor; });
+            if (!rtor) continue;
+        }
+        out.push_back(site.junction);
+    }
+    return out;
+}
+
 void relight(const net::Network& net, const std::vector<std::string>& signalise, bool reguess,
-             const std::filesystem::path& out_net) {
+             const std::filesystem::path& out_net, const std::vector<std::string>& right_on_red) {
     std::set<std::string> lights(signalise.begin(), signalise.end());
     if (reguess)
         for (const auto& c : net.connections())
             if (!c.tl.empty())
                 if (const net::Edge* from = net.find_edge(c.from)) lights.insert(from->to);
+    // The node patch makes those lights itself (netconvert crashes when --tls.set names them too).
+    for (const auto& id : right_on_red) lights.erase(id);
     std::vector<std::string> options;
     if (reguess) options = {"--tls.discard-loaded", "true"};
-    if (!lights.empty()) {
-        options.insert(options.end(), {"--tls.set", join({lights.begin(), lights.end()})});
-        options.insert(options.end(), {"--tls.default-type", "actuated"});
+    if (!lights.empty()) options.insert(options.end(), {"--tls.set", join({lights.begin(), lights.end()})});
+    if (!lights.empty() || !right_on_red.empty()) options.insert(options.end(), {"--tls.default-type", "actuated"});
+    fs::path nodes = out_net.parent_path() / (".right-on-red-" + std::to_string(getpid()) + ".nod.xml");
+    if (!right_on_red.empty()) {
+        std::string xml = "<nodes>\n";
+        for (const auto& id : right_on_red)
+            xml += "    <node id=\"" + report::xml_escape(id) + "\" type=\"traffic_light_right_on_red\"/>\n";
+        write_file_atomic(nodes, xml + "</nodes>\n");
+        options.insert(options.end(), {"--node-files", nodes.string()});
     }
-    rewrite_network(net.path(), options, out_net);
+    try {
+        rewrite_network(net.path(), options, out_net);
+    } catch (...) {
+        fs::remove(nodes);
+        throw;
+    }
+    fs::remove(nodes);
 }
 
 } // namespace crossroads::signals

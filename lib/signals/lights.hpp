@@ -30,7 +30,23 @@ std::vector<ForeignProgram> foreign_programs(const net::Network& net);
 // Writes `net` to `out_net` (netconvert) with `signalise` made traffic lights and, when
 // `reguess`, every loaded program discarded and every light (the old ones and `signalise`)
 // guessed anew as actuated (netconvert cannot discard one light's program alone).
+// `right_on_red` junctions become netconvert's traffic_light_right_on_red (with `reguess`: the
+// type is only honoured for programs netconvert guesses itself).
 void relight(const net::Network& net, const std::vector<std::string>& signalise, bool reguess,
-             const std::filesystem::path& out_net);
+             const std::filesystem::path& out_net, const std::vector<std::string>& right_on_red = {});
+
+// Right turn on red ('s') yields only to the foes its response row names, and netconvert names
+// there only the links that are green together with it in netconvert's own program: never the
+// cross street's through that merges into its exit while the right turn has red. So our programs
+// turn such an 's' into 'r' (programs.hpp), and a right turn at a busy light waits for its own
+// phase (Chattanooga 0414 westbound: 680 veh/h on one lane, red for the off-ramp's 29 s; its
+// queue filled the 87 m to 0415, whose side streets then found no room in their short greens
+// and were teleported). netconvert's junction type traffic_light_right_on_red puts every
+// conflict of a right turn on red into its response row (the right turn yields), so the 's' of
+// our programs is safe there and stays. The junctions of the sites whose timing lets a right
+// turn go on red (`timing`; null: timed from the counts, where every right turn may), that a
+// light controls.
+std::vector<std::string> right_on_red_junctions(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
+                                                const Timing* timing);
 
 } // namespace crossroads::signals

@@ -238,3 +238,34 @@ TEST(Lights, NemaProgramsAreReGuessed) {
     EXPECT_EQ(out.tl_logics()[0].id, "C");
     EXPECT_EQ(out.tl_logics()[0].type, "actuated");
 }
+
+TEST(Lights, RightTurnsOnRedYieldWhereTheJunctionHasRightOnRedLogic) {
+    // The southbound right turn (N2C -> C2W, on the major road) merges with the westbound through
+    // (E2C -> C2W). In netconvert's plain traffic-light logic the turn yields to nothing there
+    // (the two are never green together in its program and the turn has the priority road), so
+    // its 's' during 2+6 would merge blind: the program gives it 'r'. With the right-on-red logic
+    // its row names the through, the turn may go on red, and the program greens no two foes.
+    fs::path dir = test::scratch_dir("lights-right-on-red");
+    auto net = net::Network::load(test::fixture_net("cross"));
+    signals::CountedTimingOptions options;
+    options.add_lanes = false;
+    auto sbr_in_main_street_phase = [&](const net::Network& n) {
+        auto counted = signals::timing_from_counts(n, {kSite}, {{"site-c", kFlows}}, movements::classify_site, options);
+        auto set = signals::build_programs(n, {kSite}, counted.timing, movements::classify_site);
+        EXPECT_NO_THROW(signals::check_greens(n, set));
+        int link = -1;
+        for (const auto& c : n.connections())
+            if (c.from == "N2C" && c.to == "C2W") link = c.link_index;
+        EXPECT_EQ(set.programs.size(), 1u);
+        for (const auto& phase : set.programs.at(0).phases)
+            if (phase.name == "2+6") return phase.state.at(static_cast<size_t>(link));
+        return '?';
+    };
+    EXPECT_EQ(sbr_in_main_street_phase(net), 'r');
+    auto junctions = signals::right_on_red_junctions(net, {kSite}, nullptr);
+    EXPECT_EQ(junctions, std::vector<std::string>{"C"});
+    signals::relight(net, {}, true, dir / "rtor.net.xml", junctions);
+    auto rtor = net::Network::load(dir / "rtor.net.xml");
+    EXPECT_EQ(rtor.find_junction("C")->type, "traffic_light_right_on_red");
+    EXPECT_EQ(sbr_in_main_street_phase(rtor), 's');
+}
