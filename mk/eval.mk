@@ -1,4 +1,4 @@
-# The policy runner's experiments on the demo corridor (README "make eval-demo"): tl, notl, go and
+# The policy runner's experiments on the demo corridor (docs/make-targets.md, "make eval-demo"): tl, notl, go and
 # queue over the RV rates (the waiting-time-against-RV-rate plot), and the blackout runs (signals
 # for the first 100 measured steps, then off and RV control, without RVs and with 50% RVs, on 3
 # seeds) with their plot.
@@ -12,7 +12,7 @@ EVAL_RATES    ?= 0,0.2,0.4,0.6,0.8,1
 EVAL_STEPS    ?= 1000
 EVAL_WARMUP   ?= 0
 EVAL_SEEDS    ?= 1
-# The blackout runs (README "make eval-demo"): signals for 100 measured steps, then off and `go`
+# The blackout runs (docs/make-targets.md, "make eval-demo"): signals for 100 measured steps, then off and `go`
 # takes over, on a network the signals have already loaded (EVAL_BLACKOUT_WARMUP steps of
 # signals before measuring; the pack starts empty at 16:00), for an hour after the lights go off
 # (the paper: a gridlock within 15 min), on 3 seeds, at 3.75x the pack's demand.

@@ -1,4 +1,4 @@
-# Scenario packs and their GEH reports (README "make packs").
+# Scenario packs and their GEH reports (docs/make-targets.md).
 #
 # A pack is networks/<name>/ (reconstruct: net, movements, counts, routes, tls, manifest; then
 # mix: rv-000 ... rv-100 and mix.json); its report is reports/<name>/ (geh-report). Every step is a

@@ -49,7 +49,7 @@ struct GehReportConfig {
     DiagnosisOptions diagnosis_options;
 };
 
-// The documented ranges of the options (README "Option ranges"). Throws UsageError.
+// The documented ranges of the options (docs/option-ranges.md). Throws UsageError.
 void validate(const GehReportConfig& config);
 
 struct Report {

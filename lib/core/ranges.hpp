@@ -1,5 +1,5 @@
 #pragma once
-// The documented range of every numeric option (README "Option ranges"), checked where a command
+// The documented range of every numeric option (docs/option-ranges.md), checked where a command
 // validates its configuration, with one message form: "--demand-scale: expected a number from
 // 0.01 to 10, got 1e+06". One place, so that no option is left unbounded and no message prints
 // a type's own limits (CLI11's 300-digit range of a double).

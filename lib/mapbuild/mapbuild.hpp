@@ -32,7 +32,7 @@ struct BuildResult {
 };
 
 // The processing defaults for intersection studies, name then value ("" for a plain switch),
-// in the order they are passed. See the comments in mapbuild.cpp and README "### reconstruct".
+// in the order they are passed. See the comments in mapbuild.cpp and docs/commands/reconstruct.md.
 std::vector<std::pair<std::string, std::string>> default_netconvert_options();
 
 // Writes the network to `out_net` (the directory must exist). Throws InputError for a map that

@@ -62,7 +62,7 @@ struct ReconstructConfig {
 };
 
 // Checks the combination of options (exactly one of map and net_file, counts and out given) and
-// the documented range of each number (README "Option ranges"). Throws UsageError.
+// the documented range of each number (docs/option-ranges.md). Throws UsageError.
 void validate(const ReconstructConfig& config);
 
 // The map as given: the net source (map or net_file).

@@ -1,4 +1,4 @@
-# Numeric options out of their documented range (README "Option ranges") and repeated sweep
+# Numeric options out of their documented range (docs/option-ranges.md) and repeated sweep
 # values: exit 2 with one message naming the option and its range, before anything is read or
 # written (issue 12, findings 3, 5 and 8).
 set(opt_pack @SRC@/tests/eval/packs/cross)
