@@ -442,8 +442,10 @@ Result run(const ReconstructConfig& config) {
     }
     // stage: right turn on red (lib/signals/lights.hpp): where our programs let right turns go on
     // red, netconvert's right-on-red junction logic makes them yield to every foe (every light
-    // re-guessed: netconvert honours the type only for programs it guesses)
-    if (timing || counted_programs) {
+    // re-guessed: netconvert honours the type only for programs it guesses). Not on a given
+    // .net.xml: its junction logic and its other lights' programs are the user's (there a right
+    // turn whose row lacks a green foe waits for its phase, programs.hpp).
+    if ((timing || counted_programs) && config.net_file.empty()) {
         auto rtor = signals::right_on_red_junctions(net, result.sites, timing ? &*timing : nullptr);
         if (!rtor.empty()) {
             signals::relight(net, {}, true, staged.net(), rtor);
