@@ -4,6 +4,9 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
+#include <stdexcept>
+#include <string>
 #include <mutex>
 #include <pthread.h>
 #include <set>
@@ -69,19 +72,44 @@ sigset_t interrupt_signals() {
     ::_exit(128 + signal);
 }
 
+// The write end of the pipe the signal handler writes the signal's number to; the watcher
+// reads it. A handler, not only a blocked mask and sigwait: a library may start a thread before
+// main (one of libsumo's dependencies does) whose mask lets the signal in, and a shell starts a
+// background job with SIGINT ignored; a handler catches the signal in whichever thread gets it.
+int g_signal_pipe = -1;
+
+// Async-signal-safe: write() only. A full pipe means an interrupt is already on its way.
+void forward_signal(int signal) {
+    const int saved = errno;
+    const unsigned char number = static_cast<unsigned char>(signal);
+    [[maybe_unused]] ssize_t written = ::write(g_signal_pipe, &number, 1);
+    errno = saved;
+}
+
 } // namespace
 
 void handle_interrupts() {
     static std::once_flag once;
     std::call_once(once, [] {
+        int fds[2];
+        if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+        g_signal_pipe = fds[1];
         sigset_t set = interrupt_signals();
+        // Threads started from here on (libsumo's, the sweep's waiters) leave the signals to the
+        // watcher; the handler serves any thread that still takes one.
         ::pthread_sigmask(SIG_BLOCK, &set, nullptr);
-        std::thread([set] {
-            int signal = 0;
-            while (::sigwait(&set, &signal) != 0) {
+        std::thread([set, read_end = fds[0]] {
+            ::pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
+            unsigned char number = 0;
+            while (::read(read_end, &number, 1) != 1) {
             }
-            clean_up_and_exit(signal);
+            clean_up_and_exit(number);
         }).detach();
+        struct sigaction action {};
+        action.sa_handler = forward_signal;
+        action.sa_flags = SA_RESTART;
+        sigfillset(&action.sa_mask);
+        for (int signal : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(signal, &action, nullptr);
     });
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// Interrupted runs leave nothing behind: SIGINT, SIGTERM and SIGHUP are taken by one watcher
-// thread (not a signal handler, so the cleanup may use any call), which kills the child
+// Interrupted runs leave nothing behind: SIGINT, SIGTERM and SIGHUP are handed by a minimal
+// handler (one write to a pipe) to one watcher thread (so the cleanup may use any call), which kills the child
 // processes still running, removes the partial outputs registered here and exits with
 // 128 + the signal (130 for SIGINT, 143 for SIGTERM). A run killed by SIGKILL cannot clean up;
 // the next run over the same output removes what it left (OutputClaim in core/output.hpp).
@@ -10,8 +10,9 @@
 
 namespace crossroads {
 
-// Called first thing in a command's main, before any thread exists (the signals are blocked in
-// every thread and waited for by the watcher). Without it the default dispositions stay and a
+// Called first thing in a command's main, before the command starts threads of its own (they
+// inherit the signals blocked; the watcher takes them). Also catches a signal that the shell
+// left ignored (a background job's SIGINT). Without it the default dispositions stay and a
 // later run cleans up instead.
 void handle_interrupts();
 

@@ -14,6 +14,7 @@
 #include <csignal>
 #include <functional>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 
 using namespace crossroads;
@@ -22,9 +23,12 @@ namespace fs = std::filesystem;
 namespace {
 
 // Runs `body` in a child process that handles interrupts; returns how the child ended.
-int in_child(const std::function<void()>& body) {
+// `before` runs in the child first, before handle_interrupts (what a library or the shell did).
+int in_child(const std::function<void()>& body, const std::function<void()>& before = [] {}) {
     pid_t pid = ::fork();
     if (pid == 0) {
+        ::alarm(60);  // a signal that is lost would leave the child waiting: SIGALRM ends it instead
+        before();
         handle_interrupts();
         body();
         ::_exit(0);
@@ -52,9 +56,9 @@ void write_previous_output(const fs::path& dir) {
     staging.commit();
 }
 
-void expect_clean_after(const fs::path& dir, int signal) {
+void expect_clean_after(const fs::path& dir, int signal, const std::function<void()>& before = [] {}) {
     write_previous_output(dir);
-    EXPECT_EQ(in_child([&] { interrupted_replacement(dir, signal); }), 128 + signal);
+    EXPECT_EQ(in_child([&] { interrupted_replacement(dir, signal); }, before), 128 + signal);
     // The previous output is intact; no partial directory, temporary or lock file is left.
     EXPECT_EQ(read_file(dir / "out" / "results.csv"), "previous\n");
     std::vector<std::string> left;
@@ -75,6 +79,18 @@ TEST(Interrupt, SigintRemovesThePartialOutputAndStopsChildren) {
 
 TEST(Interrupt, SigtermRemovesThePartialOutputAndStopsChildren) {
     expect_clean_after(test::scratch_dir("interrupt_term"), SIGTERM);
+}
+
+// eval links libraries, one of which starts a thread before main with every signal open, and a
+// shell starts a background job with SIGINT ignored: `eval ... &` then `kill -INT` used to lose
+// the signal in that thread (the run went on and exited 0). Both at once here.
+TEST(Interrupt, ASignalTakenByAThreadStartedBeforeMainStillCleansUp) {
+    expect_clean_after(test::scratch_dir("interrupt_early_thread"), SIGINT, [] {
+        ::signal(SIGINT, SIG_IGN);
+        std::thread([] {
+            for (;;) ::pause();
+        }).detach();
+    });
 }
 
 TEST(Process, ChildrenRunInTheirOwnProcessGroupWithTheirExitCode) {
