@@ -13,8 +13,14 @@ option(CROSSROADS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 option(CROSSROADS_TESTS "Build the test suite" ON)
 option(CROSSROADS_FUZZ "Build the libFuzzer targets in fuzz/ (clang; make fuzz)" OFF)
 
+option(CROSSROADS_WERROR "Developer build: warnings are errors" OFF)
+option(CROSSROADS_HEADER_CHECK "Add the target header_check: every lib/ header compiles on its own" OFF)
+
 # -Wrestrict: GCC 12 false positives inside std::string (GCC bug 105329).
 add_compile_options(-Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+if(CROSSROADS_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(CROSSROADS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -63,6 +69,20 @@ include(cmake/crossroads.cmake)
 
 add_subdirectory(lib)
 add_subdirectory(tools)
+if(CROSSROADS_HEADER_CHECK)
+  # One translation unit per header that includes only it, compiled with the libraries' include
+  # paths: a header that needs something it does not include fails here (make header-check).
+  file(GLOB_RECURSE crossroads_headers RELATIVE ${PROJECT_SOURCE_DIR}/lib ${PROJECT_SOURCE_DIR}/lib/*.hpp)
+  set(header_units "")
+  foreach(header IN LISTS crossroads_headers)
+    string(MAKE_C_IDENTIFIER ${header} unit)
+    set(unit_file ${CMAKE_BINARY_DIR}/header_check/${unit}.cpp)
+    file(CONFIGURE OUTPUT ${unit_file} CONTENT "#include \"${header}\"\n")
+    list(APPEND header_units ${unit_file})
+  endforeach()
+  add_library(header_check OBJECT EXCLUDE_FROM_ALL ${header_units})
+  target_link_libraries(header_check PRIVATE crossroads_reconstruct crossroads_eval crossroads_mix)
+endif()
 if(CROSSROADS_FUZZ)
   add_subdirectory(fuzz)
 endif()

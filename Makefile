@@ -7,7 +7,7 @@ BIN       := $(BUILD)/bin
 SHARED    ?= ../shared
 export SUMO_HOME ?= /usr/share/sumo
 
-.PHONY: all deps build test test-unit asan fuzz demo packs bench eval-demo clean help
+.PHONY: all deps build test test-unit asan fuzz demo packs bench eval-demo clean help dev header-check function-length format-check tidy golden
 
 all: build
 
@@ -19,6 +19,9 @@ help:
 	@echo "make bench     benchmarks (speed ratios measured side by side)"
 	@echo "make eval-demo policy runner experiments on the demo pack"
 	@echo "make asan      build the unit tests with AddressSanitizer+UBSan in build-asan/ and run them (not the real-data ones)"
+	@echo "make dev       a -Werror Debug build in build-dev/ with every lib/ header compiled on its own (header-check)"
+	@echo "make function-length / format-check / tidy   functions over 80 lines, clang-format and clang-tidy reports"
+	@echo "make golden GOLDEN_REF=REV   outputs of the demo and Chattanooga packs byte-compared with those of REV"
 	@echo "make fuzz      build the libFuzzer targets (clang) in build-fuzz/ and run each for FUZZ_SECONDS (default 120)"
 
 # The install script is quick when nothing is missing.
@@ -56,8 +59,35 @@ fuzz:
 	cmake --build build-fuzz -j $(JOBS) --target fuzzers
 	FUZZ_SECONDS=$(FUZZ_SECONDS) bash scripts/fuzz.sh $(FUZZ_TARGETS)
 
+# Developer checks (issue 14): a -Werror build with every header compiled on its own in
+# build-dev/, the function-length limit, clang-format and clang-tidy (.clang-format, .clang-tidy).
+dev: deps
+	cmake -S . -B build-dev -DCMAKE_BUILD_TYPE=Debug -DCROSSROADS_WERROR=ON -DCROSSROADS_HEADER_CHECK=ON
+	cmake --build build-dev -j $(JOBS)
+
+header-check: deps
+	cmake -S . -B build-dev -DCMAKE_BUILD_TYPE=Debug -DCROSSROADS_WERROR=ON -DCROSSROADS_HEADER_CHECK=ON
+	cmake --build build-dev -j $(JOBS) --target header_check
+
+function-length:
+	@bash scripts/function-length.sh lib
+
+FORMAT_FILES ?= $(shell git ls-files 'lib/*.cpp' 'lib/*.hpp' 'tools/*.cpp' 'tests/*.cpp' 'tests/*.hpp' 'fuzz/*.cpp')
+format-check:
+	clang-format --dry-run -Werror $(FORMAT_FILES)
+
+TIDY_FILES ?= $(shell git ls-files 'lib/*.cpp' 'tools/*.cpp')
+tidy: $(BUILD)/CMakeCache.txt
+	clang-tidy -p $(BUILD) --quiet $(TIDY_FILES)
+
+# Behaviour unchanged by a refactoring (scripts/golden.sh): the packs' outputs of GOLDEN_REF's
+# binaries against the working tree's build.
+GOLDEN_REF ?= main
+golden: build
+	bash scripts/golden.sh $(GOLDEN_REF)
+
 clean:
-	rm -rf $(BUILD) build-asan build-fuzz
+	rm -rf $(BUILD) build-asan build-fuzz build-dev
 
 include mk/packs.mk
 include mk/bench.mk
