@@ -4,7 +4,6 @@
 #include "core/output.hpp"
 #include "core/scenario.hpp"
 #include "core/text.hpp"
-#include "net/network.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -39,28 +38,35 @@ std::vector<size_t> carried(const std::vector<std::string>& edges, const std::ve
 }
 } // namespace
 
-demand::RouteFile correct_routes(const demand::RouteFile& routes, const std::vector<ComparisonRow>& rows,
-                         const std::vector<CountedMovement>& movements, double max_step, int round,
-                         const std::unordered_set<std::string>* inserted, bool allow_growth) {
-    // (movement index, interval) -> log of the correction ratio; several sites may count the
-    // same edge pair, each gives its own ratio.
+namespace {
+using Interval = counts::Interval;
+
+// (movement index, interval) -> the logs of the correction ratios (observed + 1) / (simulated
+// + 1); several sites may count the same edge pair, each gives its own ratio. `intervals` gets
+// every interval compared.
+std::map<std::pair<size_t, Interval>, std::vector<double>> log_ratios(const std::vector<ComparisonRow>& rows,
+                                                                      const std::vector<CountedMovement>& movements,
+                                                                      std::set<Interval>& intervals) {
     std::map<std::pair<std::string, std::string>, size_t> movement_index;
     for (size_t m = 0; m < movements.size(); ++m) movement_index[{movements[m].from_edge, movements[m].to_edge}] = m;
-    std::map<std::pair<size_t, counts::Interval>, std::vector<double>> log_ratio;
-    std::set<counts::Interval> intervals;
+    std::map<std::pair<size_t, Interval>, std::vector<double>> out;
     for (const auto& r : rows) {
         if (r.whole_period) continue;
         auto it = movement_index.find({r.from_edge, r.to_edge});
         if (it == movement_index.end()) continue;
         intervals.insert({r.begin, r.end});
-        log_ratio[{it->second, {r.begin, r.end}}].push_back(std::log((r.observed + 1.0) / (r.simulated + 1.0)));
+        out[{it->second, {r.begin, r.end}}].push_back(std::log((r.observed + 1.0) / (r.simulated + 1.0)));
     }
-    std::map<std::string, std::vector<size_t>> route_movements;
-    for (const auto& route : routes.routes) route_movements[route.id] = carried(route.edges, movements);
+    return out;
+}
 
-    // Group vehicles by (interval, route).
-    std::map<counts::Interval, std::map<std::string, std::vector<size_t>>> groups;
-    std::vector<bool> in_period(routes.vehicles.size(), false);
+// Vehicles (indices) by interval and route, for the vehicles departing in one of `intervals`;
+// `in_period` marks them.
+std::map<Interval, std::map<std::string, std::vector<size_t>>> group_vehicles(const demand::RouteFile& routes,
+                                                                              const std::set<Interval>& intervals,
+                                                                              std::vector<bool>& in_period) {
+    std::map<Interval, std::map<std::string, std::vector<size_t>>> groups;
+    in_period.assign(routes.vehicles.size(), false);
     for (size_t v = 0; v < routes.vehicles.size(); ++v) {
         const auto& veh = routes.vehicles[v];
         for (const auto& i : intervals)
@@ -70,65 +76,78 @@ demand::RouteFile correct_routes(const demand::RouteFile& routes, const std::vec
                 break;
             }
     }
-    double limit = std::log(std::max(1.0, max_step));
-    double period_end = intervals.empty() ? 0 : intervals.rbegin()->end;
+    return groups;
+}
+
+// `want` vehicles of a route-interval group: an even pick of its own when fewer, else all of them
+// and copies of its first one departing evenly inside the interval.
+void resample(const demand::RouteFile& routes, const std::vector<size_t>& vehicles, long want, const Interval& interval,
+              int round, std::vector<demand::Vehicle>& out) {
+    long have = static_cast<long>(vehicles.size());
+    if (want <= have) {
+        // Keep `want` vehicles spread evenly over the group's departures.
+        for (long j = 0; j < want; ++j) {
+            size_t pick = static_cast<size_t>((static_cast<double>(j) + 0.5) * have / want);
+            out.push_back(routes.vehicles[vehicles[pick]]);
+        }
+        return;
+    }
+    for (size_t idx : vehicles) out.push_back(routes.vehicles[idx]);
+    long extra = want - have;
+    for (long j = 0; j < extra; ++j) {
+        auto v = routes.vehicles[vehicles.front()];
+        v.id += ".c" + std::to_string(round) + "." + std::to_string(j);
+        v.depart = interval.begin + (static_cast<double>(j) + 0.5) * (interval.end - interval.begin) / static_cast<double>(extra);
+        out.push_back(std::move(v));
+    }
+}
+} // namespace
+
+demand::RouteFile correct_routes(const demand::RouteFile& routes, const std::vector<ComparisonRow>& rows,
+                                 const std::vector<CountedMovement>& movements, double max_step, int round,
+                                 const std::unordered_set<std::string>* inserted, bool allow_growth) {
+    std::set<Interval> intervals;
+    const auto log_ratio = log_ratios(rows, movements, intervals);
+    std::map<std::string, std::vector<size_t>> route_movements;
+    for (const auto& route : routes.routes) route_movements[route.id] = carried(route.edges, movements);
+    std::vector<bool> in_period;
+    const auto groups = group_vehicles(routes, intervals, in_period);
+
+    const double limit = std::log(std::max(1.0, max_step));
+    const double period_end = intervals.empty() ? 0 : intervals.rbegin()->end;
+    // The factor of one route-interval: the geometric mean of its movements' ratios, limited.
+    auto factor_of = [&](const std::string& route, const std::vector<size_t>& vehicles, const Interval& interval) {
+        double sum = 0;
+        int n = 0;
+        for (size_t m : route_movements[route]) {
+            auto it = log_ratio.find({m, interval});
+            if (it == log_ratio.end()) continue;
+            for (double l : it->second) {
+                sum += l;
+                ++n;
+            }
+        }
+        double factor = n > 0 ? std::exp(std::clamp(sum / n, -limit, limit)) : 1.0;
+        if (!allow_growth) factor = std::min(factor, 1.0);
+        if (inserted && factor > 1.0)
+            for (size_t idx : vehicles)
+                // (one that departs in the last minute may just not have had its turn)
+                if (routes.vehicles[idx].depart < period_end - 60 && !inserted->count(routes.vehicles[idx].id))
+                    return 1.0;  // saturated entry
+        return factor;
+    };
     demand::RouteFile out = routes;
     out.vehicles.clear();
     for (size_t v = 0; v < routes.vehicles.size(); ++v)
         if (!in_period[v]) out.vehicles.push_back(routes.vehicles[v]);
     for (const auto& [interval, by_route] : groups) {
         // Target (real) vehicles per route, then whole vehicles by largest remainder.
-        std::vector<std::pair<std::string, double>> target;
-        for (const auto& [route, vehicles] : by_route) {
-            double sum = 0;
-            int n = 0;
-            for (size_t m : route_movements[route]) {
-                auto it = log_ratio.find({m, interval});
-                if (it == log_ratio.end()) continue;
-                for (double l : it->second) {
-                    sum += l;
-                    ++n;
-                }
-            }
-            double factor = n > 0 ? std::exp(std::clamp(sum / n, -limit, limit)) : 1.0;
-            if (!allow_growth) factor = std::min(factor, 1.0);
-            if (inserted && factor > 1.0)
-                for (size_t idx : vehicles)
-                    // (one that departs in the last minute may just not have had its turn)
-                    if (routes.vehicles[idx].depart < period_end - 60 && !inserted->count(routes.vehicles[idx].id)) {
-                        factor = 1.0;  // saturated entry
-                        break;
-                    }
-            double t = static_cast<double>(vehicles.size()) * factor;
-            target.emplace_back(route, t);
-        }
         std::vector<double> quotas;
-        for (const auto& t : target) quotas.push_back(t.second);
+        for (const auto& [route, vehicles] : by_route)
+            quotas.push_back(static_cast<double>(vehicles.size()) * factor_of(route, vehicles, interval));
         std::vector<long> n = demand::largest_remainder(quotas);
-
-        for (size_t k = 0; k < target.size(); ++k) {
-            const auto& vehicles = by_route.at(target[k].first);
-            long have = static_cast<long>(vehicles.size());
-            long want = n[k];
-            if (want <= have) {
-                // Keep `want` vehicles spread evenly over the group's departures.
-                for (long j = 0; j < want; ++j) {
-                    size_t pick = static_cast<size_t>((static_cast<double>(j) + 0.5) * have / want);
-                    out.vehicles.push_back(routes.vehicles[vehicles[pick]]);
-                }
-            } else {
-                for (size_t idx : vehicles) out.vehicles.push_back(routes.vehicles[idx]);
-                // New vehicles copy the group's first one, departing evenly inside the interval.
-                long extra = want - have;
-                for (long j = 0; j < extra; ++j) {
-                    auto v = routes.vehicles[vehicles.front()];
-                    v.id += ".c" + std::to_string(round) + "." + std::to_string(j);
-                    v.depart = interval.begin + (static_cast<double>(j) + 0.5) * (interval.end - interval.begin) /
-                                                    static_cast<double>(extra);
-                    out.vehicles.push_back(std::move(v));
-                }
-            }
-        }
+        size_t k = 0;
+        for (const auto& [route, vehicles] : by_route) resample(routes, vehicles, n[k++], interval, round, out.vehicles);
     }
     std::stable_sort(out.vehicles.begin(), out.vehicles.end(), [](const auto& a, const auto& b) { return a.depart < b.depart; });
     return out;
@@ -161,76 +180,88 @@ nlohmann::json round_json(const RoundFigures& r) {
 }
 } // namespace
 
-std::string calibration_json(const CalibrationResult& result) {
+nlohmann::json calibration_entry(const CalibrationResult& result) {
     nlohmann::json j = {{"best_round", result.best_round}, {"passed", result.passed}, {"rounds", nlohmann::json::array()}};
     for (const auto& r : result.rounds) j["rounds"].push_back(round_json(r));
-    return j.dump(2);
+    return j;
 }
+
+
+
+namespace {
+RoundFigures round_figures(int round, const Report& report) {
+    RoundFigures fig;
+    fig.round = round;
+    fig.overall = report.overall;
+    fig.per_intersection = report.per_intersection;
+    fig.run = report.runs.front();
+    fig.route_vehicles = report.route_vehicles;
+    fig.verdict = report.verdict;
+    std::fprintf(stderr,
+                 "calibrate: round %d: GEH < 5 for %.1f%%, mean GEH %.2f, total GEH %.2f, %.0f vehicles, %ld "
+                 "never inserted, %ld teleports%s\n",
+                 round, 100 * fig.overall.share_geh5, fig.overall.mean_geh, fig.overall.total_geh, fig.route_vehicles,
+                 fig.run.backlog, fig.run.teleports, fig.verdict.passed ? " (passes)" : "");
+    return fig;
+}
+
+// Every round in the manifest (created when the scenario has none), written to DIR.
+void record_rounds(const CalibrateOptions& options, const CalibrationResult& result, const fs::path& original,
+                   Scenario& scenario) {
+    nlohmann::json& manifest = scenario.manifest;
+    if (manifest.is_null()) manifest = nlohmann::json::object();
+    nlohmann::json& entry = manifest["calibration"] = calibration_entry(result);
+    entry["max_step"] = options.max_step;
+    entry["acceptance"] = {{"min_share_geh5", options.report.acceptance.min_share_geh5},
+                           {"max_total_geh", options.report.acceptance.max_total_geh}};
+    entry["routes_before"] = {{"file", original.filename().string()}, {"sha256", sha256_file(original.string())}};
+    write_file_atomic(scenario.paths.manifest(), manifest.dump(2) + "\n");
+}
+} // namespace
 
 CalibrationResult calibrate(const CalibrateOptions& options) {
     if (options.rounds < 0) throw UsageError("--calibrate needs a number of rounds >= 0");
-    ScenarioPaths paths{options.report.scenario};
+    Scenario scenario = load_scenario(options.report.scenario);
+    return calibrate(options, scenario);
+}
+
+CalibrationResult calibrate(const CalibrateOptions& options, Scenario& scenario) {
+    if (options.rounds < 0) throw UsageError("--calibrate needs a number of rounds >= 0");
+    const ScenarioPaths& paths = scenario.paths;
     fs::path original = paths.dir / "routes.uncalibrated.rou.xml";
     std::string original_text = read_file(paths.routes());
     if (!fs::exists(original)) write_file_atomic(original, original_text);
 
     CalibrationResult result;
     std::string best_text = original_text;
-    auto net = net::Network::load(paths.net());
-    auto table = movements::read_csv(paths.movements());
-    auto counted = counted_movements(net, table, paths.movements().string());
+    demand::RouteFile best_routes = scenario.routes;
+    auto counted = counted_movements(scenario.net, scenario.movements, paths.movements().string());
     for (int round = 0; round <= options.rounds; ++round) {
         GehReportConfig config = options.report;
         config.write_scenario_config = round == 0 && options.report.write_scenario_config;
         config.diagnose = false;  // the loop needs the figures only
-        Report report = evaluate(config);
-        RoundFigures fig;
-        fig.round = round;
-        fig.overall = report.overall;
-        fig.per_intersection = report.per_intersection;
-        fig.run = report.runs.front();
-        fig.route_vehicles = report.route_vehicles;
-        fig.verdict = report.verdict;
-        std::fprintf(stderr,
-                     "calibrate: round %d: GEH < 5 for %.1f%%, mean GEH %.2f, total GEH %.2f, %.0f vehicles, %ld "
-                     "never inserted, %ld teleports%s\n",
-                     round, 100 * fig.overall.share_geh5, fig.overall.mean_geh, fig.overall.total_geh,
-                     fig.route_vehicles, fig.run.backlog, fig.run.teleports, fig.verdict.passed ? " (passes)" : "");
-        std::string current = read_file(paths.routes());
+        Report report = evaluate(config, scenario);
+        RoundFigures fig = round_figures(round, report);
         if (result.rounds.empty() || better(fig.overall, result.rounds[result.best_round].overall)) {
             result.best_round = round;
-            best_text = current;
+            best_text = round == 0 ? original_text : read_file(paths.routes());
             result.best_report = report;
+            best_routes = scenario.routes;
         }
         result.rounds.push_back(fig);
         if (fig.verdict.passed || round == options.rounds) break;
-        auto routes = demand::read_routes(paths.routes());
         // A backlog above 1% of the route file's vehicles means entries or queues are saturated.
         bool allow_growth = static_cast<double>(fig.run.backlog) <= 0.01 * fig.route_vehicles;
-        auto corrected =
-            correct_routes(routes, report.rows, counted, options.max_step, round + 1, &report.inserted, allow_growth);
-        demand::write_routes(paths.routes(), corrected);
+        scenario.routes = correct_routes(scenario.routes, report.rows, counted, options.max_step, round + 1,
+                                         &report.inserted, allow_growth);
+        demand::round_departures(scenario.routes);  // what SUMO reads of the file written next
+        demand::write_routes(paths.routes(), scenario.routes);
     }
     // Keep the best round's routes (a correction can make things worse where capacity binds).
     write_file_atomic(paths.routes(), best_text);
+    scenario.routes = std::move(best_routes);
     result.passed = result.rounds[result.best_round].verdict.passed;
-
-    // Record every round in manifest.json (created when the scenario has none).
-    nlohmann::json manifest = nlohmann::json::object();
-    if (fs::exists(paths.manifest())) {
-        try {
-            manifest = nlohmann::json::parse(read_file(paths.manifest()));
-        } catch (const nlohmann::json::exception& e) {
-            throw InputError(paths.manifest().string(), std::string("not JSON: ") + e.what());
-        }
-    }
-    manifest["calibration"] = nlohmann::json::parse(calibration_json(result));
-    manifest["calibration"]["max_step"] = options.max_step;
-    manifest["calibration"]["acceptance"] = {{"min_share_geh5", options.report.acceptance.min_share_geh5},
-                                             {"max_total_geh", options.report.acceptance.max_total_geh}};
-    manifest["calibration"]["routes_before"] = {{"file", original.filename().string()},
-                                                {"sha256", sha256_file(original.string())}};
-    write_file_atomic(paths.manifest(), manifest.dump(2) + "\n");
+    record_rounds(options, result, original, scenario);
     return result;
 }
 

@@ -55,8 +55,13 @@ demand::RouteFile correct_routes(const demand::RouteFile& routes, const std::vec
 
 // Runs the loop on the scenario directory in place. Prints one line per round on stderr.
 CalibrationResult calibrate(const CalibrateOptions& options);
+// The same on the scenario in memory (reconstruct's, just written to scenario.paths.dir): the
+// net, movements and counts are used as they are, the routes changed in memory and written
+// for each simulation, the manifest given its "calibration" entry and written. On return
+// scenario.routes holds the best round's routes.
+CalibrationResult calibrate(const CalibrateOptions& options, Scenario& scenario);
 
-// JSON of the rounds (the manifest's "calibration" entry).
-std::string calibration_json(const CalibrationResult& result);
+// The rounds (the manifest's "calibration" entry, without the options).
+nlohmann::json calibration_entry(const CalibrationResult& result);
 
 } // namespace crossroads::calib

@@ -50,11 +50,7 @@ std::string between(const std::string& text, const std::string& open, char close
     return end == std::string::npos ? "" : text.substr(at, end - at);
 }
 
-std::string minutes(double seconds) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.1f min", seconds / 60);
-    return b;
-}
+std::string minutes(double seconds) { return format_fixed(seconds / 60, 1) + " min"; }
 
 } // namespace
 

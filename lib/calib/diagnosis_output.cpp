@@ -47,11 +47,7 @@ nlohmann::json site_json(const IntersectionDiagnosis& site) {
     return j;
 }
 
-std::string fixed(double v, int decimals) {
-    char b[64];
-    std::snprintf(b, sizeof b, "%.*f", decimals, v);
-    return b;
-}
+std::string fixed(double v, int decimals) { return format_fixed(v, decimals); }
 
 std::string teleport_text(const std::map<std::string, long>& by_cause) {
     std::string s;

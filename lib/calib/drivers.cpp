@@ -25,8 +25,7 @@ fs::path test_net(const fs::path& dir, double speed) {
     fs::create_directories(dir);
     fs::path net = dir / "queue.net.xml";
     if (fs::exists(net)) return net;
-    char speed_text[32];
-    std::snprintf(speed_text, sizeof speed_text, "%.2f", speed);
+    const std::string speed_text = format_fixed(speed, 2);
     write_file_atomic(dir / "queue.nod.xml",
                       "<nodes>\n    <node id=\"A\" x=\"0\" y=\"0\"/>\n    <node id=\"B\" x=\"600\" y=\"0\" "
                       "type=\"traffic_light\"/>\n    <node id=\"C\" x=\"900\" y=\"0\"/>\n</nodes>\n");

@@ -12,13 +12,15 @@
 // queue, then green; the flow is 3600 over the mean headway at the stop line from the 5th to the
 // 40th car (after the start-up loss), averaged over three seeds. Flow falls as sigma rises, so
 // sigma is found by bisection on [0, 1].
+#include "net/network.hpp"
+
 #include <filesystem>
 #include <vector>
 
 namespace crossroads::calib {
 
 struct SaturationOptions {
-    double speed = 13.89;          // m/s, the road's limit
+    double speed = net::kDefaultSpeed;  // m/s, the road's limit
     std::vector<int> seeds{1, 2, 3};
     int iterations = 8;            // bisection steps (sigma to within 1/256)
 };

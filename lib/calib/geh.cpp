@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace crossroads::calib {
 
@@ -30,8 +31,11 @@ void mean_and_sd(const std::vector<double>& values, double& mean, double& sd) {
 }
 } // namespace
 
-std::vector<ComparisonRow> compare(const movements::MovementTable& movements, const counts::Table& counts,
-                                   const std::vector<SimulatedCounts>& simulated, double begin, double end) {
+std::vector<ComparisonRow> compare(const movements::MovementTable& movements, const counts::Table& period,
+                                   const std::vector<SimulatedCounts>& simulated) {
+    // The counts by movement key, in table order.
+    std::map<counts::MovementKey, std::vector<const counts::CountRow*>> counted;
+    for (const auto& c : period.rows) counted[c.key()].push_back(&c);
     std::vector<ComparisonRow> rows;
     for (const auto& m : movements.rows) {
         ComparisonRow base;
@@ -42,12 +46,9 @@ std::vector<ComparisonRow> compare(const movements::MovementTable& movements, co
         base.from_edge = m.from_edge;
         base.to_edge = m.to_edge;
 
-        std::vector<const counts::CountRow*> observed;
-        for (const auto& c : counts.rows)
-            if (c.intersection == m.intersection && c.approach == m.approach && c.movement == m.movement &&
-                c.begin >= begin && c.end <= end)
-                observed.push_back(&c);
-        if (observed.empty()) continue;
+        auto found = counted.find(m.key());
+        if (found == counted.end()) continue;
+        std::vector<const counts::CountRow*> observed = found->second;
         std::sort(observed.begin(), observed.end(), [](auto* a, auto* b) { return a->begin < b->begin; });
 
         ComparisonRow whole = base;

@@ -42,11 +42,12 @@ struct ComparisonRow {
     std::string label() const;  // "0412 NB L"
 };
 
-// Compares every mapped movement in every count interval inside [begin, end) with the
-// simulation, and adds one whole-period row per movement (after its interval rows).
-// `simulated` holds one SimulatedCounts per seed; the rows carry the mean and spread.
-std::vector<ComparisonRow> compare(const movements::MovementTable& movements, const counts::Table& counts,
-                                   const std::vector<SimulatedCounts>& simulated, double begin, double end);
+// Compares every mapped movement in every count interval of `period` (the counts of the
+// compared period: counts::select_period) with the simulation, and adds one whole-period row
+// per movement (after its interval rows). `simulated` holds one SimulatedCounts per seed; the
+// rows carry the mean and spread.
+std::vector<ComparisonRow> compare(const movements::MovementTable& movements, const counts::Table& period,
+                                   const std::vector<SimulatedCounts>& simulated);
 
 struct Statistics {
     size_t movement_intervals = 0;

@@ -47,22 +47,8 @@ Verdict judge(const Statistics& s, const Acceptance& a) {
 
 namespace {
 
-void require_file(const fs::path& file, const std::string& what) {
-    if (!fs::is_regular_file(file))
-        throw InputError(file.string(), "missing " + what + " (a scenario directory needs net.net.xml, movements.csv, "
-                                        "counts.csv and routes.rou.xml; see docs/formats.md section 3)");
-}
-
-std::string pct(double share) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.1f%%", 100 * share);
-    return b;
-}
-std::string fixed(double v, int decimals = 2) {
-    char b[64];
-    std::snprintf(b, sizeof b, "%.*f", decimals, v);
-    return b;
-}
+std::string pct(double share) { return format_percent(share, 1); }
+std::string fixed(double v, int decimals = 2) { return format_fixed(v, decimals); }
 
 nlohmann::json stats_json(const Statistics& s) {
     return {{"movement_intervals", s.movement_intervals},
@@ -201,19 +187,16 @@ void validate(const GehReportConfig& config) {
 
 Report evaluate(const GehReportConfig& config) {
     validate(config);
-    ScenarioPaths paths{config.scenario};
-    if (!fs::is_directory(paths.dir))
-        throw InputError(paths.dir.string(), "not a scenario directory (it does not exist or is not a directory)");
-    require_file(paths.net(), "network");
-    require_file(paths.movements(), "movement table");
-    require_file(paths.counts(), "counts");
-    require_file(paths.routes(), "route file");
+    return evaluate(config, load_scenario(config.scenario));
+}
 
-    auto net = net::Network::load(paths.net());
-    auto table = movements::read_csv(paths.movements());
-    auto counts = counts::read_counts(paths.counts());
-    auto routes = demand::read_routes(paths.routes());
-    if (counts.rows.empty()) throw InputError(paths.counts().string(), "no counts");
+Report evaluate(const GehReportConfig& config, const Scenario& scenario) {
+    validate(config);
+    const ScenarioPaths& paths = scenario.paths;
+    const auto& net = scenario.net;
+    const auto& table = scenario.movements;
+    const auto& counts = scenario.counts;
+    const auto& routes = scenario.routes;
 
     Report report;
     report.scenario = paths.dir.string();
@@ -227,13 +210,12 @@ Report evaluate(const GehReportConfig& config) {
     report.end = config.end.value_or(last);
     if (report.end <= report.begin) throw UsageError("the period is empty: --end must be after --begin");
 
-    std::set<counts::Interval> interval_set;
-    for (const auto& c : counts.rows)
-        if (c.begin >= report.begin && c.end <= report.end) interval_set.insert({c.begin, c.end});
-    if (interval_set.empty())
+    // The compared period, selected once.
+    const counts::Table period = counts::select_period(counts, {report.begin, report.end});
+    std::vector<counts::Interval> intervals = period.intervals();
+    if (intervals.empty())
         throw InputError(paths.counts().string(), "no count interval inside " + format_time_of_day(report.begin) + "-" +
                                                       format_time_of_day(report.end));
-    std::vector<counts::Interval> intervals(interval_set.begin(), interval_set.end());
     auto counted = counted_movements(net, table, paths.movements().string());
 
     sumo::SimulationConfig sim;
@@ -268,14 +250,14 @@ Report evaluate(const GehReportConfig& config) {
         if (k == 0) report.inserted = std::move(run.inserted);
         per_seed.push_back(std::move(run.counts));
     }
-    report.rows = compare(table, counts, per_seed, report.begin, report.end);
+    report.rows = compare(table, period, per_seed);
     report.overall = statistics(report.rows);
     std::set<std::string> sites;
     for (const auto& row : report.rows) sites.insert(row.intersection);
     for (const auto& s : sites) report.per_intersection.emplace_back(s, statistics(report.rows, s));
     if (config.seeds > 1)
         for (const auto& one : per_seed)
-            report.per_seed.push_back(statistics(compare(table, counts, {one}, report.begin, report.end)));
+            report.per_seed.push_back(statistics(compare(table, period, {one})));
     report.route_vehicles = static_cast<double>(routes.vehicles_between(report.begin, report.end)) + routes.flow_vehicles;
     report.warmup_vehicles = static_cast<double>(routes.vehicles_between(0, report.begin));
     report.counts_total = report.overall.observed_vehicles;

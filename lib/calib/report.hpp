@@ -4,6 +4,7 @@
 // (formats.md section 4: geh.csv, summary.json, report.md, report.html).
 #include "calib/corridor_map.hpp"
 #include "calib/diagnosis.hpp"
+#include "calib/scenario.hpp"
 #include "calib/geh.hpp"
 #include "calib/simulate.hpp"
 #include "core/output.hpp"
@@ -76,6 +77,9 @@ struct Report {
 // Simulates and compares; writes DIR/scenario.sumocfg when asked. Throws InputError for a bad
 // scenario directory (missing or unreadable files, movements naming edges the net lacks).
 Report evaluate(const GehReportConfig& config);
+// The same on a scenario already in memory (config.scenario is not read; scenario.paths.dir is
+// where SUMO reads the files from, and they must hold what `scenario` holds).
+Report evaluate(const GehReportConfig& config, const Scenario& scenario);
 
 // Writes geh.csv, summary.json, report.md, report.html and (with a diagnosis) diagnosis.json into
 // the claimed directory, as a whole.

@@ -1,6 +1,7 @@
 #include "core/ranges.hpp"
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,11 +9,7 @@
 namespace crossroads {
 
 namespace {
-std::string number(double value) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.10g", value);
-    return buffer;
-}
+std::string number(double value) { return format_significant(value, 10); }
 } // namespace
 
 void check_range(std::string_view option, double value, double lowest, double highest) {

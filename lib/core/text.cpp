@@ -98,6 +98,20 @@ std::optional<double> parse_time_of_day(std::string_view text) {
     return total;
 }
 
+std::string format_fixed(double value, int decimals) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+    return buffer;
+}
+
+std::string format_significant(double value, int digits) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+    return buffer;
+}
+
+std::string format_percent(double share, int decimals) { return format_fixed(100 * share, decimals) + "%"; }
+
 std::string format_time_of_day(double seconds) {
     long total = std::lround(seconds);
     char buffer[32];

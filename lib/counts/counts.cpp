@@ -113,11 +113,7 @@ struct Accumulator {
     std::map<std::string, std::map<Interval, long>> intervals;
     std::map<std::pair<std::string, std::string>, DroppedLabel> dropped;
 
-    bool in_period(double begin, double end) const {
-        if (options->begin && begin < *options->begin) return false;
-        if (options->end && end > *options->end) return false;
-        return true;
-    }
+    bool in_period(double begin, double end) const { return Period{options->begin, options->end}.holds(begin, end); }
 
     void add_interval(const std::string& site, double begin, double end, long line) {
         intervals[site].emplace(Interval{begin, end}, line);
@@ -418,23 +414,19 @@ void finish_table(const Accumulator& acc, const Finish& f, const ReadOptions& op
     }
 }
 
-} // namespace
+// Wide form: every unknown column must be a movement (NBL ...) or a label that names none.
+struct WideColumn {
+    size_t index;
+    std::optional<std::pair<std::string, char>> movement;  // nothing: dropped with a warning
+};
 
-Table read_csv_counts(const fs::path& path, const ReadOptions& options) {
-    CsvFile csv(path);
+// The header checked: the form (long or wide: table.wide), the required columns, the wide
+// form's movement columns (returned); unknown columns are an error in the wide form, a warning
+// in the long one.
+std::vector<WideColumn> check_header(const CsvFile& csv, const HeaderColumns& map, const ReadOptions& options,
+                                     Table& table) {
     const std::string& file = csv.file();
-    if (csv.header().size() == 1 && csv.header()[0].find(';') != std::string::npos)
-        throw InputError(file, csv.header_line(), "", "the fields are separated by ';'; expected a comma-separated file");
-    HeaderColumns map = match_header(csv, column_specs());
-    Table table;
-    table.source = file;
     table.wide = !map.has(c_approach) && !map.has(c_movement);
-
-    // Wide form: every unknown column must be a movement (NBL ...) or a label that names none.
-    struct WideColumn {
-        size_t index;
-        std::optional<std::pair<std::string, char>> movement;  // nothing: dropped with a warning
-    };
     std::vector<WideColumn> wide_columns;
     if (table.wide) {
         for (size_t i : map.unknown) {
@@ -463,6 +455,77 @@ Table read_csv_counts(const fs::path& path, const ReadOptions& options) {
     if (options.vehicle_class && !map.has(c_class))
         throw InputError(file, csv.header_line(), "vehicle_class",
                          "a vehicle class filter ('" + *options.vehicle_class + "') was given but the file has no vehicle_class column");
+    return wide_columns;
+}
+
+// A row with as many fields as the header (a short row names the first column it lacks).
+void check_row_width(const CsvFile& csv, const std::vector<std::string>& fields) {
+    const size_t n = csv.header().size();
+    if (fields.size() < n)
+        throw InputError(csv.file(), csv.line(), csv.header()[fields.size()],
+                         "the row has " + std::to_string(fields.size()) + " fields, the header " + std::to_string(n));
+    if (fields.size() > n)
+        throw InputError(csv.file(), csv.line(), "", "the row has " + std::to_string(fields.size()) + " fields, the header only " +
+                                                         std::to_string(n) + " (an unquoted comma?)");
+}
+
+// The row's lat/lon into table.positions: both columns or neither, one place per site.
+void read_position(const CsvFile& csv, const HeaderColumns& map, const std::vector<std::string>& fields,
+                   const std::string& site, Table& table) {
+    if (!map.has(c_lat) && !map.has(c_lon)) return;
+    const std::string& file = csv.file();
+    auto header_name = [&](Column c) { return csv.header()[static_cast<size_t>(map.index[c])]; };
+    if (!map.has(c_lat) || !map.has(c_lon))
+        throw InputError(file, csv.header_line(), map.has(c_lat) ? "lon" : "lat", "positions need both a lat and a lon column");
+    double lat = parse_degrees(file, csv.line(), header_name(c_lat), field(fields, map, c_lat), 90);
+    double lon = parse_degrees(file, csv.line(), header_name(c_lon), field(fields, map, c_lon), 180);
+    auto [it, inserted] = table.positions.emplace(site, std::make_pair(lat, lon));
+    // One site, one place: 1e-4 degrees is about 10 m.
+    if (!inserted && (std::fabs(it->second.first - lat) > 1e-4 || std::fabs(it->second.second - lon) > 1e-4))
+        throw InputError(file, csv.line(), header_name(c_lat),
+                         "intersection '" + site + "' is at another position than on its first row");
+}
+
+// The counts of one row: its one count (long form) or one per movement column (wide form).
+void add_row_counts(const CsvFile& csv, const HeaderColumns& map, const std::vector<WideColumn>& wide_columns,
+                    const std::vector<std::string>& fields, const Labelled& row, double hours, bool wide,
+                    Accumulator& acc) {
+    const std::string& file = csv.file();
+    const long line = csv.line();
+    auto header_name = [&](Column c) { return csv.header()[static_cast<size_t>(map.index[c])]; };
+    if (!wide) {
+        Labelled counted = row;
+        counted.count = parse_count(file, line, header_name(c_count), field(fields, map, c_count), hours);
+        add_labelled(acc, counted, header_name(c_approach), header_name(c_movement), header_name(c_count));
+        return;
+    }
+    for (const WideColumn& w : wide_columns) {
+        const std::string& text = fields[w.index];
+        // Vendors leave cells blank where a movement does not exist (a one-way ramp): no row,
+        // rather than a counted zero.
+        if (text.empty()) continue;
+        const std::string& column = csv.header()[w.index];
+        double count = parse_count(file, line, column, text, hours);
+        if (w.movement) {
+            acc.add(row.site, w.movement->first, w.movement->second, row.begin, row.end, count, line, row.tag, column);
+        } else {
+            acc.check_unique(row.site, column, row.begin, row.end, row.tag, line, column);
+            acc.drop(row.site, column, column, row.begin, row.end, count, line);
+        }
+    }
+}
+
+} // namespace
+
+Table read_csv_counts(const fs::path& path, const ReadOptions& options) {
+    CsvFile csv(path);
+    const std::string& file = csv.file();
+    if (csv.header().size() == 1 && csv.header()[0].find(';') != std::string::npos)
+        throw InputError(file, csv.header_line(), "", "the fields are separated by ';'; expected a comma-separated file");
+    HeaderColumns map = match_header(csv, column_specs());
+    Table table;
+    table.source = file;
+    const std::vector<WideColumn> wide_columns = check_header(csv, map, options, table);
 
     auto header_name = [&](Column c) { return csv.header()[static_cast<size_t>(map.index[c])]; };
     Accumulator acc;
@@ -473,15 +536,7 @@ Table read_csv_counts(const fs::path& path, const ReadOptions& options) {
     std::vector<std::string> fields;
     while (csv.next(fields)) {
         long line = csv.line();
-        if (fields.size() < csv.header().size()) {
-            // A short row names the first column it lacks.
-            throw InputError(file, line, csv.header()[fields.size()],
-                             "the row has " + std::to_string(fields.size()) + " fields, the header " +
-                                 std::to_string(csv.header().size()));
-        }
-        if (fields.size() > csv.header().size())
-            throw InputError(file, line, "", "the row has " + std::to_string(fields.size()) + " fields, the header only " +
-                                                 std::to_string(csv.header().size()) + " (an unquoted comma?)");
+        check_row_width(csv, fields);
         if (map.has(c_date)) {
             const std::string& date = field(fields, map, c_date);
             if (options.date && date != *options.date) continue;
@@ -500,43 +555,13 @@ Table read_csv_counts(const fs::path& path, const ReadOptions& options) {
                              "the interval ends at " + field(fields, map, c_end) + ", not after its begin " +
                                  field(fields, map, c_begin) + " (write 24:00 for midnight)");
         acc.add_interval(site, begin, end, line);
-        const double hours = (end - begin) / 3600.0;
         const RowTag tag{field(fields, map, c_class), field(fields, map, c_date)};
         if (map.has(c_name) && !field(fields, map, c_name).empty()) table.names.emplace(site, field(fields, map, c_name));
-        if (map.has(c_lat) || map.has(c_lon)) {
-            if (!map.has(c_lat) || !map.has(c_lon))
-                throw InputError(file, csv.header_line(), map.has(c_lat) ? "lon" : "lat",
-                                 "positions need both a lat and a lon column");
-            double lat = parse_degrees(file, line, header_name(c_lat), field(fields, map, c_lat), 90);
-            double lon = parse_degrees(file, line, header_name(c_lon), field(fields, map, c_lon), 180);
-            auto [it, inserted] = table.positions.emplace(site, std::make_pair(lat, lon));
-            // One site, one place: 1e-4 degrees is about 10 m.
-            if (!inserted && (std::fabs(it->second.first - lat) > 1e-4 || std::fabs(it->second.second - lon) > 1e-4))
-                throw InputError(file, line, header_name(c_lat),
-                                 "intersection '" + site + "' is at another position than on its first row");
-        }
-        if (!table.wide) {
-            const std::string& approach_text = field(fields, map, c_approach);
-            const std::string& movement_text = field(fields, map, c_movement);
-            double count = parse_count(file, line, header_name(c_count), field(fields, map, c_count), hours);
-            add_labelled(acc, {site, approach_text, movement_text, begin, end, count, line, tag}, header_name(c_approach),
-                         header_name(c_movement), header_name(c_count));
-        } else {
-            for (const WideColumn& w : wide_columns) {
-                const std::string& text = fields[w.index];
-                // Vendors leave cells blank where a movement does not exist (a one-way ramp):
-                // no row, rather than a counted zero.
-                if (text.empty()) continue;
-                const std::string& column = csv.header()[w.index];
-                double count = parse_count(file, line, column, text, hours);
-                if (w.movement) {
-                    acc.add(site, w.movement->first, w.movement->second, begin, end, count, line, tag, column);
-                } else {
-                    acc.check_unique(site, column, begin, end, tag, line, column);
-                    acc.drop(site, column, column, begin, end, count, line);
-                }
-            }
-        }
+        read_position(csv, map, fields, site, table);
+        const std::string none;
+        const Labelled row{site, table.wide ? none : field(fields, map, c_approach),
+                              table.wide ? none : field(fields, map, c_movement), begin, end, 0, line, tag};
+        add_row_counts(csv, map, wide_columns, fields, row, (end - begin) / 3600.0, table.wide, acc);
     }
     finish_table(acc, {dates, map.has(c_date) ? header_name(c_date) : "date", class_seen,
                        map.has(c_class) ? header_name(c_class) : "vehicle_class", header_name(c_begin), csv.header_line()},
@@ -599,6 +624,14 @@ double Table::total(const std::string& intersection) const {
     for (const auto& r : rows)
         if (r.intersection == intersection) sum += r.count;
     return sum;
+}
+
+Table select_period(const Table& table, const Period& period) {
+    Table out = table;
+    out.rows.clear();
+    for (const auto& r : table.rows)
+        if (period.holds(r.begin, r.end)) out.rows.push_back(r);
+    return out;
 }
 
 std::string to_long_csv(const Table& table) {

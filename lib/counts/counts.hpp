@@ -10,6 +10,16 @@
 
 namespace crossroads::counts {
 
+// What every join of counts, network movements and simulated counts is keyed on: the count
+// site, the bound of its approach and the turn (the movements table's intersection, approach,
+// movement columns).
+struct MovementKey {
+    std::string site;   // the count site's id (intersection)
+    std::string bound;  // canonical approach bound: NB SB EB WB NE NW SE SW
+    char turn = 'T';    // L T R U
+    auto operator<=>(const MovementKey&) const = default;
+};
+
 // One count: vehicles of one movement at one site in one interval.
 struct CountRow {
     std::string intersection;  // the count site's id
@@ -19,6 +29,7 @@ struct CountRow {
     double end = 0;
     double count = 0;          // vehicles in the interval (summed over vehicle classes)
     long line = 0;             // first source line it came from (for messages)
+    MovementKey key() const { return {intersection, approach, movement}; }
 };
 
 struct Interval {
@@ -26,6 +37,17 @@ struct Interval {
     double end = 0;
     bool operator<(const Interval& o) const { return std::tie(begin, end) < std::tie(o.begin, o.end); }
     bool operator==(const Interval& o) const { return begin == o.begin && end == o.end; }
+};
+
+// The period counts are kept for: intervals that lie wholly inside [begin, end) (an open bound
+// keeps everything on its side). One rule for reading, the warm-up split and the comparison.
+struct Period {
+    std::optional<double> begin;
+    std::optional<double> end;
+    bool holds(double interval_begin, double interval_end) const {
+        return (!begin || interval_begin >= *begin) && (!end || interval_end <= *end);
+    }
+    bool holds(const Interval& i) const { return holds(i.begin, i.end); }
 };
 
 struct ReadOptions {
@@ -105,6 +127,9 @@ Table read_counts(const Sources& sources, const ReadOptions& options = {});
 // The files a Sources stands for: each file as given, each directory's regular files. Throws
 // InputError for a path that does not exist or a directory without files.
 std::vector<std::filesystem::path> source_files(const Sources& sources);
+
+// The table with only the rows of `period` (everything else as it is).
+Table select_period(const Table& table, const Period& period);
 
 // Writes the long canonical form (intersection,approach,movement,begin,end,count).
 std::string to_long_csv(const Table& table);

@@ -34,16 +34,15 @@ Targets targets_from_counts(const movements::MovementTable& table, const counts:
                             std::optional<double> begin, std::optional<double> end) {
     Targets t;
     for (const auto& iv : counts.intervals())
-        if ((!begin || iv.begin >= *begin) && (!end || iv.end <= *end)) t.intervals.push_back(iv);
-    std::map<std::tuple<std::string, std::string, char>, size_t> row_of;
-    for (size_t i = 0; i < table.rows.size(); ++i)
-        row_of[{table.rows[i].intersection, table.rows[i].approach, table.rows[i].movement}] = i;
+        if (counts::Period{begin, end}.holds(iv)) t.intervals.push_back(iv);
+    std::map<counts::MovementKey, size_t> row_of;
+    for (size_t i = 0; i < table.rows.size(); ++i) row_of[table.rows[i].key()] = i;
     std::map<counts::Interval, size_t> col_of;
     for (size_t k = 0; k < t.intervals.size(); ++k) col_of[t.intervals[k]] = k;
     t.counts = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(table.rows.size()),
                                          static_cast<Eigen::Index>(t.intervals.size()), std::nan(""));
     for (const auto& c : counts.rows) {
-        auto r = row_of.find({c.intersection, c.approach, c.movement});
+        auto r = row_of.find(c.key());
         auto k = col_of.find({c.begin, c.end});
         if (r == row_of.end() || k == col_of.end()) continue;
         double& cell = t.counts(static_cast<Eigen::Index>(r->second), static_cast<Eigen::Index>(k->second));
@@ -93,18 +92,11 @@ MinimumVehicles minimum_vehicles(const Corridor& corridor, const movements::Move
 
 namespace {
 
-std::string fmt(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
+std::string fmt(double v) { return format_significant(v, 6); }
 
-// The jtrrouter baseline: flows at the corridor's counted entries, turn ratios from the
-// counts at every counted site (per interval), straight on along the main road and the
-// side-street chains elsewhere, sinks at the exits. Returns routes and vehicles per interval.
-std::pair<std::vector<Route>, Eigen::MatrixXi> run_jtr(const net::Network& net, const movements::MovementTable& table,
-                                                       const CandidateSet& cand, const Targets& targets,
-                                                       const DemandOptions& options, const fs::path& work_dir) {
+// jtrrouter's turn ratios (edgeRelations), per interval: from the counts at every counted site,
+// straight on along the main road and the side-street chains elsewhere.
+std::string jtr_turns_xml(const net::Network& net, const CandidateSet& cand, const Targets& targets) {
     EdgeGraph graph(net);
     const auto& corridor = cand.corridor;
     const auto n_iv = static_cast<Eigen::Index>(targets.intervals.size());
@@ -153,18 +145,23 @@ std::pair<std::vector<Route>, Eigen::MatrixXi> run_jtr(const net::Network& net, 
         turns << "    </interval>\n";
     }
     turns << "</edgeRelations>\n";
+    return turns.str();
+}
 
+// jtrrouter's flows: at each counted entry of the corridor, per interval, the vehicles its
+// movements count. `flow_count` gets their number.
+std::string jtr_flows_xml(const movements::MovementTable& table, const Corridor& corridor, const Targets& targets,
+                          size_t& flow_count) {
     std::ostringstream flows;
     flows << "<routes>\n";
-    std::vector<std::string> sinks;
-    size_t flow_count = 0;
-    for (Eigen::Index k = 0; k < n_iv; ++k) {
-        const auto& iv = targets.intervals[static_cast<size_t>(k)];
+    flow_count = 0;
+    for (size_t k = 0; k < targets.intervals.size(); ++k) {
+        const auto& iv = targets.intervals[k];
         for (const auto& ep : corridor.endpoints) {
             if (!ep.entry || ep.kind == EndpointKind::uncounted) continue;
             double volume = 0;
             for (size_t i = 0; i < table.rows.size(); ++i)
-                if (table.rows[i].from_edge == ep.attach_edge) volume += value(targets.counts, i, k);
+                if (table.rows[i].from_edge == ep.attach_edge) volume += value(targets.counts, i, static_cast<Eigen::Index>(k));
             long n = std::lround(volume);
             if (n <= 0) continue;
             flows << "    <flow id=\"f" << flow_count++ << "\" from=\"" << report::xml_escape(ep.edge) << "\" begin=\""
@@ -172,26 +169,15 @@ std::pair<std::vector<Route>, Eigen::MatrixXi> run_jtr(const net::Network& net, 
         }
     }
     flows << "</routes>\n";
-    for (const auto& ep : corridor.endpoints)
-        if (!ep.entry) sinks.push_back(ep.edge);
-    fs::create_directories(work_dir);
-    write_file_atomic(work_dir / "jtr.turns.xml", turns.str());
-    write_file_atomic(work_dir / "jtr.flows.xml", flows.str());
-    fs::path out = work_dir / "jtr.rou.xml";
-    std::vector<Route> routes;
-    Eigen::MatrixXi counts = Eigen::MatrixXi::Zero(0, n_iv);
-    if (flow_count == 0) return {routes, counts};
-    std::vector<std::string> args{"-n", net.path().string(), "--route-files", (work_dir / "jtr.flows.xml").string(),
-                                  "--turn-ratio-files", (work_dir / "jtr.turns.xml").string(), "-o", out.string(),
-                                  "--seed", std::to_string(options.seed), "--ignore-errors", "true",
-                                  "--no-step-log", "true", "--accept-all-destinations", "false"};
-    if (!sinks.empty()) {
-        args.push_back("--sink-edges");
-        args.push_back(join(sinks, ","));
-    }
-    sumo::run_tool("jtrrouter", args);
+    return flows.str();
+}
+
+// jtrrouter's vehicles as distinct routes and vehicles per route and interval.
+std::pair<std::vector<Route>, Eigen::MatrixXi> read_jtr_routes(const fs::path& file, const Targets& targets) {
+    const auto n_iv = static_cast<Eigen::Index>(targets.intervals.size());
     pugi::xml_document doc;
-    if (!doc.load_file(out.c_str())) throw Error("jtrrouter wrote no readable route file: " + out.string());
+    if (!doc.load_file(file.c_str())) throw Error("jtrrouter wrote no readable route file: " + file.string());
+    std::vector<Route> routes;
     std::map<std::vector<std::string>, size_t> route_of;
     std::vector<std::vector<int>> per_route;
     for (auto v : doc.child("routes").children("vehicle")) {
@@ -210,10 +196,40 @@ std::pair<std::vector<Route>, Eigen::MatrixXi> run_jtr(const net::Network& net, 
         }
         per_route[it->second][static_cast<size_t>(k)] += 1;
     }
-    counts = Eigen::MatrixXi::Zero(static_cast<Eigen::Index>(routes.size()), n_iv);
+    Eigen::MatrixXi counts = Eigen::MatrixXi::Zero(static_cast<Eigen::Index>(routes.size()), n_iv);
     for (size_t r = 0; r < routes.size(); ++r)
         for (Eigen::Index k = 0; k < n_iv; ++k) counts(static_cast<Eigen::Index>(r), k) = per_route[r][static_cast<size_t>(k)];
     return {routes, counts};
+}
+
+// The jtrrouter baseline: flows at the corridor's counted entries, turn ratios from the
+// counts at every counted site (per interval), straight on along the main road and the
+// side-street chains elsewhere, sinks at the exits. Returns routes and vehicles per interval.
+std::pair<std::vector<Route>, Eigen::MatrixXi> run_jtr(const net::Network& net, const movements::MovementTable& table,
+                                                       const CandidateSet& cand, const Targets& targets,
+                                                       const DemandOptions& options, const fs::path& work_dir) {
+    const auto& corridor = cand.corridor;
+    size_t flow_count = 0;
+    const std::string turns = jtr_turns_xml(net, cand, targets);
+    const std::string flows = jtr_flows_xml(table, corridor, targets, flow_count);
+    std::vector<std::string> sinks;
+    for (const auto& ep : corridor.endpoints)
+        if (!ep.entry) sinks.push_back(ep.edge);
+    fs::create_directories(work_dir);
+    write_file_atomic(work_dir / "jtr.turns.xml", turns);
+    write_file_atomic(work_dir / "jtr.flows.xml", flows);
+    fs::path out = work_dir / "jtr.rou.xml";
+    if (flow_count == 0) return {{}, Eigen::MatrixXi::Zero(0, static_cast<Eigen::Index>(targets.intervals.size()))};
+    std::vector<std::string> args{"-n", net.path().string(), "--route-files", (work_dir / "jtr.flows.xml").string(),
+                                  "--turn-ratio-files", (work_dir / "jtr.turns.xml").string(), "-o", out.string(),
+                                  "--seed", std::to_string(options.seed), "--ignore-errors", "true",
+                                  "--no-step-log", "true", "--accept-all-destinations", "false"};
+    if (!sinks.empty()) {
+        args.push_back("--sink-edges");
+        args.push_back(join(sinks, ","));
+    }
+    sumo::run_tool("jtrrouter", args);
+    return read_jtr_routes(out, targets);
 }
 
 } // namespace
@@ -250,59 +266,27 @@ RouteFile route_file(const FitProblem& problem, const Eigen::MatrixXd& flows, co
     return file;
 }
 
-DemandResult run_demand(const DemandInputs& in, const DemandOptions& options, const fs::path& out_dir,
-                        const fs::path& work_dir) {
-    DemandResult result;
-    const auto& table = in.movements;
-    Progress progress("demand");
-    PreparedFit prepared = prepare_fit(in, options, work_dir);
-    result.candidates = std::move(prepared.candidates);
-    result.targets = std::move(prepared.targets);
-    const auto& cand = result.candidates;
-    progress.update(1, std::to_string(cand.routes.size()) + " candidate routes");
-    const Targets& targets = result.targets;
-    const auto n_iv = static_cast<Eigen::Index>(targets.intervals.size());
+namespace {
 
-    // Rows no route can carry are not equations of the fit; they are reported below.
-    std::set<size_t> unserved;
-    for (const auto& u : cand.unserved) unserved.insert(u.row);
+// The routes and their whole vehicles per interval: the fit (NNLS, rounded) or jtrrouter.
+std::pair<std::vector<Route>, Eigen::MatrixXi> fit_flows(const DemandInputs& in, const DemandOptions& options,
+                                                         PreparedFit& prepared, DemandResult& result,
+                                                         const fs::path& work_dir) {
+    if (options.router != Router::fit)
+        return run_jtr(in.net, in.movements, result.candidates, result.targets, options, work_dir);
+    result.problem = std::move(prepared.problem);
+    Eigen::MatrixXd weights = geh_weights(result.targets.counts);
+    result.solution = solve(result.problem, result.targets.counts, weights, options.fit);
+    return {result.problem.routes, round_flows(result.solution.flows)};
+}
 
-    std::vector<Route> routes;
-    Eigen::MatrixXi whole;
-    FitProblem& problem = result.problem;
-    FitSolution& solution = result.solution;
-    if (options.router == Router::fit) {
-        problem = std::move(prepared.problem);
-        Eigen::MatrixXd weights = geh_weights(targets.counts);
-        solution = solve(problem, targets.counts, weights, options.fit);
-        routes = problem.routes;
-        whole = round_flows(solution.flows);
-    } else {
-        std::tie(routes, whole) = run_jtr(in.net, table, cand, targets, options, work_dir);
-    }
-    progress.update(2, "flows fitted");
-
-    // Movement flows of the whole vehicles, on the same incidence rule for both routers.
-    CandidateSet for_incidence;
-    for_incidence.routes = routes;
-    for_incidence.movement_paths = cand.movement_paths;
-    FitProblem counted = make_problem(in.net, for_incidence, targets.intervals, options.travel_time_shift);
-    Eigen::MatrixXd delivered = movement_flows(counted, whole.cast<double>());
-
-    result.routes.routes = routes;
-    result.routes.vehicles = make_vehicles(routes, whole, targets.intervals, options.departures, options.seed);
-
-    DemandFigures& f = result.figures;
-    f.vehicles = static_cast<long>(result.routes.vehicles.size());
-    for (size_t i = 0; i < table.rows.size(); ++i)
-        for (Eigen::Index k = 0; k < n_iv; ++k) f.sum_counts += value(targets.counts, i, k);
-    MinimumVehicles minimum = minimum_vehicles(cand.corridor, table, targets);
-    f.sum_entry_counts = minimum.entering;
-    f.minimum_vehicles = minimum.total();
-
-    json movements = json::array(), unmet = json::array();
+// Per movement and interval: observed, fitted (the whole vehicles' flows), GEH (fit.json
+// "movements"; those with GEH >= 5 also in `unmet`), and the GEH figures.
+void movement_fit_json(const movements::MovementTable& table, const Targets& targets, const Eigen::MatrixXd& delivered,
+                       const std::set<size_t>& unserved, DemandFigures& f, json& movements, json& unmet) {
     size_t below5 = 0;
     double geh_sum = 0;
+    const auto n_iv = static_cast<Eigen::Index>(targets.intervals.size());
     for (size_t i = 0; i < table.rows.size(); ++i) {
         const auto& row = table.rows[i];
         for (Eigen::Index k = 0; k < n_iv; ++k) {
@@ -330,37 +314,49 @@ DemandResult run_demand(const DemandInputs& in, const DemandOptions& options, co
         f.geh_share_below_5 = static_cast<double>(below5) / static_cast<double>(f.movement_intervals);
         f.geh_mean = geh_sum / static_cast<double>(f.movement_intervals);
     }
+}
 
-    // Uncounted junctions: how many vehicles enter or leave there (the fit's way to absorb
-    // counts that contradict each other).
+// The corridor's endpoints with the vehicles entering or leaving at each (uncounted junctions:
+// the fit's way to absorb counts that contradict each other); `uncounted_vehicles` sums those.
+json endpoints_json(const Corridor& corridor, const std::vector<Route>& routes, const std::vector<Vehicle>& vehicles,
+                    long& uncounted_vehicles) {
     std::map<std::string, long> start_at, end_at;
-    {
-        std::unordered_map<std::string, long> per_route;
-        for (const auto& v : result.routes.vehicles) ++per_route[v.route];
-        for (const auto& r : routes) {
-            auto it = per_route.find(r.id);
-            if (it == per_route.end()) continue;
-            start_at[r.edges.front()] += it->second;
-            end_at[r.edges.back()] += it->second;
-        }
+    std::unordered_map<std::string, long> per_route;
+    for (const auto& v : vehicles) ++per_route[v.route];
+    for (const auto& r : routes) {
+        auto it = per_route.find(r.id);
+        if (it == per_route.end()) continue;
+        start_at[r.edges.front()] += it->second;
+        end_at[r.edges.back()] += it->second;
     }
     json endpoints = json::array();
-    long uncounted_vehicles = 0;
-    for (const auto& ep : cand.corridor.endpoints) {
+    uncounted_vehicles = 0;
+    for (const auto& ep : corridor.endpoints) {
         long n = ep.entry ? start_at[ep.edge] : end_at[ep.edge];
         if (ep.kind == EndpointKind::uncounted) uncounted_vehicles += n;
         endpoints.push_back({{"edge", ep.edge}, {"entry", ep.entry}, {"kind", endpoint_kind_name(ep.kind)},
                              {"junction", ep.junction}, {"intersection", ep.intersection}, {"vehicles", n}});
     }
+    return endpoints;
+}
+
+// The links between counted sites with their vehicle balance (fit.json "links").
+json links_json(const Corridor& corridor, const MinimumVehicles& minimum) {
     json links = json::array();
     for (size_t i = 0; i < minimum.links.size(); ++i) {
         const auto& b = minimum.links[i];
         links.push_back({{"from", b.from_site}, {"to", b.to_site}, {"length_m", b.length},
-                         {"edges", cand.corridor.links[i].edges},
-                         {"uncounted_junction_ids", cand.corridor.links[i].uncounted_junctions},
+                         {"edges", corridor.links[i].edges},
+                         {"uncounted_junction_ids", corridor.links[i].uncounted_junctions},
                          {"uncounted_junctions", b.uncounted_junctions}, {"sent", b.sent}, {"arrived", b.arrived},
                          {"excess_arriving", b.excess_arriving}, {"excess_leaving", b.excess_leaving}});
     }
+    return links;
+}
+
+// The rows no route carries (fit.json "errors") and the movements given routes of their own
+// ("fallbacks").
+void candidate_notes_json(const movements::MovementTable& table, const CandidateSet& cand, json& summary) {
     json errors = json::array();
     for (const auto& u : cand.unserved) errors.push_back({{"row", u.row}, {"reason", u.reason}});
     json fallbacks = json::array();
@@ -371,19 +367,24 @@ DemandResult run_demand(const DemandInputs& in, const DemandOptions& options, co
                              {"exit", fb.exit}, {"entry_at_fringe", fb.entry_at_fringe},
                              {"exit_at_fringe", fb.exit_at_fringe}, {"through_uncounted_movement", fb.through_uncounted}});
     }
+    summary["errors"] = errors;
+    summary["fallbacks"] = fallbacks;
+}
 
-    json& s = result.summary;
+// fit.json's headline entries: options, main road, period, routes, vehicles and their ratios,
+// GEH, solver.
+void headline_json(const DemandResult& result, const DemandOptions& options, const MinimumVehicles& minimum, json& s) {
+    const auto& cand = result.candidates;
+    const auto& targets = result.targets;
+    const DemandFigures& f = result.figures;
     s["options"] = options_json(options);
     s["main_road"] = {{"name", cand.corridor.main_road_name}, {"chain", cand.corridor.chain}};
     s["period"] = {{"begin", format_time_of_day(targets.intervals.front().begin)},
-                   {"end", format_time_of_day(targets.intervals.back().end)}, {"intervals", n_iv}};
-    s["routes"] = {{"candidates", cand.routes.size()}, {"used", std::set<std::string>{}.size()},
-                   {"rejected", cand.rejected}};
-    {
-        std::set<std::string> used;
-        for (const auto& v : result.routes.vehicles) used.insert(v.route);
-        s["routes"]["used"] = used.size();
-    }
+                   {"end", format_time_of_day(targets.intervals.back().end)},
+                   {"intervals", static_cast<Eigen::Index>(targets.intervals.size())}};
+    std::set<std::string> used;
+    for (const auto& v : result.routes.vehicles) used.insert(v.route);
+    s["routes"] = {{"candidates", cand.routes.size()}, {"used", used.size()}, {"rejected", cand.rejected}};
     s["vehicles"] = f.vehicles;
     s["sum_counts"] = f.sum_counts;
     s["sum_entry_counts"] = f.sum_entry_counts;
@@ -396,17 +397,15 @@ DemandResult run_demand(const DemandInputs& in, const DemandOptions& options, co
     s["geh"] = {{"movement_intervals", f.movement_intervals}, {"share_below_5", f.geh_share_below_5},
                 {"mean", f.geh_mean}, {"max", f.geh_max}};
     if (options.router == Router::fit)
-        s["solver"] = {{"method", "Lawson-Hanson NNLS with L1 penalty"}, {"iterations", solution.iterations},
-                       {"converged", solution.converged}};
-    s["uncounted_endpoint_vehicles"] = uncounted_vehicles;
-    s["endpoints"] = endpoints;
-    s["links"] = links;
-    s["unmet"] = unmet;
-    s["errors"] = errors;
-    s["fallbacks"] = fallbacks;
-    s["movements"] = movements;
+        s["solver"] = {{"method", "Lawson-Hanson NNLS with L1 penalty"}, {"iterations", result.solution.iterations},
+                       {"converged", result.solution.converged}};
+}
 
-    // Nothing silent: what could not be met or carried goes to stderr as well.
+// Nothing silent: what could not be met or carried goes to stderr as well, then one summary line.
+void report_fit(const movements::MovementTable& table, const DemandResult& result, const DemandOptions& options,
+                const MinimumVehicles& minimum, const json& unmet) {
+    const auto& cand = result.candidates;
+    const DemandFigures& f = result.figures;
     for (const auto& u : cand.unserved) std::cerr << "demand: error: " << u.reason << "\n";
     for (const auto& fb : cand.fallbacks) {
         const auto& row = table.rows[fb.row];
@@ -434,9 +433,63 @@ DemandResult run_demand(const DemandInputs& in, const DemandOptions& options, co
         }
     }
     std::cerr << "demand (" << router_name(options.router) << "): " << f.vehicles << " vehicles on "
-              << s["routes"]["used"].get<size_t>() << " routes; counts " << std::lround(f.sum_counts) << ", entering "
-              << std::lround(f.sum_entry_counts) << ", minimum " << std::lround(f.minimum_vehicles) << "; GEH < 5 for "
-              << fmt(100 * f.geh_share_below_5) << "% of " << f.movement_intervals << " movement-intervals\n";
+              << result.summary["routes"]["used"].get<size_t>() << " routes; counts " << std::lround(f.sum_counts)
+              << ", entering " << std::lround(f.sum_entry_counts) << ", minimum " << std::lround(f.minimum_vehicles)
+              << "; GEH < 5 for " << fmt(100 * f.geh_share_below_5) << "% of " << f.movement_intervals
+              << " movement-intervals\n";
+}
+
+} // namespace
+
+DemandResult run_demand(const DemandInputs& in, const DemandOptions& options, const fs::path& out_dir,
+                        const fs::path& work_dir) {
+    DemandResult result;
+    const auto& table = in.movements;
+    Progress progress("demand");
+    PreparedFit prepared = prepare_fit(in, options, work_dir);
+    result.candidates = std::move(prepared.candidates);
+    result.targets = std::move(prepared.targets);
+    const auto& cand = result.candidates;
+    progress.update(1, std::to_string(cand.routes.size()) + " candidate routes");
+    const Targets& targets = result.targets;
+
+    // Rows no route can carry are not equations of the fit; they are reported below.
+    std::set<size_t> unserved;
+    for (const auto& u : cand.unserved) unserved.insert(u.row);
+    auto [routes, whole] = fit_flows(in, options, prepared, result, work_dir);
+    progress.update(2, "flows fitted");
+
+    // Movement flows of the whole vehicles, on the same incidence rule for both routers.
+    CandidateSet for_incidence;
+    for_incidence.routes = routes;
+    for_incidence.movement_paths = cand.movement_paths;
+    FitProblem counted = make_problem(in.net, for_incidence, targets.intervals, options.travel_time_shift);
+    Eigen::MatrixXd delivered = movement_flows(counted, whole.cast<double>());
+
+    result.routes.routes = routes;
+    result.routes.vehicles = make_vehicles(routes, whole, targets.intervals, options.departures, options.seed);
+
+    DemandFigures& f = result.figures;
+    f.vehicles = static_cast<long>(result.routes.vehicles.size());
+    for (size_t i = 0; i < table.rows.size(); ++i)
+        for (Eigen::Index k = 0; k < targets.counts.cols(); ++k) f.sum_counts += value(targets.counts, i, k);
+    MinimumVehicles minimum = minimum_vehicles(cand.corridor, table, targets);
+    f.sum_entry_counts = minimum.entering;
+    f.minimum_vehicles = minimum.total();
+
+    json movements = json::array(), unmet = json::array();
+    movement_fit_json(table, targets, delivered, unserved, f, movements, unmet);
+    json& s = result.summary;
+    headline_json(result, options, minimum, s);
+    long uncounted_vehicles = 0;
+    json endpoints = endpoints_json(cand.corridor, routes, result.routes.vehicles, uncounted_vehicles);
+    s["uncounted_endpoint_vehicles"] = uncounted_vehicles;
+    s["endpoints"] = endpoints;
+    s["links"] = links_json(cand.corridor, minimum);
+    s["unmet"] = unmet;
+    candidate_notes_json(table, cand, s);
+    s["movements"] = movements;
+    report_fit(table, result, options, minimum, unmet);
 
     fs::create_directories(out_dir);
     ScenarioPaths paths{out_dir};

@@ -3,8 +3,65 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace crossroads::demand {
+
+namespace {
+
+std::vector<Eigen::Index> passive_indices(const std::vector<char>& passive) {
+    std::vector<Eigen::Index> p;
+    for (size_t j = 0; j < passive.size(); ++j)
+        if (passive[j]) p.push_back(static_cast<Eigen::Index>(j));
+    return p;
+}
+
+// The variable with the largest dual above `tol` that is neither passive nor blocked; -1: none.
+Eigen::Index entering_variable(const Eigen::VectorXd& dual, const std::vector<char>& passive,
+                               const std::vector<char>& blocked, double tol) {
+    Eigen::Index best = -1;
+    double best_value = tol;
+    for (Eigen::Index j = 0; j < dual.size(); ++j)
+        if (!passive[j] && !blocked[j] && dual(j) > best_value) {
+            best_value = dual(j);
+            best = j;
+        }
+    return best;
+}
+
+// Lawson-Hanson's inner loop: solve on the passive set; while the solution z has a component at
+// or below zero, step from x towards z until the first passive variable reaches zero and drop it.
+// Returns whether x moved.
+template <class SolvePassive>
+bool inner_loop(Eigen::VectorXd& x, std::vector<char>& passive, SolvePassive&& solve_passive) {
+    bool moved = false;
+    const auto n = static_cast<int>(x.size());
+    for (int inner = 0; inner <= n; ++inner) {
+        std::vector<Eigen::Index> p = passive_indices(passive);
+        Eigen::VectorXd z = solve_passive(p);
+        if ((z.array() > 1e-12).all()) {
+            for (size_t k = 0; k < p.size(); ++k) x(p[k]) = z(static_cast<Eigen::Index>(k));
+            return true;
+        }
+        double alpha = 1.0;
+        for (size_t k = 0; k < p.size(); ++k) {
+            double zk = z(static_cast<Eigen::Index>(k)), xk = x(p[k]);
+            if (zk <= 1e-12) alpha = std::min(alpha, xk / (xk - zk));
+        }
+        for (size_t k = 0; k < p.size(); ++k) {
+            double& xk = x(p[k]);
+            xk += alpha * (z(static_cast<Eigen::Index>(k)) - xk);
+            if (xk <= 1e-12) {
+                xk = 0;
+                passive[static_cast<size_t>(p[k])] = 0;
+            }
+        }
+        if (alpha > 0) moved = true;
+    }
+    return moved;
+}
+
+} // namespace
 
 NnlsResult nnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& w, double penalty,
                 const NnlsOptions& options) {
@@ -49,46 +106,13 @@ NnlsResult nnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen:
         // Dual: minus half the gradient of the objective.
         Eigen::VectorXd dual = as.transpose() * residual;
         dual.array() -= half_penalty;
-        Eigen::Index best = -1;
-        double best_value = tol;
-        for (Eigen::Index j = 0; j < n; ++j)
-            if (!passive[j] && !blocked[j] && dual(j) > best_value) {
-                best_value = dual(j);
-                best = j;
-            }
+        Eigen::Index best = entering_variable(dual, passive, blocked, tol);
         if (best < 0) {
             result.converged = true;
             break;
         }
         passive[best] = 1;
-        bool moved = false;
-        for (int inner = 0; inner <= n; ++inner) {
-            std::vector<Eigen::Index> p;
-            for (Eigen::Index j = 0; j < n; ++j)
-                if (passive[j]) p.push_back(j);
-            Eigen::VectorXd z = solve_passive(p);
-            bool feasible = (z.array() > 1e-12).all();
-            if (feasible) {
-                for (size_t k = 0; k < p.size(); ++k) x(p[k]) = z(static_cast<Eigen::Index>(k));
-                moved = true;
-                break;
-            }
-            // Step from x towards z until the first passive variable reaches zero.
-            double alpha = 1.0;
-            for (size_t k = 0; k < p.size(); ++k) {
-                double zk = z(static_cast<Eigen::Index>(k)), xk = x(p[k]);
-                if (zk <= 1e-12) alpha = std::min(alpha, xk / (xk - zk));
-            }
-            for (size_t k = 0; k < p.size(); ++k) {
-                double& xk = x(p[k]);
-                xk += alpha * (z(static_cast<Eigen::Index>(k)) - xk);
-                if (xk <= 1e-12) {
-                    xk = 0;
-                    passive[p[k]] = 0;
-                }
-            }
-            if (alpha > 0) moved = true;
-        }
+        bool moved = inner_loop(x, passive, solve_passive);
         residual = bs - as * x;
         if (moved) std::fill(blocked.begin(), blocked.end(), 0);
         if (!passive[best] && x(best) == 0 && !moved) blocked[best] = 1;

@@ -78,7 +78,7 @@ std::vector<Vehicle> make_vehicles(const std::vector<Route>& routes, const Eigen
                 double t = std::floor(times[static_cast<size_t>(i)] * 100.0) / 100.0;
                 t = std::clamp(t, b, std::nextafter(e, b));
                 const auto& id = routes[static_cast<size_t>(r)].id;
-                out.push_back({vehicle_id(id, b, i), id, t, b, i});
+                out.push_back({vehicle_id(id, b, i), id, t});
             }
         }
     }
@@ -102,13 +102,13 @@ long RouteFile::vehicles_between(double begin, double end) const {
 
 namespace {
 
-std::string format_depart(double t) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f", t);
-    return buf;
-}
+std::string format_depart(double t) { return format_fixed(t, 2); }
 
 } // namespace
+
+void round_departures(RouteFile& file) {
+    for (auto& v : file.vehicles) v.depart = parse_double(format_depart(v.depart)).value_or(v.depart);
+}
 
 void write_routes(const std::filesystem::path& path, const RouteFile& file, const std::string& comment) {
     // SUMO refuses a second vehicle of one id, half-way through a simulation ("Another vehicle
@@ -205,18 +205,6 @@ RouteFile read_routes(const std::filesystem::path& path) {
         for (auto a : v.attributes()) {
             std::string name = a.name();
             if (name != "id" && name != "depart" && name != "route") veh.attributes.emplace_back(name, a.value());
-        }
-        // "<route>_<begin>_<n>": the interval and number; other ids keep begin = depart.
-        veh.interval_begin = veh.depart;
-        auto last = veh.id.rfind('_');
-        auto mid = last == std::string::npos || last == 0 ? std::string::npos : veh.id.rfind('_', last - 1);
-        if (mid != std::string::npos && veh.id.compare(0, mid, veh.route) == 0) {
-            auto b = parse_integer(veh.id.substr(mid + 1, last - mid - 1));
-            auto n = parse_integer(veh.id.substr(last + 1));
-            if (b && n) {
-                veh.interval_begin = static_cast<double>(*b);
-                veh.index = static_cast<long>(*n);
-            }
         }
         file.vehicles.push_back(std::move(veh));
     }

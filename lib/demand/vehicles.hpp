@@ -29,11 +29,11 @@ enum class Departures {
 const char* departures_name(Departures d);
 
 struct Vehicle {
-    std::string id;     // "<route>_<interval begin in s>_<n>" (see vehicle_id)
+    std::string id;     // "<route>_<interval begin in s>_<n>" (see vehicle_id): a name, never parsed
     std::string route;
+    // Inside the count interval the vehicle was fitted for (make_vehicles keeps every departure
+    // inside its interval, the calibration loop too), so the interval is the one holding it.
     double depart = 0;
-    double interval_begin = 0;  // from the id: the count interval it was fitted for
-    long index = 0;             // n: its number within the route and interval
     // Written after depart, in this order; read_routes gives a file's own (departLane, type, ...).
     std::vector<std::pair<std::string, std::string>> attributes{{"departLane", "best"}, {"departSpeed", "max"}};
 };
@@ -62,6 +62,10 @@ struct RouteFile {
 // or are referenced, the other elements, then every vehicle as <vehicle id route depart
 // ATTRIBUTES/> (by default departLane="best" departSpeed="max"), atomically.
 void write_routes(const std::filesystem::path& path, const RouteFile& file, const std::string& comment = "");
+
+// Each departure as write_routes writes it (0.01 s) and read_routes reads it back, so that a
+// route file kept in memory is the one SUMO simulates (the calibration loop's).
+void round_departures(RouteFile& file);
 
 // Reads a route file written by write_routes or by hand (the mix and calibration steps use it):
 // a vehicle with an embedded <route> gets a named route "r_<vehicle id>"; other elements are

@@ -287,7 +287,7 @@ Results run_case_in_sumo(const EvalConfig& c, const CaseSpec& spec, const StepHo
             rt.allway = policy::ControlledJunction::build(net, id, {true, policy::ConflictSource::net});
         for (const auto& lane : rt.junction.lanes()) {
             const net::Lane* l = net.find_lane(lane.id);
-            rt.lanes.push_back({lane.id, lane.length, l ? l->speed : 13.89});
+            rt.lanes.push_back({lane.id, lane.length, l ? l->speed : net::kDefaultSpeed});
         }
         if (rv_control) controllers.emplace_back(rt.junction, spec.policy, control_options(c, spec.seed));
         junctions.push_back(std::move(rt));

@@ -3,6 +3,7 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/text.hpp"
+#include "net/network.hpp"
 #include "report/csv.hpp"
 #include "report/svg.hpp"
 #include "sites/sites.hpp"
@@ -14,8 +15,10 @@
 #include <pugixml.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -219,7 +222,7 @@ struct Road {
     std::string name;
     int lanes_forward = 1;
     int lanes_backward = 1;
-    double speed = 13.89;  // m/s
+    double speed = net::kDefaultSpeed;  // m/s
     int priority = 1;
     int direction = 0;  // 0 both, 1 forward only, -1 backward only
     std::vector<std::pair<double, double>> lonlat;
@@ -235,6 +238,119 @@ std::string field_text(OGRFeature& feature, const char* name) {
     int index = feature.GetFieldIndex(name);
     if (index < 0 || !feature.IsFieldSetAndNotNull(index)) return {};
     return trim(feature.GetFieldAsString(index));
+}
+
+// The transformation of a layer's coordinates to WGS 84 (null: already WGS 84, or no
+// coordinate system, which is read as WGS 84 with a warning).
+std::unique_ptr<OGRCoordinateTransformation> to_wgs84_of(OGRLayer& layer, const OGRSpatialReference& wgs84,
+                                                         const fs::path& map, VectorRoads& out) {
+    std::unique_ptr<OGRCoordinateTransformation> to_wgs84;
+    if (const OGRSpatialReference* srs = layer.GetSpatialRef()) {
+        std::unique_ptr<OGRSpatialReference> source(srs->Clone());
+        source->SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+        if (!source->IsSame(&wgs84)) {
+            to_wgs84.reset(OGRCreateCoordinateTransformation(source.get(), &wgs84));
+            if (!to_wgs84)
+                throw InputError(map.string(), std::string("layer ") + layer.GetName() +
+                                                   ": its coordinate system cannot be converted to WGS 84");
+        }
+    } else {
+        out.warnings.push_back(std::string("layer ") + layer.GetName() +
+                               " has no coordinate system; read as WGS 84 longitude/latitude");
+    }
+    return to_wgs84;
+}
+
+// The centre lines of a feature: its line string or the parts of a multi-line; nothing for
+// points and polygons.
+std::vector<const OGRLineString*> centre_lines(const OGRGeometry& geometry) {
+    std::vector<const OGRLineString*> lines;
+    auto type = wkbFlatten(geometry.getGeometryType());
+    if (type == wkbLineString) lines.push_back(geometry.toLineString());
+    else if (type == wkbMultiLineString)
+        for (const OGRLineString* part : *geometry.toMultiLineString()) lines.push_back(part);
+    return lines;
+}
+
+// What one feature says of its road, read from its fields or its OSM other_tags.
+struct FeatureRoad {
+    std::string highway, name;
+    const RoadClass* cls = nullptr;
+    int total_lanes = 0;
+    std::optional<long long> forward_lanes, backward_lanes;
+    int direction = 0;
+    double kmh = 0;
+};
+
+FeatureRoad feature_road(const std::string& highway, const RoadClass& cls,
+                         const std::function<std::string(const char*)>& attribute) {
+    FeatureRoad f;
+    f.highway = highway;
+    f.cls = &cls;
+    f.name = attribute("name");
+    // Lane counts may be stored as reals ("4.0") in GeoPackage or Shapefile fields.
+    auto lanes_of = [&](const char* name) -> std::optional<long long> {
+        auto v = parse_double(attribute(name));
+        if (!v || *v < 1) return std::nullopt;
+        return std::llround(*v);
+    };
+    f.total_lanes = static_cast<int>(lanes_of("lanes").value_or(0));
+    f.forward_lanes = lanes_of("lanes:forward");
+    f.backward_lanes = lanes_of("lanes:backward");
+    std::string oneway = to_lower(attribute("oneway"));
+    f.direction = cls.oneway ? 1 : 0;
+    if (oneway == "yes" || oneway == "true" || oneway == "1") f.direction = 1;
+    if (oneway == "-1" || oneway == "reverse") f.direction = -1;
+    if (oneway == "no" || oneway == "false" || oneway == "0") f.direction = 0;
+    if (attribute("junction") == "roundabout" && oneway.empty()) f.direction = 1;
+    f.kmh = parse_maxspeed_kmh(attribute("maxspeed")).value_or(cls.kmh);
+    return f;
+}
+
+// One road per centre line of the feature (ids base, or base_0, base_1, ... for several).
+void add_roads(const FeatureRoad& f, const std::string& base, const std::vector<const OGRLineString*>& lines,
+               OGRCoordinateTransformation* to_wgs84, const fs::path& map, VectorRoads& out) {
+    const RoadClass& cls = *f.cls;
+    for (size_t part = 0; part < lines.size(); ++part) {
+        Road road;
+        road.id = lines.size() > 1 ? base + "_" + std::to_string(part) : base;
+        road.highway = f.highway;
+        road.name = f.name;
+        road.priority = cls.priority;
+        road.speed = f.kmh / 3.6;
+        road.direction = f.direction;
+        // lanes: the total for the road; two-way roads split it (forward gets the odd one).
+        if (f.direction == 0) {
+            int fw = f.total_lanes > 0 ? (f.total_lanes + 1) / 2 : cls.lanes;
+            int bw = f.total_lanes > 0 ? std::max(1, f.total_lanes / 2) : cls.lanes;
+            road.lanes_forward = static_cast<int>(f.forward_lanes.value_or(fw));
+            road.lanes_backward = static_cast<int>(f.backward_lanes.value_or(bw));
+        } else {
+            int n = f.total_lanes > 0 ? f.total_lanes : cls.lanes;
+            road.lanes_forward = road.lanes_backward = n;
+        }
+        road.lanes_forward = std::max(1, road.lanes_forward);
+        road.lanes_backward = std::max(1, road.lanes_backward);
+        const OGRLineString* line = lines[part];
+        for (int i = 0; i < line->getNumPoints(); ++i) {
+            double x = line->getX(i), y = line->getY(i);
+            if (to_wgs84 && !to_wgs84->Transform(1, &x, &y))
+                throw InputError(map.string(), "feature " + base + ": a point cannot be converted to WGS 84");
+            road.lonlat.emplace_back(x, y);
+        }
+        if (road.lonlat.size() >= 2) out.roads.push_back(std::move(road));
+    }
+}
+
+// The feature's id (osm_id, id, or layer_FID), made unique: a feature id used twice (two
+// layers, or a split way) must not give two edges one id.
+std::string unique_feature_id(std::string base, std::set<std::string>& used_ids) {
+    if (!used_ids.insert(base).second) {
+        int n = 1;
+        while (!used_ids.insert(base + "_" + std::to_string(n)).second) ++n;
+        base += "_" + std::to_string(n);
+    }
+    return base;
 }
 
 VectorRoads read_vector_roads(const fs::path& map) {
@@ -254,37 +370,17 @@ VectorRoads read_vector_roads(const fs::path& map) {
     int skipped_class = 0, skipped_aisle = 0;
     std::set<std::string> used_ids;
     for (OGRLayer* layer : ds->GetLayers()) {
-        std::unique_ptr<OGRCoordinateTransformation> to_wgs84;
-        if (const OGRSpatialReference* srs = layer->GetSpatialRef()) {
-            std::unique_ptr<OGRSpatialReference> source(srs->Clone());
-            source->SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-            if (!source->IsSame(&wgs84)) {
-                to_wgs84.reset(OGRCreateCoordinateTransformation(source.get(), &wgs84));
-                if (!to_wgs84)
-                    throw InputError(map.string(), std::string("layer ") + layer->GetName() +
-                                                       ": its coordinate system cannot be converted to WGS 84");
-            }
-        } else {
-            out.warnings.push_back(std::string("layer ") + layer->GetName() +
-                                   " has no coordinate system; read as WGS 84 longitude/latitude");
-        }
+        auto to_wgs84 = to_wgs84_of(*layer, wgs84, map, out);
         layer->ResetReading();
         OGRFeature* raw = nullptr;
         while ((raw = layer->GetNextFeature()) != nullptr) {
             std::unique_ptr<OGRFeature> feature(raw);
             OGRGeometry* geometry = feature->GetGeometryRef();
             if (!geometry) continue;
-            std::vector<const OGRLineString*> lines;
-            auto type = wkbFlatten(geometry->getGeometryType());
-            if (type == wkbLineString) {
-                lines.push_back(geometry->toLineString());
-            } else if (type == wkbMultiLineString) {
-                for (const OGRLineString* part : *geometry->toMultiLineString()) lines.push_back(part);
-            } else {
-                continue;  // points and polygons are not centre lines
-            }
+            std::vector<const OGRLineString*> lines = centre_lines(*geometry);
+            if (lines.empty() && wkbFlatten(geometry->getGeometryType()) != wkbMultiLineString) continue;
             auto tags = parse_hstore(field_text(*feature, "other_tags"));
-            auto attribute = [&](const char* name) {
+            std::function<std::string(const char*)> attribute = [&](const char* name) {
                 std::string v = field_text(*feature, name);
                 if (v.empty()) {
                     auto it = tags.find(name);
@@ -306,58 +402,8 @@ VectorRoads read_vector_roads(const fs::path& map) {
             std::string base = attribute("osm_id");
             if (base.empty()) base = attribute("id");
             if (base.empty()) base = std::string(layer->GetName()) + "_" + std::to_string(feature->GetFID());
-            // A feature id used twice (two layers, or a split way) must not give two edges one id.
-            if (!used_ids.insert(base).second) {
-                int n = 1;
-                while (!used_ids.insert(base + "_" + std::to_string(n)).second) ++n;
-                base += "_" + std::to_string(n);
-            }
-            // Lane counts may be stored as reals ("4.0") in GeoPackage or Shapefile fields.
-            auto lanes_of = [&](const char* name) -> std::optional<long long> {
-                auto v = parse_double(attribute(name));
-                if (!v || *v < 1) return std::nullopt;
-                return std::llround(*v);
-            };
-            int total_lanes = static_cast<int>(lanes_of("lanes").value_or(0));
-            auto forward_lanes = lanes_of("lanes:forward");
-            auto backward_lanes = lanes_of("lanes:backward");
-            std::string oneway = to_lower(attribute("oneway"));
-            int direction = cls->second.oneway ? 1 : 0;
-            if (oneway == "yes" || oneway == "true" || oneway == "1") direction = 1;
-            if (oneway == "-1" || oneway == "reverse") direction = -1;
-            if (oneway == "no" || oneway == "false" || oneway == "0") direction = 0;
-            if (attribute("junction") == "roundabout" && oneway.empty()) direction = 1;
-            double kmh = parse_maxspeed_kmh(attribute("maxspeed")).value_or(cls->second.kmh);
-
-            for (size_t part = 0; part < lines.size(); ++part) {
-                Road road;
-                road.id = lines.size() > 1 ? base + "_" + std::to_string(part) : base;
-                road.highway = highway;
-                road.name = attribute("name");
-                road.priority = cls->second.priority;
-                road.speed = kmh / 3.6;
-                road.direction = direction;
-                // lanes: the total for the road; two-way roads split it (forward gets the odd one).
-                if (direction == 0) {
-                    int f = total_lanes > 0 ? (total_lanes + 1) / 2 : cls->second.lanes;
-                    int b = total_lanes > 0 ? std::max(1, total_lanes / 2) : cls->second.lanes;
-                    road.lanes_forward = static_cast<int>(forward_lanes.value_or(f));
-                    road.lanes_backward = static_cast<int>(backward_lanes.value_or(b));
-                } else {
-                    int n = total_lanes > 0 ? total_lanes : cls->second.lanes;
-                    road.lanes_forward = road.lanes_backward = n;
-                }
-                road.lanes_forward = std::max(1, road.lanes_forward);
-                road.lanes_backward = std::max(1, road.lanes_backward);
-                const OGRLineString* line = lines[part];
-                for (int i = 0; i < line->getNumPoints(); ++i) {
-                    double x = line->getX(i), y = line->getY(i);
-                    if (to_wgs84 && !to_wgs84->Transform(1, &x, &y))
-                        throw InputError(map.string(), "feature " + base + ": a point cannot be converted to WGS 84");
-                    road.lonlat.emplace_back(x, y);
-                }
-                if (road.lonlat.size() >= 2) out.roads.push_back(std::move(road));
-            }
+            base = unique_feature_id(base, used_ids);
+            add_roads(feature_road(highway, cls->second, attribute), base, lines, to_wgs84.get(), map, out);
         }
     }
     if (skipped_class) out.warnings.push_back(std::to_string(skipped_class) + " features that are not car roads (footway, cycleway, ...) were left out");
@@ -397,40 +443,12 @@ private:
     std::unordered_map<long long, std::vector<size_t>> m_grid;
 };
 
-std::string fixed2(double v) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.2f", v);
-    return buffer;
-}
+std::string fixed2(double v) { return format_fixed(v, 2); }
 
-// Writes SUMO plain nodes and edges in UTM metres with a <location> that names the projection,
-// so netconvert keeps the coordinates and writes the projParameter into the net.
-void write_plain_xml(const fs::path& map, VectorRoads& input, double tolerance, const fs::path& nodes_path,
-                     const fs::path& edges_path) {
-    double lon0 = 0, lat0 = 0;
-    size_t n = 0;
-    double lon_min = 1e9, lat_min = 1e9, lon_max = -1e9, lat_max = -1e9;
-    for (const auto& road : input.roads)
-        for (const auto& [lon, lat] : road.lonlat) {
-            lon0 += lon;
-            lat0 += lat;
-            ++n;
-            lon_min = std::min(lon_min, lon);
-            lon_max = std::max(lon_max, lon);
-            lat_min = std::min(lat_min, lat);
-            lat_max = std::max(lat_max, lat);
-        }
-    lon0 /= static_cast<double>(n);
-    lat0 /= static_cast<double>(n);
-    if (lat0 < -80 || lat0 > 84 || lon0 < -180 || lon0 > 180) {
-        throw InputError(map.string(), "the map's coordinates are not on the UTM grid (mean lat " +
-                                                  std::to_string(lat0) + ", lon " + std::to_string(lon0) + ")");
-    }
-    std::string utm = sites::utm_proj_string(lat0, lon0);
-    sites::Projector projector(utm, 0.0, 0.0);
-
-    VertexIndex index(tolerance);
-    std::vector<std::set<size_t>> users;  // vertex -> roads that pass through it
+// The roads' vertices in UTM metres, merged within `tolerance` (Road::vertices); returns, per
+// vertex, the roads that pass through it.
+std::vector<std::set<size_t>> snap_vertices(VectorRoads& input, const sites::Projector& projector, VertexIndex& index) {
+    std::vector<std::set<size_t>> users;
     for (size_t r = 0; r < input.roads.size(); ++r) {
         auto& road = input.roads[r];
         for (const auto& [lon, lat] : road.lonlat) {
@@ -442,9 +460,13 @@ void write_plain_xml(const fs::path& map, VectorRoads& input, double tolerance, 
         if (users.size() < index.size()) users.resize(index.size());
         for (size_t v : road.vertices) users[v].insert(r);
     }
-    // A vertex is a node where lines end or where two lines share it (they meet there); lines
-    // that cross without a shared vertex are bridges and stay apart.
-    std::vector<bool> is_node(index.size(), false);
+    return users;
+}
+
+// A vertex is a node where lines end or where two lines share it (they meet there); lines
+// that cross without a shared vertex are bridges and stay apart.
+std::vector<bool> node_vertices(const VectorRoads& input, const std::vector<std::set<size_t>>& users, size_t vertices) {
+    std::vector<bool> is_node(vertices, false);
     for (const auto& road : input.roads) {
         if (road.vertices.size() < 2) continue;
         is_node[road.vertices.front()] = is_node[road.vertices.back()] = true;
@@ -457,10 +479,15 @@ void write_plain_xml(const fs::path& map, VectorRoads& input, double tolerance, 
         if (road.vertices.front() == road.vertices.back() && road.vertices.size() >= 3)
             is_node[road.vertices[road.vertices.size() / 2]] = true;
     }
+    return is_node;
+}
 
+// The plain edges: each road cut at its nodes, both directions of a two-way road; `used_nodes`
+// gets the nodes they join.
+std::string plain_edges_xml(const VectorRoads& input, const VertexIndex& index, const std::vector<bool>& is_node,
+                            std::set<size_t>& used_nodes) {
     std::ostringstream edges;
     edges << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- Written by crossroads mapbuild from road centre lines. -->\n<edges>\n";
-    std::set<size_t> used_nodes;
     auto shape_of = [&](const std::vector<size_t>& vs) {
         std::string s;
         for (size_t v : vs) s += (s.empty() ? "" : " ") + fixed2(index.point(v).first) + "," + fixed2(index.point(v).second);
@@ -493,7 +520,13 @@ void write_plain_xml(const fs::path& map, VectorRoads& input, double tolerance, 
         }
     }
     edges << "</edges>\n";
+    return edges.str();
+}
 
+// The plain nodes with the <location>: the UTM boundary of the nodes, the original one in
+// degrees, the projection.
+std::string plain_nodes_xml(const VertexIndex& index, const std::set<size_t>& used_nodes, const std::string& utm,
+                            const std::array<double, 4>& lonlat_box) {
     double x_min = 1e18, y_min = 1e18, x_max = -1e18, y_max = -1e18;
     for (size_t v : used_nodes) {
         x_min = std::min(x_min, index.point(v).first);
@@ -504,14 +537,47 @@ void write_plain_xml(const fs::path& map, VectorRoads& input, double tolerance, 
     std::ostringstream nodes;
     nodes << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- Written by crossroads mapbuild from road centre lines. -->\n<nodes>\n"
           << "    <location netOffset=\"0.00,0.00\" convBoundary=\"" << fixed2(x_min) << "," << fixed2(y_min) << ","
-          << fixed2(x_max) << "," << fixed2(y_max) << "\" origBoundary=\"" << lon_min << "," << lat_min << ","
-          << lon_max << "," << lat_max << "\" projParameter=\"" << utm << "\"/>\n";
+          << fixed2(x_max) << "," << fixed2(y_max) << "\" origBoundary=\"" << lonlat_box[0] << "," << lonlat_box[1]
+          << "," << lonlat_box[2] << "," << lonlat_box[3] << "\" projParameter=\"" << utm << "\"/>\n";
     for (size_t v : used_nodes)
         nodes << "    <node id=\"n" << v << "\" x=\"" << fixed2(index.point(v).first) << "\" y=\""
               << fixed2(index.point(v).second) << "\"/>\n";
     nodes << "</nodes>\n";
-    write_file_atomic(nodes_path, nodes.str());
-    write_file_atomic(edges_path, edges.str());
+    return nodes.str();
+}
+
+// Writes SUMO plain nodes and edges in UTM metres with a <location> that names the projection,
+// so netconvert keeps the coordinates and writes the projParameter into the net.
+void write_plain_xml(const fs::path& map, VectorRoads& input, double tolerance, const fs::path& nodes_path,
+                     const fs::path& edges_path) {
+    double lon0 = 0, lat0 = 0;
+    size_t n = 0;
+    double lon_min = 1e9, lat_min = 1e9, lon_max = -1e9, lat_max = -1e9;
+    for (const auto& road : input.roads)
+        for (const auto& [lon, lat] : road.lonlat) {
+            lon0 += lon;
+            lat0 += lat;
+            ++n;
+            lon_min = std::min(lon_min, lon);
+            lon_max = std::max(lon_max, lon);
+            lat_min = std::min(lat_min, lat);
+            lat_max = std::max(lat_max, lat);
+        }
+    lon0 /= static_cast<double>(n);
+    lat0 /= static_cast<double>(n);
+    if (lat0 < -80 || lat0 > 84 || lon0 < -180 || lon0 > 180) {
+        throw InputError(map.string(), "the map's coordinates are not on the UTM grid (mean lat " +
+                                                  std::to_string(lat0) + ", lon " + std::to_string(lon0) + ")");
+    }
+    std::string utm = sites::utm_proj_string(lat0, lon0);
+    sites::Projector projector(utm, 0.0, 0.0);
+    VertexIndex index(tolerance);
+    auto users = snap_vertices(input, projector, index);
+    auto is_node = node_vertices(input, users, index.size());
+    std::set<size_t> used_nodes;
+    std::string edges = plain_edges_xml(input, index, is_node, used_nodes);
+    write_file_atomic(nodes_path, plain_nodes_xml(index, used_nodes, utm, {lon_min, lat_min, lon_max, lat_max}));
+    write_file_atomic(edges_path, edges);
 }
 
 } // namespace

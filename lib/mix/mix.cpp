@@ -48,6 +48,41 @@ std::size_t interval_of(const std::vector<counts::Interval>& intervals, double d
                                [](double t, const counts::Interval& i) { return t < i.begin; });
     return it == intervals.begin() ? 0 : static_cast<std::size_t>(it - intervals.begin() - 1);
 }
+
+// Groups: one per (route, count interval) that has vehicles. The interval is the one the
+// vehicle was fitted for: the one its departure lies in (demand::Vehicle). Returns each
+// vehicle's group; `groups` gets their number.
+std::vector<std::size_t> route_interval_groups(const RouteFile& routes, const std::vector<counts::Interval>& intervals,
+                                               std::size_t& groups) {
+    std::map<std::pair<std::string, std::size_t>, std::size_t> group_index;
+    std::vector<std::size_t> group_of;
+    group_of.reserve(routes.vehicles().size());
+    for (const auto& v : routes.vehicles()) {
+        auto key = std::make_pair(v.route, interval_of(intervals, v.depart));
+        auto [it, added] = group_index.emplace(key, group_index.size());
+        group_of.push_back(it->second);
+    }
+    groups = group_index.size();
+    return group_of;
+}
+
+// DIR/mix.json: the seed, the groups, the two vTypes and every rate written.
+void write_mix_json(const MixConfig& config, const ScenarioPaths& pack, const VehicleType& hv, const VehicleType& rv,
+                    const MixResult& result) {
+    nlohmann::ordered_json j;
+    j["seed"] = config.seed;
+    j["route_intervals"] = result.groups;
+    j["interval_source"] = pack.counts().filename().string();
+    for (const auto* type : {&hv, &rv}) {
+        nlohmann::ordered_json t;
+        for (const auto& [n, v] : type->attributes) t[n] = v;
+        j["vtypes"][type->id] = t;
+    }
+    for (const auto& s : result.rates)
+        j["rates"].push_back({{"rate", s.percent / 100.0}, {"dir", s.dir.filename().string()},
+                              {"vehicles", s.vehicles}, {"rvs", s.rvs}});
+    write_file_atomic(pack.dir / "mix.json", j.dump(2) + "\n");
+}
 } // namespace
 
 MixResult run(const MixConfig& config) {
@@ -71,16 +106,8 @@ MixResult run(const MixConfig& config) {
     auto intervals = counts::read_counts(pack.counts()).intervals();
     if (intervals.empty()) throw InputError(pack.counts().string(), "no count intervals");
 
-    // Groups: one per (route, count interval) that has vehicles. The interval is the one the
-    // vehicle was fitted for (demand's ids carry it; for other ids read_routes gives the depart).
-    std::map<std::pair<std::string, std::size_t>, std::size_t> group_index;
-    std::vector<std::size_t> group_of;
-    group_of.reserve(routes.vehicles().size());
-    for (const auto& v : routes.vehicles()) {
-        auto key = std::make_pair(v.route, interval_of(intervals, v.interval_begin));
-        auto [it, added] = group_index.emplace(key, group_index.size());
-        group_of.push_back(it->second);
-    }
+    MixResult result;
+    const std::vector<std::size_t> group_of = route_interval_groups(routes, intervals, result.groups);
 
     sumo::SimulationConfig sim;
     sim.net_file = pack.net();
@@ -92,8 +119,6 @@ MixResult run(const MixConfig& config) {
     for (const auto& v : routes.vehicles()) first_depart = std::min(first_depart, v.depart);
     sim.begin = std::min(intervals.front().begin, std::floor(first_depart));
 
-    MixResult result;
-    result.groups = group_index.size();
     // Every rate directory is claimed before any is written: one that is not a previous mix
     // output (or is being written by another run) stops the command before it changed anything.
     std::vector<std::unique_ptr<OutputClaim>> claims;
@@ -104,7 +129,7 @@ MixResult run(const MixConfig& config) {
     Progress progress("mix", static_cast<double>(percents.size()));
     for (std::size_t r = 0; r < percents.size(); ++r) {
         int percent = percents[r];
-        auto is_rv = choose_rvs(group_of, group_index.size(), percent, config.seed);
+        auto is_rv = choose_rvs(group_of, result.groups, percent, config.seed);
         auto target = pack.rate_dir(percent / 100.0);
         auto stage = std::make_unique<StagingDir>(*claims[r]);
         write_file_atomic(*stage / ScenarioPaths::flows_file(), routes.typed_xml(hv, rv, is_rv));
@@ -119,19 +144,7 @@ MixResult run(const MixConfig& config) {
     for (auto& stage : staged) stage->commit();
     progress.finish();
 
-    nlohmann::ordered_json j;
-    j["seed"] = config.seed;
-    j["route_intervals"] = result.groups;
-    j["interval_source"] = pack.counts().filename().string();
-    for (const auto* type : {&hv, &rv}) {
-        nlohmann::ordered_json t;
-        for (const auto& [n, v] : type->attributes) t[n] = v;
-        j["vtypes"][type->id] = t;
-    }
-    for (const auto& s : result.rates)
-        j["rates"].push_back({{"rate", s.percent / 100.0}, {"dir", s.dir.filename().string()},
-                              {"vehicles", s.vehicles}, {"rvs", s.rvs}});
-    write_file_atomic(pack.dir / "mix.json", j.dump(2) + "\n");
+    write_mix_json(config, pack, hv, rv, result);
     return result;
 }
 

@@ -62,7 +62,7 @@ RouteFile RouteFile::read(const fs::path& path) {
         if (v.id != doc.vehicle_nodes[i].attribute("id").value())
             throw Error(name + ": demand::read_routes and the XML disagree on the vehicle order");
         if (!ids.insert(v.id).second) throw InputError(name, line, "id", "vehicle '" + v.id + "' appears twice");
-        file.m_vehicles.push_back({v.id, v.route, v.depart, v.interval_begin});
+        file.m_vehicles.push_back({v.id, v.route, v.depart});
     }
     for (const auto& r : facts.routes) file.m_route_ids.push_back(r.id);
     return file;

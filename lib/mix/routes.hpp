@@ -1,7 +1,6 @@
 #pragma once
 // The fitted demand of a pack (routes.rou.xml: <route> elements and individual <vehicle>s
-// sorted by depart, no types) as mix needs it. The facts (routes, vehicles, departures, the
-// interval each vehicle was fitted for) come from lib/demand's read_routes(), the one reader of
+// sorted by depart, no types) as mix needs it. The facts (routes, vehicles, departures) come from lib/demand's read_routes(), the one reader of
 // the file; the XML elements are kept as they are, so the typed copy differs from the fitted
 // demand only in `type` (departLane, departSpeed and anything later steps add stay).
 #include "mix/vtypes.hpp"
@@ -16,8 +15,7 @@ namespace crossroads::mix {
 struct RoutedVehicle {
     std::string id;
     std::string route;  // the id of a <route> of the file
-    double depart = 0;
-    double interval_begin = 0;  // the count interval it was fitted for (demand's vehicle id)
+    double depart = 0;  // inside the count interval it was fitted for (demand::Vehicle)
 };
 
 class RouteFile {

@@ -2,9 +2,8 @@
 
 #include "core/errors.hpp"
 #include "core/text.hpp"
+#include "counts/csv_file.hpp"
 #include "report/csv.hpp"
-
-#include <libfccp/csv.h>
 
 #include <algorithm>
 #include <cmath>
@@ -34,8 +33,8 @@ double signed_turn(double arrival, double departure) {
 // single junctions would call the two halves of a left turn across a median "left" and "left".
 net::Turn turn_from_angle(double angle) {
     double a = std::fabs(angle);
-    if (a < 45.0) return net::Turn::through;
-    if (a >= 150.0) return net::Turn::uturn;
+    if (a < net::kThroughBelowDegrees) return net::Turn::through;
+    if (a >= net::kUturnFromDegrees) return net::Turn::uturn;
     return angle > 0 ? net::Turn::right : net::Turn::left;
 }
 
@@ -90,10 +89,9 @@ struct Candidate {
 
 } // namespace
 
-const MappedMovement* MovementTable::find(const std::string& intersection, const std::string& approach,
-                                          char movement) const {
+const MappedMovement* MovementTable::find(const counts::MovementKey& key) const {
     for (const auto& row : rows)
-        if (row.intersection == intersection && row.approach == approach && row.movement == movement) return &row;
+        if (row.key() == key) return &row;
     return nullptr;
 }
 
@@ -211,6 +209,154 @@ std::vector<MappedMovement> classify_site(const net::Network& net, const SiteJun
     return single;
 }
 
+namespace {
+
+// The movements of an approach: by bound, or for a diagonal approach those of the leg whose
+// bearing is nearest the diagonal (within 45 degrees).
+std::vector<const MappedMovement*> movements_of_approach(const std::vector<MappedMovement>& network,
+                                                         const std::string& approach) {
+    std::vector<const MappedMovement*> out;
+    if (is_diagonal(approach)) {
+        double target = approach_bearing(approach).value_or(0);
+        double best = 45.0;
+        for (const auto& m : network) best = std::min(best, net::angle_difference(m.bearing, target));
+        for (const auto& m : network)
+            if (net::angle_difference(m.bearing, target) <= best + 1e-9 && best < 45.0) out.push_back(&m);
+    } else {
+        for (const auto& m : network)
+            if (m.approach == approach) out.push_back(&m);
+    }
+    return out;
+}
+
+// The approach's movements that make `movement`, the main one first: the highest-priority road
+// (from, then to), the most lanes, then the turn closest to its ideal angle.
+std::vector<Candidate> ranked_candidates(const net::Network& net, const std::vector<const MappedMovement*>& of_approach,
+                                         char movement) {
+    std::vector<Candidate> candidates;
+    for (const MappedMovement* m : of_approach) {
+        if (m->movement != movement) continue;
+        const net::Edge* from = net.find_edge(m->from_edge);
+        const net::Edge* to = net.find_edge(m->to_edge);
+        double angle = signed_turn(m->bearing, net.departure_bearing(*to));
+        double deviation = net::angle_difference(angle, ideal_angle(movement));
+        candidates.push_back({m, from->priority, to->priority, to->lanes.size(), deviation});
+    }
+    std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+        if (a.from_priority != b.from_priority) return a.from_priority > b.from_priority;
+        if (a.to_priority != b.to_priority) return a.to_priority > b.to_priority;
+        if (a.to_lanes != b.to_lanes) return a.to_lanes > b.to_lanes;
+        return a.deviation < b.deviation;
+    });
+    return candidates;
+}
+
+// Why a count matches no network movement: no road on that side (or one that only leaves: a
+// one-way ramp), or no such turn on the approach.
+std::string unmatched_reason(const net::Network& net, const SiteJunction& site, const std::string& approach,
+                             char movement, const std::vector<const MappedMovement*>& of_approach) {
+    if (!of_approach.empty()) {
+        std::set<char> has;
+        for (const auto* m : of_approach) has.insert(m->movement);
+        std::string list;
+        for (char c : has) list += std::string(list.empty() ? "" : " ") + c;
+        return "the network has no " + turn_word(movement) + " on approach " + approach + " (it has " + list + ")";
+    }
+    double side = approach_bearing(approach).value_or(0) + 180.0;
+    std::string leaving;
+    std::vector<std::string> group{site.junction};
+    group.insert(group.end(), site.extra_junctions.begin(), site.extra_junctions.end());
+    for (const auto& id : group) {
+        const net::Junction* j = net.find_junction(id);
+        for (const auto& out_id : j->outgoing_edges) {
+            const net::Edge* out = net.find_edge(out_id);
+            if (!out || !out->allows_passenger() || std::find(group.begin(), group.end(), out->to) != group.end())
+                continue;
+            if (net::angle_difference(net.departure_bearing(*out), side) < 45.0 && leaving.empty()) leaving = out->id;
+        }
+    }
+    return "no edge enters junction " + site.junction + " travelling " + approach +
+           (leaving.empty() ? " (no road on that side)"
+                            : " (the road on that side is one-way away from the junction: edge " + leaving + " only leaves)");
+}
+
+// A site whose junction alone has every approach: its extra junctions were left out (a note).
+void note_junction_alone(const net::Network& net, const SiteJunction& site, const std::vector<MappedMovement>& network,
+                         MovementTable& table) {
+    if (site.extra_junctions.empty() || !std::all_of(network.begin(), network.end(), [&](const MappedMovement& m) {
+            const net::Edge* from = net.find_edge(m.from_edge);
+            return from && from->to == site.junction;
+        }))
+        return;
+    std::string extra;
+    for (const auto& j : site.extra_junctions) extra += " " + j;
+    table.notes.push_back(site.intersection + ": junction " + site.junction +
+                          " alone has every approach, so the nearby junctions" + extra + " were left out of its movements");
+}
+
+// Ties one count (approach, movement, total) of a site to the best candidate still free: one
+// network movement carries one count (a second count on it, e.g. NB and NE both naming the same
+// leg, would be fitted twice). Returns whether it was mapped; otherwise it is unmatched.
+bool map_count(std::vector<Candidate> candidates, const std::string& intersection, const std::string& approach,
+               char movement, double total, std::set<std::pair<std::string, std::string>>& used, MovementTable& table) {
+    auto free = std::find_if(candidates.begin(), candidates.end(), [&](const Candidate& c) {
+        return !used.count({c.movement->from_edge, c.movement->to_edge});
+    });
+    if (free == candidates.end()) {
+        const MappedMovement& taken = *candidates.front().movement;
+        std::string owner;
+        for (const auto& r : table.rows)
+            if (r.intersection == intersection && r.from_edge == taken.from_edge && r.to_edge == taken.to_edge)
+                owner = r.approach + r.movement;
+        table.unmatched.push_back({intersection, approach, movement, total,
+                                   "its network movement " + taken.from_edge + " -> " + taken.to_edge +
+                                       " already carries the count " + owner});
+        return false;
+    }
+    std::rotate(candidates.begin(), free, free + 1);
+    MappedMovement row = *candidates.front().movement;
+    row.approach = approach;
+    row.observed_total = total;
+    if (candidates.size() > 1) {
+        std::ostringstream note;
+        note << intersection << " " << approach << movement << ": " << candidates.size()
+             << " network movements fit; counted on " << row.from_edge << " -> " << row.to_edge
+             << " (highest priority, then most lanes, then clearest angle), not";
+        for (size_t i = 1; i < candidates.size(); ++i)
+            note << " " << candidates[i].movement->from_edge << " -> " << candidates[i].movement->to_edge;
+        table.notes.push_back(note.str());
+    }
+    used.insert({row.from_edge, row.to_edge});
+    table.rows.push_back(std::move(row));
+    return true;
+}
+
+// The counts of one resolved site (totals by approach and movement) mapped into `table`.
+void map_site(const net::Network& net, const SiteJunction& site,
+              const std::map<std::pair<std::string, char>, double>& by_movement, IntersectionSummary& summary,
+              MovementTable& table) {
+    const std::string& intersection = site.intersection;
+    std::vector<MappedMovement> network = classify_site(net, site);
+    note_junction_alone(net, site, network, table);
+    std::set<std::pair<std::string, std::string>> used;
+    for (const auto& [key, total] : by_movement) {
+        const auto& [approach, movement] = key;
+        auto of_approach = movements_of_approach(network, approach);
+        auto candidates = ranked_candidates(net, of_approach, movement);
+        if (candidates.empty()) {
+            table.unmatched.push_back(
+                {intersection, approach, movement, total, unmatched_reason(net, site, approach, movement, of_approach)});
+            continue;
+        }
+        if (map_count(std::move(candidates), intersection, approach, movement, total, used, table)) summary.mapped += total;
+    }
+    for (const auto& m : network)
+        if (!used.count({m.from_edge, m.to_edge}))
+            table.uncovered.push_back({intersection, site.junction, m.from_edge, m.to_edge, m.dir});
+}
+
+} // namespace
+
 MovementTable map_movements(const net::Network& net, const counts::Table& counts,
                             const std::vector<SiteJunction>& sites) {
     MovementTable table;
@@ -225,134 +371,14 @@ MovementTable map_movements(const net::Network& net, const counts::Table& counts
         IntersectionSummary summary;
         summary.intersection = intersection;
         for (const auto& [key, total] : by_movement) summary.counted += total;
-
         auto found = site_of.find(intersection);
         if (found == site_of.end()) {
             for (const auto& [key, total] : by_movement)
                 table.unmatched.push_back({intersection, key.first, key.second, total,
                                            "the count site was not resolved to a junction"});
-            table.summary.push_back(summary);
-            continue;
-        }
-        const SiteJunction& site = *found->second;
-        summary.junction = site.junction;
-        std::vector<MappedMovement> network = classify_site(net, site);
-        if (!site.extra_junctions.empty() &&
-            std::all_of(network.begin(), network.end(), [&](const MappedMovement& m) {
-                const net::Edge* from = net.find_edge(m.from_edge);
-                return from && from->to == site.junction;
-            })) {
-            std::string extra;
-            for (const auto& j : site.extra_junctions) extra += " " + j;
-            table.notes.push_back(intersection + ": junction " + site.junction +
-                                  " alone has every approach, so the nearby junctions" + extra +
-                                  " were left out of its movements");
-        }
-        std::set<std::pair<std::string, std::string>> used;
-
-        for (const auto& [key, total] : by_movement) {
-            const auto& [approach, movement] = key;
-            // The movements of the approach: by bound, or for a diagonal approach those of the leg
-            // whose bearing is nearest the diagonal (within 45 degrees).
-            std::vector<const MappedMovement*> of_approach;
-            if (is_diagonal(approach)) {
-                double target = approach_bearing(approach).value_or(0);
-                double best = 45.0;
-                for (const auto& m : network) best = std::min(best, net::angle_difference(m.bearing, target));
-                for (const auto& m : network)
-                    if (net::angle_difference(m.bearing, target) <= best + 1e-9 && best < 45.0) of_approach.push_back(&m);
-            } else {
-                for (const auto& m : network)
-                    if (m.approach == approach) of_approach.push_back(&m);
-            }
-            std::vector<Candidate> candidates;
-            for (const MappedMovement* m : of_approach) {
-                if (m->movement != movement) continue;
-                const net::Edge* from = net.find_edge(m->from_edge);
-                const net::Edge* to = net.find_edge(m->to_edge);
-                double angle = signed_turn(m->bearing, net.departure_bearing(*to));
-                double deviation = net::angle_difference(angle, ideal_angle(movement));
-                candidates.push_back({m, from->priority, to->priority, to->lanes.size(), deviation});
-            }
-            if (candidates.empty()) {
-                std::string reason;
-                if (of_approach.empty()) {
-                    // Say whether the road on that side exists but only leaves (a one-way ramp).
-                    double side = approach_bearing(approach).value_or(0) + 180.0;
-                    std::string leaving;
-                    std::vector<std::string> group{site.junction};
-                    group.insert(group.end(), site.extra_junctions.begin(), site.extra_junctions.end());
-                    for (const auto& id : group) {
-                        const net::Junction* j = net.find_junction(id);
-                        for (const auto& out_id : j->outgoing_edges) {
-                            const net::Edge* out = net.find_edge(out_id);
-                            if (!out || !out->allows_passenger() ||
-                                std::find(group.begin(), group.end(), out->to) != group.end())
-                                continue;
-                            if (net::angle_difference(net.departure_bearing(*out), side) < 45.0 && leaving.empty())
-                                leaving = out->id;
-                        }
-                    }
-                    reason = "no edge enters junction " + site.junction + " travelling " + approach +
-                             (leaving.empty() ? " (no road on that side)"
-                                              : " (the road on that side is one-way away from the junction: edge " +
-                                                    leaving + " only leaves)");
-                } else {
-                    std::set<char> has;
-                    for (const auto* m : of_approach) has.insert(m->movement);
-                    std::string list;
-                    for (char c : has) list += std::string(list.empty() ? "" : " ") + c;
-                    reason = "the network has no " + turn_word(movement) + " on approach " + approach +
-                             " (it has " + list + ")";
-                }
-                table.unmatched.push_back({intersection, approach, movement, total, reason});
-                continue;
-            }
-            // The main one of several: the highest-priority road (from, then to), the most lanes,
-            // then the turn closest to its ideal angle.
-            std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-                if (a.from_priority != b.from_priority) return a.from_priority > b.from_priority;
-                if (a.to_priority != b.to_priority) return a.to_priority > b.to_priority;
-                if (a.to_lanes != b.to_lanes) return a.to_lanes > b.to_lanes;
-                return a.deviation < b.deviation;
-            });
-            // One network movement carries one count: a second count on it (e.g. NB and NE both
-            // naming the same leg) would be fitted twice. Take the best one still free.
-            auto free = std::find_if(candidates.begin(), candidates.end(), [&](const Candidate& c) {
-                return !used.count({c.movement->from_edge, c.movement->to_edge});
-            });
-            if (free == candidates.end()) {
-                std::string owner;
-                for (const auto& r : table.rows)
-                    if (r.intersection == intersection && r.from_edge == candidates.front().movement->from_edge &&
-                        r.to_edge == candidates.front().movement->to_edge)
-                        owner = r.approach + r.movement;
-                table.unmatched.push_back({intersection, approach, movement, total,
-                                           "its network movement " + candidates.front().movement->from_edge + " -> " +
-                                               candidates.front().movement->to_edge + " already carries the count " +
-                                               owner});
-                continue;
-            }
-            std::rotate(candidates.begin(), free, free + 1);
-            MappedMovement row = *candidates.front().movement;
-            row.approach = approach;
-            row.observed_total = total;
-            if (candidates.size() > 1) {
-                std::ostringstream note;
-                note << intersection << " " << approach << movement << ": " << candidates.size()
-                     << " network movements fit; counted on " << row.from_edge << " -> " << row.to_edge
-                     << " (highest priority, then most lanes, then clearest angle), not";
-                for (size_t i = 1; i < candidates.size(); ++i)
-                    note << " " << candidates[i].movement->from_edge << " -> " << candidates[i].movement->to_edge;
-                table.notes.push_back(note.str());
-            }
-            used.insert({row.from_edge, row.to_edge});
-            summary.mapped += total;
-            table.rows.push_back(std::move(row));
-        }
-        for (const auto& m : network) {
-            if (!used.count({m.from_edge, m.to_edge}))
-                table.uncovered.push_back({intersection, site.junction, m.from_edge, m.to_edge, m.dir});
+        } else {
+            summary.junction = found->second->junction;
+            map_site(net, *found->second, by_movement, summary, table);
         }
         table.summary.push_back(summary);
     }
@@ -369,36 +395,58 @@ std::string to_csv(const MovementTable& table) {
     return csv.str();
 }
 
+namespace {
+// movements.csv's columns (to_csv), in that order; extra columns are ignored.
+const std::vector<counts::ColumnSpec>& movement_columns() {
+    static const std::vector<counts::ColumnSpec> specs = [] {
+        std::vector<counts::ColumnSpec> out;
+        for (const char* name : {"intersection", "junction", "approach", "movement", "from_edge", "to_edge", "dir",
+                                 "observed_total"})
+            out.push_back({name, {name}});
+        return out;
+    }();
+    return specs;
+}
+
+MappedMovement movement_row(const std::vector<std::string>& field, const std::string& file, long line) {
+    MappedMovement m;
+    m.intersection = field[0];
+    m.junction = field[1];
+    m.approach = field[2];
+    if (!approach_bearing(m.approach))
+        throw InputError(file, line, "approach", "expected NB EB SB WB NE NW SE SW, got '" + m.approach + "'");
+    const std::string& movement = field[3];
+    if (movement.size() != 1 || std::string("LTRU").find(movement[0]) == std::string::npos)
+        throw InputError(file, line, "movement", "expected L, T, R or U, got '" + movement + "'");
+    m.movement = movement[0];
+    m.from_edge = field[4];
+    m.to_edge = field[5];
+    if (field[6].size() != 1) throw InputError(file, line, "dir", "expected one SUMO dir letter, got '" + field[6] + "'");
+    m.dir = field[6][0];
+    auto value = parse_double(field[7]);
+    if (!value || *value < 0)
+        throw InputError(file, line, "observed_total", "expected a non-negative number, got '" + field[7] + "'");
+    m.observed_total = *value;
+    return m;
+}
+} // namespace
+
 MovementTable read_csv(const fs::path& path) {
+    counts::CsvFile csv(path);
+    const auto& specs = movement_columns();
+    counts::HeaderColumns columns = counts::match_header(csv, specs);
+    for (size_t c = 0; c < specs.size(); ++c)
+        if (!columns.has(c))
+            throw InputError(csv.file(), csv.header_line(), specs[c].canonical,
+                             "missing column '" + specs[c].canonical + "' (movements.csv: docs/formats.md section 2)");
     MovementTable table;
-    try {
-        io::CSVReader<8, io::trim_chars<' ', '\t'>, io::double_quote_escape<',', '"'>> in(path.string());
-        in.read_header(io::ignore_extra_column, "intersection", "junction", "approach", "movement", "from_edge",
-                       "to_edge", "dir", "observed_total");
-        std::string intersection, junction, approach, movement, from, to, dir, total;
-        while (in.read_row(intersection, junction, approach, movement, from, to, dir, total)) {
-            long line = static_cast<long>(in.get_file_line());
-            MappedMovement m;
-            m.intersection = intersection;
-            m.junction = junction;
-            m.approach = approach;
-            if (!approach_bearing(approach)) throw InputError(path.string(), line, "approach", "expected NB EB SB WB NE NW SE SW, got '" + approach + "'");
-            if (movement.size() != 1 || std::string("LTRU").find(movement[0]) == std::string::npos)
-                throw InputError(path.string(), line, "movement", "expected L, T, R or U, got '" + movement + "'");
-            m.movement = movement[0];
-            m.from_edge = from;
-            m.to_edge = to;
-            if (dir.size() != 1) throw InputError(path.string(), line, "dir", "expected one SUMO dir letter, got '" + dir + "'");
-            m.dir = dir[0];
-            auto value = parse_double(total);
-            if (!value || *value < 0)
-                throw InputError(path.string(), line, "observed_total", "expected a non-negative number, got '" + total + "'");
-            m.observed_total = *value;
-            table.rows.push_back(std::move(m));
+    std::vector<std::string> fields, row(specs.size());
+    while (csv.next(fields)) {
+        for (size_t c = 0; c < specs.size(); ++c) {
+            auto at = static_cast<size_t>(columns.index[c]);
+            row[c] = at < fields.size() ? fields[at] : "";
         }
-    } catch (const io::error::base& e) {
-        // fccp's own messages name the file and line; keep them as the detail.
-        throw InputError(path.string(), e.what());
+        table.rows.push_back(movement_row(row, csv.file(), csv.line()));
     }
     return table;
 }

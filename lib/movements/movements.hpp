@@ -34,6 +34,7 @@ struct MappedMovement {
     // Travel bearing of from_edge as it arrives (degrees from north); how diagonal approaches
     // (NE ...) are matched. Not written to movements.csv (read_csv leaves it 0).
     double bearing = 0;
+    counts::MovementKey key() const { return {intersection, approach, movement}; }
 };
 
 struct UnmatchedCount {
@@ -68,8 +69,8 @@ struct MovementTable {
     // Choices the mapping made that a user should know about (e.g. which of several network
     // movements with the same approach and turn a count was tied to).
     std::vector<std::string> notes;
-    // Lookup: (intersection, approach, movement) -> row index.
-    const MappedMovement* find(const std::string& intersection, const std::string& approach, char movement) const;
+    // The first row of a key (site, bound, turn), or null.
+    const MappedMovement* find(const counts::MovementKey& key) const;
 };
 
 // Every movement of a site as the counts and signal plans name it: for each passenger path from

@@ -127,6 +127,101 @@ Network Network::load(const fs::path& path) {
     return parse(text, path);
 }
 
+namespace {
+
+Location parse_location(const pugi::xml_node& loc) {
+    Location location;
+    location.proj_parameter = loc.attribute("projParameter").as_string();
+    auto offset = split(loc.attribute("netOffset").as_string("0,0"), ',');
+    location.offset_x = offset.size() > 0 ? parse_double(offset[0]).value_or(0) : 0;
+    location.offset_y = offset.size() > 1 ? parse_double(offset[1]).value_or(0) : 0;
+    location.conv_boundary = parse_boundary(loc.attribute("convBoundary").as_string());
+    location.orig_boundary = parse_boundary(loc.attribute("origBoundary").as_string());
+    return location;
+}
+
+// An <edge> with its lanes (the edge's shape: its own, else its first lane's). The id is checked
+// by the caller.
+Edge parse_edge(const pugi::xml_node& e) {
+    Edge edge;
+    edge.id = e.attribute("id").as_string();
+    edge.from = e.attribute("from").as_string();
+    edge.to = e.attribute("to").as_string();
+    edge.function = parse_function(e.attribute("function").as_string());
+    edge.type = e.attribute("type").as_string();
+    edge.name = e.attribute("name").as_string();
+    edge.priority = e.attribute("priority").as_int();
+    for (pugi::xml_node l : e.children("lane")) {
+        Lane lane;
+        lane.id = l.attribute("id").as_string();
+        lane.index = l.attribute("index").as_int();
+        lane.speed = l.attribute("speed").as_double();
+        lane.length = l.attribute("length").as_double();
+        lane.allow = l.attribute("allow").as_string();
+        lane.disallow = l.attribute("disallow").as_string();
+        lane.shape = parse_shape(l.attribute("shape").as_string());
+        edge.lanes.push_back(std::move(lane));
+    }
+    edge.shape = parse_shape(e.attribute("shape").as_string());
+    if (edge.shape.size() < 2 && !edge.lanes.empty()) edge.shape = edge.lanes.front().shape;
+    return edge;
+}
+
+TlLogic parse_tl_logic(const pugi::xml_node& t) {
+    TlLogic logic;
+    logic.id = t.attribute("id").as_string();
+    logic.type = t.attribute("type").as_string();
+    logic.program_id = t.attribute("programID").as_string();
+    logic.offset = t.attribute("offset").as_double();
+    for (pugi::xml_node p : t.children("phase"))
+        logic.phases.push_back({p.attribute("duration").as_double(), p.attribute("state").as_string(),
+                                p.attribute("minDur").as_double(-1), p.attribute("maxDur").as_double(-1)});
+    return logic;
+}
+
+// A <junction> with its requests and the ids it stands for: its own, a cluster's members, and
+// the OSM nodes of its origId parameter.
+Junction parse_junction(const pugi::xml_node& j) {
+    Junction junction;
+    junction.id = j.attribute("id").as_string();
+    junction.type = j.attribute("type").as_string();
+    junction.position = {j.attribute("x").as_double(), j.attribute("y").as_double()};
+    junction.incoming_lanes = words(j.attribute("incLanes").as_string());
+    junction.internal_lanes = words(j.attribute("intLanes").as_string());
+    for (pugi::xml_node r : j.children("request"))
+        junction.requests.push_back({r.attribute("index").as_int(), r.attribute("response").as_string(),
+                                     r.attribute("foes").as_string(), r.attribute("cont").as_bool()});
+    std::set<std::string> ids{junction.id};
+    if (junction.id.rfind("cluster_", 0) == 0) {
+        for (auto& part : split(junction.id.substr(8), '_'))
+            if (!part.empty() && part[0] != '#') ids.insert(part);
+    }
+    for (pugi::xml_node p : j.children("param")) {
+        if (std::string(p.attribute("key").as_string()) == "origId")
+            for (auto& w : words(p.attribute("value").as_string())) ids.insert(w);
+    }
+    junction.original_ids.assign(ids.begin(), ids.end());
+    return junction;
+}
+
+Connection parse_connection(const pugi::xml_node& c) {
+    Connection conn;
+    conn.from = c.attribute("from").as_string();
+    conn.to = c.attribute("to").as_string();
+    conn.from_lane = c.attribute("fromLane").as_int();
+    conn.to_lane = c.attribute("toLane").as_int();
+    std::string dir = c.attribute("dir").as_string("s");
+    conn.dir = dir.empty() ? 's' : dir[0];
+    std::string state = c.attribute("state").as_string("M");
+    conn.state = state.empty() ? 'M' : state[0];
+    conn.via = c.attribute("via").as_string();
+    conn.tl = c.attribute("tl").as_string();
+    conn.link_index = c.attribute("linkIndex").as_int(-1);
+    return conn;
+}
+
+} // namespace
+
 Network Network::parse(const std::string& text, const fs::path& path) {
     pugi::xml_document doc;
     pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
@@ -141,79 +236,20 @@ Network Network::parse(const std::string& text, const fs::path& path) {
     net.m_path = path;
     net.m_version = root.attribute("version").as_string();
     auto line_of = [&](const pugi::xml_node& node) { return line_at(text, node.offset_debug()); };
-
-    if (auto loc = root.child("location")) {
-        net.m_location.proj_parameter = loc.attribute("projParameter").as_string();
-        auto offset = split(loc.attribute("netOffset").as_string("0,0"), ',');
-        net.m_location.offset_x = offset.size() > 0 ? parse_double(offset[0]).value_or(0) : 0;
-        net.m_location.offset_y = offset.size() > 1 ? parse_double(offset[1]).value_or(0) : 0;
-        net.m_location.conv_boundary = parse_boundary(loc.attribute("convBoundary").as_string());
-        net.m_location.orig_boundary = parse_boundary(loc.attribute("origBoundary").as_string());
-    }
+    if (auto loc = root.child("location")) net.m_location = parse_location(loc);
 
     for (pugi::xml_node e : root.children("edge")) {
-        Edge edge;
-        edge.id = e.attribute("id").as_string();
+        Edge edge = parse_edge(e);
         if (edge.id.empty()) throw InputError(path.string(), line_of(e), "id", "<edge> without an id");
-        edge.from = e.attribute("from").as_string();
-        edge.to = e.attribute("to").as_string();
-        edge.function = parse_function(e.attribute("function").as_string());
-        edge.type = e.attribute("type").as_string();
-        edge.name = e.attribute("name").as_string();
-        edge.priority = e.attribute("priority").as_int();
-        for (pugi::xml_node l : e.children("lane")) {
-            Lane lane;
-            lane.id = l.attribute("id").as_string();
-            lane.index = l.attribute("index").as_int();
-            lane.speed = l.attribute("speed").as_double();
-            lane.length = l.attribute("length").as_double();
-            lane.allow = l.attribute("allow").as_string();
-            lane.disallow = l.attribute("disallow").as_string();
-            lane.shape = parse_shape(l.attribute("shape").as_string());
-            edge.lanes.push_back(std::move(lane));
-        }
-        edge.shape = parse_shape(e.attribute("shape").as_string());
-        if (edge.shape.size() < 2 && !edge.lanes.empty()) edge.shape = edge.lanes.front().shape;
         net.m_edge_index[edge.id] = net.m_edges.size();
         for (size_t i = 0; i < edge.lanes.size(); ++i) net.m_lane_index[edge.lanes[i].id] = {net.m_edges.size(), i};
         net.m_edges.push_back(std::move(edge));
     }
     if (net.m_edges.empty()) throw InputError(path.string(), line_of(root), "", "the network has no edges");
-
-    for (pugi::xml_node t : root.children("tlLogic")) {
-        TlLogic logic;
-        logic.id = t.attribute("id").as_string();
-        logic.type = t.attribute("type").as_string();
-        logic.program_id = t.attribute("programID").as_string();
-        logic.offset = t.attribute("offset").as_double();
-        for (pugi::xml_node p : t.children("phase")) {
-            logic.phases.push_back({p.attribute("duration").as_double(), p.attribute("state").as_string(),
-                                    p.attribute("minDur").as_double(-1), p.attribute("maxDur").as_double(-1)});
-        }
-        net.m_tl_logics.push_back(std::move(logic));
-    }
+    for (pugi::xml_node t : root.children("tlLogic")) net.m_tl_logics.push_back(parse_tl_logic(t));
 
     for (pugi::xml_node j : root.children("junction")) {
-        Junction junction;
-        junction.id = j.attribute("id").as_string();
-        junction.type = j.attribute("type").as_string();
-        junction.position = {j.attribute("x").as_double(), j.attribute("y").as_double()};
-        junction.incoming_lanes = words(j.attribute("incLanes").as_string());
-        junction.internal_lanes = words(j.attribute("intLanes").as_string());
-        for (pugi::xml_node r : j.children("request")) {
-            junction.requests.push_back({r.attribute("index").as_int(), r.attribute("response").as_string(),
-                                         r.attribute("foes").as_string(), r.attribute("cont").as_bool()});
-        }
-        std::set<std::string> ids{junction.id};
-        if (junction.id.rfind("cluster_", 0) == 0) {
-            for (auto& part : split(junction.id.substr(8), '_'))
-                if (!part.empty() && part[0] != '#') ids.insert(part);
-        }
-        for (pugi::xml_node p : j.children("param")) {
-            if (std::string(p.attribute("key").as_string()) == "origId")
-                for (auto& w : words(p.attribute("value").as_string())) ids.insert(w);
-        }
-        junction.original_ids.assign(ids.begin(), ids.end());
+        Junction junction = parse_junction(j);
         net.m_junction_index[junction.id] = net.m_junctions.size();
         if (!junction.is_internal())
             for (const auto& id : junction.original_ids) net.m_original_id_index.emplace(id, net.m_junctions.size());
@@ -232,22 +268,9 @@ Network Network::parse(const std::string& text, const fs::path& path) {
     }
 
     for (pugi::xml_node c : root.children("connection")) {
-        Connection conn;
-        conn.from = c.attribute("from").as_string();
-        conn.to = c.attribute("to").as_string();
-        conn.from_lane = c.attribute("fromLane").as_int();
-        conn.to_lane = c.attribute("toLane").as_int();
-        std::string dir = c.attribute("dir").as_string("s");
-        conn.dir = dir.empty() ? 's' : dir[0];
-        std::string state = c.attribute("state").as_string("M");
-        conn.state = state.empty() ? 'M' : state[0];
-        conn.via = c.attribute("via").as_string();
-        conn.tl = c.attribute("tl").as_string();
-        conn.link_index = c.attribute("linkIndex").as_int(-1);
+        Connection conn = parse_connection(c);
         const Edge* from = net.find_edge(conn.from);
-        if (!from) {
-            throw InputError(path.string(), line_of(c), "from", "connection from unknown edge '" + conn.from + "'");
-        }
+        if (!from) throw InputError(path.string(), line_of(c), "from", "connection from unknown edge '" + conn.from + "'");
         if (!from->is_internal()) net.m_connections_from[conn.from].push_back(net.m_connections.size());
         else if (!conn.via.empty()) net.m_next_internal.emplace(conn.from + "_" + std::to_string(conn.from_lane), conn.via);
         net.m_connections.push_back(std::move(conn));

@@ -54,6 +54,16 @@ struct Edge {
     bool allows_passenger() const;
 };
 
+// The speed of a road that states none: netconvert's default (--default.speed, 13.89 m/s =
+// 50 km/h, SUMO's netconvert documentation), used wherever a speed is assumed.
+inline constexpr double kDefaultSpeed = 13.89;  // m/s
+
+// The turn of a path from the angle between its arrival and departure bearings (a path through
+// several junctions, where no one connection's dir says it): through below 45 degrees, a U-turn
+// from 150, left or right between (movements::classify_site, docs/formats.md section 2).
+inline constexpr double kThroughBelowDegrees = 45.0;
+inline constexpr double kUturnFromDegrees = 150.0;
+
 // SUMO's turn direction of a connection.
 enum class Turn : char { left = 'L', through = 'T', right = 'R', uturn = 'U' };
 char turn_letter(Turn turn);

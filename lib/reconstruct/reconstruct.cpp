@@ -35,12 +35,6 @@ void stage(const std::string& text) {
     std::cerr << "reconstruct: " << text << std::endl;
 }
 
-std::string percent(double share) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.2f%%", share * 100.0);
-    return buffer;
-}
-
 std::string utc_now() {
     std::time_t t = std::time(nullptr);
     char buffer[32];
@@ -179,11 +173,7 @@ std::vector<movements::SiteJunction> resolve_sites(const net::Network& net, cons
 
 counts::Table period_counts(const counts::Table& counts, const ReconstructConfig& config) {
     if (config.warmup <= 0 || !config.begin) return counts;
-    counts::Table period = counts;
-    period.rows.clear();
-    for (const auto& r : counts.rows)
-        if (r.begin >= *config.begin) period.rows.push_back(r);
-    return period;
+    return counts::select_period(counts, {config.begin, config.end});
 }
 
 signals::GroupVolumes counted_flows(const counts::Table& counts, const std::string& intersection) {
@@ -330,189 +320,177 @@ std::string summary_text(const movements::MovementTable& table) {
         for (const auto& u : table.unmatched)
             if (u.intersection == s.intersection) unmatched += u.total;
         out << "reconstruct: " << s.intersection << " junction " << (s.junction.empty() ? "-" : s.junction) << ": "
-            << percent(s.share()) << " of " << report::csv_number(s.counted, 0) << " counted vehicles mapped, "
+            << format_percent(s.share(), 2) << " of " << report::csv_number(s.counted, 0) << " counted vehicles mapped, "
             << report::csv_number(unmatched, 0) << " unmatched\n";
     }
     return out.str();
 }
 
-Result run(const ReconstructConfig& config) {
-    validate(config);
-    // The output is claimed before any work, so a refused --out costs nothing.
-    std::vector<fs::path> claimed_inputs{config.map, config.net_file, config.sites, config.signals};
-    claimed_inputs.insert(claimed_inputs.end(), config.counts.paths.begin(), config.counts.paths.end());
-    OutputClaim claim(config.out, "reconstruct", claimed_inputs);
-    Result result;
-    result.paths.dir = config.out;
+namespace {
 
-    // stage: inputs (counts, sites) — before the network, so bad input fails fast
-    Inputs inputs = load_inputs(config);
-    result.warnings = inputs.counts.warnings;
-    // signals (lib/signals): the timing is read with the inputs, so a bad file fails fast
-    std::optional<signals::Timing> timing;
-    if (!config.signals.empty()) timing = signals::read_utdf(config.signals);
+// What the stages of run() share: the inputs, the staging directory, the network as it stands
+// (reloaded whenever a stage has rewritten net.net.xml) and what the run has found so far.
+struct Work {
+    const ReconstructConfig& config;
+    const Inputs& inputs;
+    std::optional<signals::Timing>& timing;
+    StagingDir& staging;
+    ScenarioPaths staged;
+    Result& result;
+    net::Network net;
+    counts::Table period;  // the compared period's counts (period_counts): read once
+};
 
-    StagingDir staging(claim);
-    ScenarioPaths staged{staging.path()};
+// The stages that rewrite net.net.xml keep edge ids; the network is read again and the sites
+// (a site's extra junctions may change) and, once mapped, the movements with it.
+void reload_network(Work& w, bool remap) {
+    w.net = net::Network::load(w.staged.net());
+    w.result.sites = resolve_sites(w.net, w.inputs, w.config);
+    if (remap) w.result.movements = movements::map_movements(w.net, w.inputs.counts, w.result.sites);
+}
 
-    // stage: build the network
-    stage("building the network from " + map_source(config).string());
-    mapbuild::BuildResult build = prepare_network(config, staged.net());
-    result.warnings.insert(result.warnings.end(), build.warnings.begin(), build.warnings.end());
-
-    // stage: load the network. A given .net.xml that needed no change is read where the user has
-    // it, so that errors name the user's file; a cleaned copy (SUMO 1.20+ vClasses removed) is read
-    // from DIR, because the SUMO tools of later stages load net.path() and need the clean one.
+// Stage: load the network. A given .net.xml that needed no change is read where the user has
+// it, so that errors name the user's file; a cleaned copy (SUMO 1.20+ vClasses removed) is read
+// from DIR, because the SUMO tools of later stages load net.path() and need the clean one.
+void load_network(Work& w, const mapbuild::BuildResult& build) {
     bool as_given = build.format == mapbuild::MapFormat::sumo_net && build.vclass_lists_stripped == 0;
-    net::Network net = net::Network::load(as_given ? map_source(config) : staged.net());
-    relight_foreign_programs(config, net, staged.net(), result.warnings);
+    w.net = net::Network::load(as_given ? map_source(w.config) : w.staged.net());
+    relight_foreign_programs(w.config, w.net, w.staged.net(), w.result.warnings);
+    w.result.sites = resolve_sites(w.net, w.inputs, w.config);
+}
 
-    // stage: resolve sites
-    result.sites = resolve_sites(net, inputs, config);
+// Stage: lights (lib/signals): a site the timing times but the map leaves unsignalised becomes a
+// traffic light, so that its program can be written.
+void light_timed_sites(Work& w) {
+    if (!w.timing) return;
+    Result& result = w.result;
+    result.signalised = signals::untimed_lights(w.net, result.sites, *w.timing);
+    if (result.signalised.empty()) return;
+    signals::relight(w.net, result.signalised, false, w.staged.net());
+    reload_network(w, false);
+    for (const auto& site : result.sites)
+        if (std::count(result.signalised.begin(), result.signalised.end(), site.junction))
+            result.warnings.push_back("signals: intersection " + site.intersection + " (junction " + site.junction +
+                                      "): the timing file times it but the map does not signalise it; "
+                                      "made a traffic light (netconvert --tls.set " + site.junction + ")");
+}
 
-    // stage: lights (lib/signals): a site the timing times but the map leaves unsignalised
-    // becomes a traffic light, so that its program can be written
-    if (timing) {
-        result.signalised = signals::untimed_lights(net, result.sites, *timing);
-        if (!result.signalised.empty()) {
-            signals::relight(net, result.signalised, false, staged.net());
-            net = net::Network::load(staged.net());
-            result.sites = resolve_sites(net, inputs, config);
-            for (const auto& site : result.sites)
-                if (std::count(result.signalised.begin(), result.signalised.end(), site.junction))
-                    result.warnings.push_back("signals: intersection " + site.intersection + " (junction " + site.junction +
-                                              "): the timing file times it but the map does not signalise it; "
-                                              "made a traffic light (netconvert --tls.set " + site.junction + ")");
+// Stage: crop to the corridor (lib/calib), opt-in. netconvert keeps edge and junction ids.
+void crop_corridor(Work& w) {
+    if (!w.config.crop_corridor) return;
+    auto crop = calib::crop_to_corridor(w.net, w.result.movements, w.staged.net());
+    reload_network(w, true);
+    stage("cropped to the corridor: " + std::to_string(crop.kept.size()) + " edges kept (" +
+          std::to_string(crop.stubs.size()) + " entry/exit stubs)");
+}
+
+// Stage: stop-bar lanes (lib/signals) from the timing's [Lanes]: approaches with fewer lanes
+// than the field are widened (edge ids are kept).
+void widen_to_timing_lanes(Work& w) {
+    if (!w.timing || w.config.keep_map_lanes) return;
+    signals::LanePlan lanes = signals::plan_stop_bar_lanes(w.net, w.result.sites, *w.timing, movements::classify_site);
+    if (!lanes.empty()) {
+        signals::apply_lane_plan(w.net, lanes, w.staged.net());
+        reload_network(w, true);
+    }
+    stage("stop-bar lanes from " + w.config.signals.string() + ": " + std::to_string(lanes.approaches.size()) +
+          " approaches widened");
+    w.result.widened = std::move(lanes.approaches);
+}
+
+// Stage, without a timing file: the turn lanes the counted flows warrant (signals/counted.hpp),
+// by the same patch.
+void add_counted_turn_lanes(Work& w, const signals::CountedTimingOptions& options) {
+    Result& result = w.result;
+    auto counted = signals::timing_from_counts(w.net, result.sites, site_volumes(w.period, result.sites),
+                                               movements::classify_site, options);
+    signals::LanePlan lanes = signals::plan_stop_bar_lanes(w.net, result.sites, counted.lane_timing, movements::classify_site);
+    if (!lanes.empty()) {
+        signals::apply_lane_plan(w.net, lanes, w.staged.net());
+        reload_network(w, true);
+    }
+    size_t added = 0;
+    for (const auto& site : counted.sites) added += site.lanes.size();
+    stage("turn lanes for the counted flows: " + std::to_string(added) + " added, " +
+          std::to_string(lanes.approaches.size()) + " approaches widened");
+    result.widened = std::move(lanes.approaches);
+    result.counted_timing = std::move(counted.sites);
+}
+
+// Stage: drivers (lib/calib): SUMO's default car calibrated to the saturation flow; the demand
+// stage writes it as the default vType of routes.rou.xml (read before any vehicle, kept by
+// calibration rounds).
+void calibrate_drivers(Work& w) {
+    double saturation = w.config.saturation_flow ? *w.config.saturation_flow : (w.timing ? w.timing->ideal_flow() : 0.0);
+    if (saturation <= 0) return;
+    fs::path work = w.staging.path() / ".drivers";
+    const auto& drivers = w.result.drivers = calib::calibrate_sigma(saturation, work);
+    fs::remove_all(work);
+    stage("drivers: sigma " + report::csv_number(drivers->sigma, 3) + " for a saturation flow of " +
+          report::csv_number(saturation, 0) + " veh/h per lane (measured " + report::csv_number(drivers->measured, 0) +
+          ")" + (drivers->clamped ? "; the target is beyond what sigma 0-1 reaches" : ""));
+}
+
+// Stage: demand (lib/demand): candidate routes, the fit (or jtrrouter), routes.rou.xml, fit.json.
+void fit_demand(Work& w) {
+    demand::DemandOptions options = w.config.demand;
+    options.begin = w.config.begin;
+    if (options.begin) *options.begin -= w.config.warmup;
+    if (w.result.drivers) options.vtypes = {calib::default_vtype_xml(*w.result.drivers)};
+    options.end = w.config.end;
+    stage(std::string("demand: ") + demand::router_name(options.router) + ", endpoints " +
+          demand::endpoints_name(options.candidates.endpoints));
+    fs::path work = w.staging.path() / ".demand";
+    w.result.demand =
+        demand::run_demand({w.net, w.result.movements, w.inputs.counts, w.result.sites}, options, w.staging.path(), work)
+            .figures;
+    fs::remove_all(work);
+}
+
+// Stage: signals (lib/signals): programs from the timing as tls.add.xml (re-timed for the
+// counted flows with --resplit); a site whose timing cannot be mapped keeps netconvert's
+// program, with a warning that says why.
+void write_timed_programs(Work& w) {
+    Result& result = w.result;
+    signals::Timing& timing = *w.timing;
+    if (w.config.resplit) {
+        std::vector<std::string> notes;
+        for (const auto& site : result.sites) {
+            auto it = timing.intersections.find(signals::timing_id(site));
+            if (it == timing.intersections.end()) continue;
+            it->second = signals::resplit(it->second, counted_flows(w.period, site.intersection), {}, notes);
         }
+        for (const auto& n : notes) stage("signals: " + n);
+        result.resplit_notes = std::move(notes);
     }
+    stage("signal programs from " + w.config.signals.string());
+    signals::ProgramSet programs = signals::build_programs(w.net, result.sites, timing, movements::classify_site);
+    // no two crossing links green together: ours (an error), netconvert's (a warning)
+    for (auto& warning : signals::check_greens(w.net, programs)) result.warnings.push_back(std::move(warning));
+    signals::write_tls(programs, w.staged.tls());
+    result.warnings.insert(result.warnings.end(), timing.warnings.begin(), timing.warnings.end());
+    result.warnings.insert(result.warnings.end(), programs.warnings.begin(), programs.warnings.end());
+    stage(std::to_string(programs.programs.size()) + " signal programs written, " +
+          std::to_string(programs.kept.size()) + " sites keep netconvert's");
+}
 
-    // stage: map movements
-    result.movements = movements::map_movements(net, inputs.counts, result.sites);
-
-    // stage: crop to the corridor (lib/calib), opt-in. netconvert keeps edge and junction ids;
-    // sites are resolved again (a site's extra junctions may be cropped away) and the movements
-    // mapped again on the cropped net.
-    if (config.crop_corridor) {
-        auto crop = calib::crop_to_corridor(net, result.movements, staged.net());
-        net = net::Network::load(staged.net());
-        result.sites = resolve_sites(net, inputs, config);
-        result.movements = movements::map_movements(net, inputs.counts, result.sites);
-        stage("cropped to the corridor: " + std::to_string(crop.kept.size()) + " edges kept (" +
-              std::to_string(crop.stubs.size()) + " entry/exit stubs)");
-    }
-
-    // stage: stop-bar lanes (lib/signals) from the timing's [Lanes]: approaches with fewer lanes
-    // than the field are widened; sites and movements are resolved again on the widened net
-    // (edge ids are kept).
-    if (timing && !config.keep_map_lanes) {
-        signals::LanePlan lanes = signals::plan_stop_bar_lanes(net, result.sites, *timing, movements::classify_site);
-        if (!lanes.empty()) {
-            signals::apply_lane_plan(net, lanes, staged.net());
-            net = net::Network::load(staged.net());
-            result.sites = resolve_sites(net, inputs, config);
-            result.movements = movements::map_movements(net, inputs.counts, result.sites);
-        }
-        stage("stop-bar lanes from " + config.signals.string() + ": " + std::to_string(lanes.approaches.size()) +
-              " approaches widened");
-        result.widened = std::move(lanes.approaches);
-    }
-    // Without a timing file: the turn lanes the counted flows warrant (signals/counted.hpp), by
-    // the same patch.
-    const counts::Table period = period_counts(inputs.counts, config);
-    const bool counted_programs = !timing && !config.keep_net_programs;
-    signals::CountedTimingOptions counted_options;
-    if (config.saturation_flow.value_or(0) > 0) counted_options.saturation_per_lane = *config.saturation_flow;
-    if (counted_programs && !config.keep_map_lanes) {
-        auto counted = signals::timing_from_counts(net, result.sites, site_volumes(period, result.sites),
-                                                   movements::classify_site, counted_options);
-        signals::LanePlan lanes = signals::plan_stop_bar_lanes(net, result.sites, counted.lane_timing, movements::classify_site);
-        if (!lanes.empty()) {
-            signals::apply_lane_plan(net, lanes, staged.net());
-            net = net::Network::load(staged.net());
-            result.sites = resolve_sites(net, inputs, config);
-            result.movements = movements::map_movements(net, inputs.counts, result.sites);
-        }
-        size_t added = 0;
-        for (const auto& site : counted.sites) added += site.lanes.size();
-        stage("turn lanes for the counted flows: " + std::to_string(added) + " added, " +
-              std::to_string(lanes.approaches.size()) + " approaches widened");
-        result.widened = std::move(lanes.approaches);
-        result.counted_timing = std::move(counted.sites);
-    }
-
-    // stage: drivers (lib/calib): SUMO's default car calibrated to the saturation flow; the
-    // demand stage writes it as the default vType of routes.rou.xml (read before any vehicle,
-    // kept by calibration rounds)
-    double saturation = config.saturation_flow ? *config.saturation_flow : (timing ? timing->ideal_flow() : 0.0);
-    if (saturation > 0) {
-        fs::path work = staging.path() / ".drivers";
-        result.drivers = calib::calibrate_sigma(saturation, work);
-        fs::remove_all(work);
-        stage("drivers: sigma " + report::csv_number(result.drivers->sigma, 3) + " for a saturation flow of " +
-              report::csv_number(saturation, 0) + " veh/h per lane (measured " +
-              report::csv_number(result.drivers->measured, 0) + ")" +
-              (result.drivers->clamped ? "; the target is beyond what sigma 0-1 reaches" : ""));
-    }
-
-    // stage: demand (lib/demand): candidate routes, the fit (or jtrrouter), routes.rou.xml, fit.json
-    demand::DemandOptions demand_options = config.demand;
-    demand_options.begin = config.begin;
-    if (demand_options.begin) *demand_options.begin -= config.warmup;
-    if (result.drivers) demand_options.vtypes = {calib::default_vtype_xml(*result.drivers)};
-    demand_options.end = config.end;
-    stage(std::string("demand: ") + demand::router_name(demand_options.router) + ", endpoints " +
-          demand::endpoints_name(demand_options.candidates.endpoints));
-    {
-        std::filesystem::path work = staging.path() / ".demand";
-        result.demand = demand::run_demand({net, result.movements, inputs.counts, result.sites}, demand_options,
-                                           staging.path(), work)
-                            .figures;
-        std::filesystem::remove_all(work);
-    }
-
-    // stage: signals (lib/signals): programs from the timing as tls.add.xml; a site whose timing
-    // cannot be mapped keeps netconvert's program, with a warning that says why
-    if (timing) {
-        if (config.resplit) {
-            std::vector<std::string> notes;
-            const counts::Table period = period_counts(inputs.counts, config);
-            for (const auto& site : result.sites) {
-                auto it = timing->intersections.find(signals::timing_id(site));
-                if (it == timing->intersections.end()) continue;
-                it->second = signals::resplit(it->second, counted_flows(period, site.intersection), {}, notes);
-            }
-            for (const auto& n : notes) stage("signals: " + n);
-            result.resplit_notes = std::move(notes);
-        }
-        stage("signal programs from " + config.signals.string());
-        signals::ProgramSet programs = signals::build_programs(net, result.sites, *timing, movements::classify_site);
-        // no two crossing links green together: ours (an error), netconvert's (a warning)
-        for (auto& w : signals::check_greens(net, programs)) result.warnings.push_back(std::move(w));
-        signals::write_tls(programs, staged.tls());
-        result.warnings.insert(result.warnings.end(), timing->warnings.begin(), timing->warnings.end());
-        result.warnings.insert(result.warnings.end(), programs.warnings.begin(), programs.warnings.end());
-        stage(std::to_string(programs.programs.size()) + " signal programs written, " +
-              std::to_string(programs.kept.size()) + " sites keep netconvert's");
-    } else if (counted_programs) {
-        write_counted_programs(net, period, counted_options, staged.tls(), result);
-    } else {
-        // netconvert's programs are the pack's tl baseline
-        for (auto& w : signals::check_greens(net, {})) result.warnings.push_back(std::move(w));
-    }
-
-    // stage: write
-    write_file_atomic(staged.movements(), movements::to_csv(result.movements));
-    write_file_atomic(staged.counts(), counts::to_long_csv(period_counts(inputs.counts, config)));
+// Stage: write movements.csv, counts.csv, reconstruct.json; returns manifest.json's contents,
+// written too.
+nlohmann::json write_scenario(const Work& w, const mapbuild::BuildResult& build) {
+    const Result& result = w.result;
+    write_file_atomic(w.staged.movements(), movements::to_csv(result.movements));
+    write_file_atomic(w.staged.counts(), counts::to_long_csv(w.period));
     SiteRecords records;
     for (const auto& site : result.counted_timing) records[site.intersection]["signal_timing"] = counted_site_json(site);
     for (const auto& site : result.sites)
         if (std::count(result.signalised.begin(), result.signalised.end(), site.junction))
             records[site.intersection]["made_traffic_light"] = "timed by the timing file, not signalised in the map";
-    write_file_atomic(staged.reconstruct_log(),
-                      reconstruct_log(result.movements, result.sites, inputs.counts, result.warnings, result.widened, records)
-                              .dump(2) +
-                          "\n");
-    nlohmann::json manifest_json = manifest(config, build, inputs.counts);
+    write_file_atomic(w.staged.reconstruct_log(), reconstruct_log(result.movements, result.sites, w.inputs.counts,
+                                                                  result.warnings, result.widened, records)
+                                                          .dump(2) +
+                                                      "\n");
+    const ReconstructConfig& config = w.config;
+    nlohmann::json manifest_json = manifest(config, build, w.inputs.counts);
     // demand (lib/demand): its options and seed, and the fit's headline figures
     manifest_json["options"]["demand"] = demand::options_json(config.demand);
     if (config.resplit) manifest_json["resplit"] = result.resplit_notes;
@@ -527,26 +505,83 @@ Result run(const ReconstructConfig& config) {
                                     {"sum_counts", result.demand.sum_counts},
                                     {"minimum_vehicles", result.demand.minimum_vehicles},
                                     {"geh_share_below_5", result.demand.geh_share_below_5}};
-    write_file_atomic(staged.manifest(), manifest_json.dump(2) + "\n");
+    write_file_atomic(w.staged.manifest(), manifest_json.dump(2) + "\n");
+    return manifest_json;
+}
 
-    // stage: calibration (lib/calib): up to K rounds of simulate, compare, correct routes.rou.xml
-    // in DIR (the best round is kept; manifest.json gets every round's figures).
-    if (config.calibrate_rounds > 0) {
-        calib::CalibrateOptions calibration;
-        calibration.rounds = config.calibrate_rounds;
-        calibration.report.scenario = staged.dir;
-        calibration.report.begin = config.begin;
-        calibration.report.end = config.end;
-        calibration.report.seed = config.demand.seed;
-        auto calibrated = calib::calibrate(calibration);
-        const auto& best = calibrated.rounds[calibrated.best_round].overall;
-        stage("calibration: best round " + std::to_string(calibrated.best_round) + " of " +
-              std::to_string(calibrated.rounds.size() - 1) + ", GEH < 5 for " + report::csv_number(100 * best.share_geh5, 1) +
-              "% of movement-intervals" + (calibrated.passed ? " (passes)" : " (acceptance not met)"));
+// Stage: calibration (lib/calib): up to K rounds of simulate, compare, correct routes.rou.xml in
+// DIR (the best round is kept; manifest.json gets every round's figures). The scenario just
+// written is handed over in memory: the loop reads back none of it but the route file, once
+// (the demand's routes as SUMO reads them).
+void calibrate_routes(Work& w, nlohmann::json manifest_json) {
+    if (w.config.calibrate_rounds <= 0) return;
+    calib::CalibrateOptions calibration;
+    calibration.rounds = w.config.calibrate_rounds;
+    calibration.report.scenario = w.staged.dir;
+    calibration.report.begin = w.config.begin;
+    calibration.report.end = w.config.end;
+    calibration.report.seed = w.config.demand.seed;
+    calib::Scenario scenario{w.staged, std::move(w.net), w.result.movements, w.period,
+                             demand::read_routes(w.staged.routes()), std::move(manifest_json)};
+    auto calibrated = calib::calibrate(calibration, scenario);
+    const auto& best = calibrated.rounds[calibrated.best_round].overall;
+    stage("calibration: best round " + std::to_string(calibrated.best_round) + " of " +
+          std::to_string(calibrated.rounds.size() - 1) + ", GEH < 5 for " + report::csv_number(100 * best.share_geh5, 1) +
+          "% of movement-intervals" + (calibrated.passed ? " (passes)" : " (acceptance not met)"));
+}
+
+// The network stages: load, lights, sites, movements, crop, lanes (each may rewrite the net).
+void build_network_stages(Work& w, const mapbuild::BuildResult& build, const signals::CountedTimingOptions& counted,
+                          bool counted_programs) {
+    load_network(w, build);
+    light_timed_sites(w);
+    w.result.movements = movements::map_movements(w.net, w.inputs.counts, w.result.sites);
+    crop_corridor(w);
+    widen_to_timing_lanes(w);
+    if (counted_programs && !w.config.keep_map_lanes) add_counted_turn_lanes(w, counted);
+}
+
+} // namespace
+
+Result run(const ReconstructConfig& config) {
+    validate(config);
+    // The output is claimed before any work, so a refused --out costs nothing.
+    std::vector<fs::path> claimed_inputs{config.map, config.net_file, config.sites, config.signals};
+    claimed_inputs.insert(claimed_inputs.end(), config.counts.paths.begin(), config.counts.paths.end());
+    OutputClaim claim(config.out, "reconstruct", claimed_inputs);
+    Result result;
+    result.paths.dir = config.out;
+
+    // inputs (counts, sites, and the timing of lib/signals) before the network: bad input fails fast
+    Inputs inputs = load_inputs(config);
+    result.warnings = inputs.counts.warnings;
+    std::optional<signals::Timing> timing;
+    if (!config.signals.empty()) timing = signals::read_utdf(config.signals);
+
+    StagingDir staging(claim);
+    Work w{config, inputs, timing, staging, ScenarioPaths{staging.path()}, result, {}, period_counts(inputs.counts, config)};
+    stage("building the network from " + map_source(config).string());
+    mapbuild::BuildResult build = prepare_network(config, w.staged.net());
+    result.warnings.insert(result.warnings.end(), build.warnings.begin(), build.warnings.end());
+
+    const bool counted_programs = !timing && !config.keep_net_programs;
+    signals::CountedTimingOptions counted_options;
+    if (config.saturation_flow.value_or(0) > 0) counted_options.saturation_per_lane = *config.saturation_flow;
+    build_network_stages(w, build, counted_options, counted_programs);
+    calibrate_drivers(w);
+    fit_demand(w);
+    if (timing) {
+        write_timed_programs(w);
+    } else if (counted_programs) {
+        write_counted_programs(w.net, w.period, counted_options, w.staged.tls(), result);
+    } else {
+        // netconvert's programs are the pack's tl baseline
+        for (auto& warning : signals::check_greens(w.net, {})) result.warnings.push_back(std::move(warning));
     }
+    calibrate_routes(w, write_scenario(w, build));
     staging.commit();
 
-    for (const auto& w : result.warnings) warn("reconstruct", w);
+    for (const auto& warning : result.warnings) warn("reconstruct", warning);
     for (const auto& n : result.movements.notes) stage("note: " + n);
     std::cerr << summary_text(result.movements);
     return result;

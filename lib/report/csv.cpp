@@ -1,6 +1,7 @@
 #include "report/csv.hpp"
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 
 // The library's own strncpy of file names into a fixed buffer trips GCC's truncation warning.
 #pragma GCC diagnostic push
@@ -25,9 +26,7 @@ std::string csv_field(const std::string& value) {
 
 std::string csv_number(double value, int decimals) {
     if (!std::isfinite(value)) return "";
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-    std::string s = buffer;
+    std::string s = format_fixed(value, decimals);
     if (s.find('.') != std::string::npos) {
         while (!s.empty() && s.back() == '0') s.pop_back();
         if (!s.empty() && s.back() == '.') s.pop_back();

@@ -1,5 +1,7 @@
 #include "report/svg.hpp"
 
+#include "core/text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,11 +13,7 @@ namespace {
 
 const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
 
-std::string num(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.2f", v);
-    return buffer;
-}
+std::string num(double v) { return format_fixed(v, 2); }
 
 // A "nice" tick step for a range, 1, 2 or 5 times a power of ten.
 double tick_step(double range, int ticks = 5) {
@@ -36,13 +34,8 @@ struct Frame {
 };
 
 std::string tick_label(double v) {
-    char buffer[32];
-    if (std::fabs(v) >= 100 || std::fabs(v - std::round(v)) < 1e-9) {
-        std::snprintf(buffer, sizeof buffer, "%.0f", v);
-    } else {
-        std::snprintf(buffer, sizeof buffer, "%.2g", v);
-    }
-    return buffer;
+    if (std::fabs(v) >= 100 || std::fabs(v - std::round(v)) < 1e-9) return format_fixed(v, 0);
+    return format_significant(v, 2);
 }
 
 void axes(std::ostringstream& s, const Frame& f, const std::string& title, const std::string& xl, const std::string& yl) {

@@ -92,7 +92,7 @@ TEST(Geh, CompareAveragesSeedsAndAddsWholePeriodRows) {
     one.counts[{"a", "b"}][{900, 1800}] = 70;
     two.counts[{"a", "b"}][{0, 900}] = 110;
     two.counts[{"a", "b"}][{900, 1800}] = 80;
-    auto rows = calib::compare(table, counts, {one, two}, 0, 1800);
+    auto rows = calib::compare(table, crossroads::counts::select_period(counts, {0.0, 1800.0}), {one, two});
     ASSERT_EQ(rows.size(), 3u);  // two intervals + the whole period; EB L has nothing inside
     EXPECT_DOUBLE_EQ(rows[0].simulated, 100);
     EXPECT_NEAR(rows[0].simulated_sd, std::sqrt(200.0), 1e-9);  // sample sd of 90, 110

@@ -235,3 +235,27 @@ TEST(Calibrate, LoopReachesTheCountsAndRecordsEveryRound) {
     again.scenario = dir;
     EXPECT_TRUE(calib::evaluate(again).verdict.passed);
 }
+
+TEST(Calibrate, InMemoryScenarioIsUsedAsHandedOver) {
+    auto dir = scenario("calib_in_memory", true);
+    calib::Scenario s = calib::load_scenario(dir);
+    // What reconstruct hands over is used as it is, not read back: a manifest entry only the
+    // memory holds ends up in manifest.json.
+    s.manifest = {{"tool", "in memory"}};
+    calib::CalibrateOptions options;
+    options.report.scenario = dir;
+    options.rounds = 3;
+    auto result = calib::calibrate(options, s);
+    ASSERT_GE(result.rounds.size(), 2u);
+    EXPECT_TRUE(result.passed);
+    auto manifest = nlohmann::json::parse(read_file(dir / "manifest.json"));
+    EXPECT_EQ(manifest["tool"], "in memory");
+    EXPECT_EQ(manifest["calibration"]["rounds"].size(), result.rounds.size());
+    // The routes in memory are the best round's, as the file holds them.
+    auto file = demand::read_routes(dir / "routes.rou.xml");
+    ASSERT_EQ(file.vehicles.size(), s.routes.vehicles.size());
+    for (size_t i = 0; i < file.vehicles.size(); ++i) {
+        EXPECT_EQ(file.vehicles[i].id, s.routes.vehicles[i].id);
+        EXPECT_EQ(file.vehicles[i].depart, s.routes.vehicles[i].depart);
+    }
+}

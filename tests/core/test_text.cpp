@@ -58,3 +58,13 @@ TEST(Errors, InputErrorNamesFileLineAndField) {
     EXPECT_NE(std::string(t.what()).find("exit code 1"), std::string::npos);
     EXPECT_NE(std::string(t.what()).find("Error: no edges"), std::string::npos);
 }
+
+TEST(Text, NumbersAreFormattedOneWay) {
+    EXPECT_EQ(format_fixed(2.5, 2), "2.50");
+    EXPECT_EQ(format_fixed(57599.996, 2), "57600.00");  // printf's rounding, as route files hold departures
+    EXPECT_EQ(format_fixed(-0.4, 0), "-0");
+    EXPECT_EQ(format_significant(0.25, 2), "0.25");
+    EXPECT_EQ(format_significant(1234567, 6), "1.23457e+06");
+    EXPECT_EQ(format_percent(0.5, 1), "50.0%");
+    EXPECT_EQ(format_percent(0.96875, 2), "96.88%");
+}

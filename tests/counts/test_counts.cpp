@@ -701,3 +701,28 @@ TEST(Counts, TheChattanoogaDayInTheWideFormReadsTheSame) {
     EXPECT_EQ(w.dropped.size(), 6u * 4u);
     EXPECT_EQ(dropped_wide, dropped_long);
 }
+
+TEST(Period, HoldsWholeIntervalsInsideAndSelectsOnce) {
+    Period pm{57600.0, 64800.0};
+    EXPECT_TRUE(pm.holds(57600, 58500));
+    EXPECT_TRUE(pm.holds(63900, 64800));
+    EXPECT_FALSE(pm.holds(56700, 57600));  // the warm-up's interval
+    EXPECT_FALSE(pm.holds(64500, 65400));  // straddles the end
+    EXPECT_TRUE(Period{}.holds(0, 86400));
+    EXPECT_TRUE(Period{std::nullopt, 900.0}.holds(0, 900));
+    Table t;
+    t.source = "c.csv";
+    t.rows = {{"A", "NB", 'T', 56700, 57600, 5, 2}, {"A", "NB", 'T', 57600, 58500, 7, 3}, {"A", "NB", 'L', 64800, 65700, 1, 4}};
+    Table period = select_period(t, pm);
+    ASSERT_EQ(period.rows.size(), 1u);
+    EXPECT_EQ(period.rows[0].count, 7);
+    EXPECT_EQ(period.source, "c.csv");
+}
+
+TEST(MovementKey, OrdersBySiteThenBoundThenTurn) {
+    CountRow row{"A", "NB", 'L', 0, 900, 3, 2};
+    EXPECT_EQ(row.key(), (MovementKey{"A", "NB", 'L'}));
+    EXPECT_LT((MovementKey{"A", "SB", 'L'}), (MovementKey{"B", "EB", 'L'}));
+    EXPECT_LT((MovementKey{"A", "EB", 'T'}), (MovementKey{"A", "NB", 'L'}));
+    EXPECT_LT((MovementKey{"A", "NB", 'L'}), (MovementKey{"A", "NB", 'T'}));
+}

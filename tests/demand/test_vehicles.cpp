@@ -46,7 +46,8 @@ TEST(Departures, UniformAreInsideTheIntervalEvenlySpacedAndSeeded) {
     ASSERT_EQ(v.size(), 12u);
     for (size_t i = 1; i < v.size(); ++i) EXPECT_LE(v[i - 1].depart, v[i].depart);
     std::map<std::pair<std::string, double>, std::vector<double>> by;
-    for (const auto& x : v) by[{x.route, x.interval_begin}].push_back(x.depart);
+    // A vehicle departs inside the interval it was fitted for.
+    for (const auto& x : v) by[{x.route, x.depart < 900 ? 0.0 : 900.0}].push_back(x.depart);
     auto& t = by[std::make_pair(std::string("r0"), 0.0)];
     ASSERT_EQ(t.size(), 4u);
     for (size_t i = 1; i < t.size(); ++i) EXPECT_NEAR(t[i] - t[i - 1], 225.0, 0.02);
@@ -59,7 +60,8 @@ TEST(Departures, UniformAreInsideTheIntervalEvenlySpacedAndSeeded) {
     auto other = make_vehicles(two_routes(), n, iv, Departures::uniform, 43);
     EXPECT_EQ(again.front().depart, v.front().depart);
     EXPECT_NE(other.front().depart, v.front().depart);
-    EXPECT_EQ(v.front().id, vehicle_id(v.front().route, v.front().interval_begin, v.front().index));
+    EXPECT_EQ(by[std::make_pair(std::string("r1"), 900.0)].size(), 5u);
+    EXPECT_EQ(vehicle_id("r1", 900, 4), "r1_900_4");
 }
 
 TEST(Departures, PoissonKeepsTheCountAndHasExponentialGaps) {
@@ -96,7 +98,8 @@ TEST(RouteFile, WritesAndReadsBack) {
         EXPECT_EQ(back.vehicles[i].id, file.vehicles[i].id);
         EXPECT_EQ(back.vehicles[i].route, file.vehicles[i].route);
         EXPECT_NEAR(back.vehicles[i].depart, file.vehicles[i].depart, 0.005);
-        EXPECT_EQ(back.vehicles[i].interval_begin, 57600.0);
+        EXPECT_GE(back.vehicles[i].depart, 57600.0);
+        EXPECT_LT(back.vehicles[i].depart, 58500.0);
     }
     auto text = read_file(dir / "routes.rou.xml");
     EXPECT_NE(text.find("departLane=\"best\" departSpeed=\"max\""), std::string::npos);
@@ -179,4 +182,19 @@ TEST(Rounding, LargestRemainderKeepsTheRoundedTotal) {
     EXPECT_EQ(crossroads::demand::largest_remainder({1.6, 2.3, 0.6, 1.5}), (std::vector<long>{2, 2, 1, 1}));
     EXPECT_EQ(crossroads::demand::largest_remainder({-1.0, 0.5, 0.5}), (std::vector<long>{0, 1, 0}));
     EXPECT_TRUE(crossroads::demand::largest_remainder({}).empty());
+}
+
+TEST(RouteFile, RoundedDeparturesAreWhatTheFileReadsBack) {
+    auto dir = test::scratch_dir("demand-round-departures");
+    RouteFile file;
+    file.routes = two_routes();
+    file.vehicles = {{"v0", "r0", 57599.996}, {"v1", "r1", 57600.123456}, {"v2", "r0", 58499.99999}};
+    round_departures(file);
+    EXPECT_EQ(file.vehicles[0].depart, 57600.0);
+    EXPECT_EQ(file.vehicles[1].depart, 57600.12);
+    EXPECT_EQ(file.vehicles[2].depart, 58500.0);  // the next interval's, as SUMO departs it
+    write_routes(dir / "routes.rou.xml", file);
+    auto back = read_routes(dir / "routes.rou.xml");
+    ASSERT_EQ(back.vehicles.size(), 3u);
+    for (size_t i = 0; i < 3; ++i) EXPECT_EQ(back.vehicles[i].depart, file.vehicles[i].depart);
 }

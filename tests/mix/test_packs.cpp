@@ -85,7 +85,8 @@ TEST(DemoPack, SumoInsertsTheExactRvSharePerRouteInterval) {
     auto fitted = demand::read_routes(ScenarioPaths{pack}.routes());
     ASSERT_GT(fitted.vehicles.size(), 500u);
     std::map<std::string, std::pair<std::string, double>> group_of;  // vehicle -> (route, interval)
-    for (const auto& v : fitted.vehicles) group_of[v.id] = {v.route, v.interval_begin};
+    // The interval a vehicle was fitted for is the 15-minute count interval it departs in.
+    for (const auto& v : fitted.vehicles) group_of[v.id] = {v.route, std::floor(v.depart / 900) * 900};
 
     for (const auto& rate : result.rates) {
         auto cfg = ScenarioPaths{pack}.rate_dir(rate.percent / 100.0) / ScenarioPaths::config_file();

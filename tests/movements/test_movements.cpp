@@ -135,13 +135,13 @@ TEST(MapMovements, MapsCountsAndListsWhatIsLeft) {
                                {"T9", "NB", 'T', 4}}); // a site that was not resolved
     auto table = map_movements(net, counts, {{"T1", "T", {}, ""}});
     ASSERT_EQ(table.rows.size(), 4u);
-    const MappedMovement* wbt = table.find("T1", "WB", 'T');
+    const MappedMovement* wbt = table.find({"T1", "WB", 'T'});
     ASSERT_NE(wbt, nullptr);
     EXPECT_EQ(wbt->from_edge, "E2T");
     EXPECT_EQ(wbt->to_edge, "T2W");
     EXPECT_EQ(wbt->dir, 's');
     EXPECT_DOUBLE_EQ(wbt->observed_total, 100.0);
-    EXPECT_EQ(table.find("T1", "NB", 'L')->to_edge, "T2W");
+    EXPECT_EQ(table.find({"T1", "NB", 'L'})->to_edge, "T2W");
 
     ASSERT_EQ(table.unmatched.size(), 3u);
     std::map<std::string, const UnmatchedCount*> why;
@@ -175,8 +175,8 @@ TEST(MapMovements, DividedRoadCountsAndAMissingDiagonal) {
     auto counts = make_counts({{"D", "NE", 'T', 5}, {"D", "NB", 'U', 2}, {"D", "EB", 'L', 30}});
     auto table = map_movements(net, counts, {{"D", "A", {"B"}, ""}});
     ASSERT_EQ(table.rows.size(), 2u);
-    EXPECT_EQ(table.find("D", "EB", 'L')->to_edge, "BN");
-    EXPECT_EQ(table.find("D", "NB", 'U')->to_edge, "AS");
+    EXPECT_EQ(table.find({"D", "EB", 'L'})->to_edge, "BN");
+    EXPECT_EQ(table.find({"D", "NB", 'U'})->to_edge, "AS");
     // No leg arrives within 45 degrees of north-east (they are at 0, 90, 180, 270).
     ASSERT_EQ(table.unmatched.size(), 1u);
     EXPECT_EQ(table.unmatched[0].approach, "NE");
@@ -219,7 +219,7 @@ TEST(MapMovements, OneWayLegIsNamed) {
     EXPECT_EQ(table.unmatched[0].approach, "NB");
     EXPECT_NE(table.unmatched[0].reason.find("one-way away from the junction: edge C2S only leaves"), std::string::npos)
         << table.unmatched[0].reason;
-    EXPECT_EQ(table.find("X", "SB", 'T')->to_edge, "C2S");
+    EXPECT_EQ(table.find({"X", "SB", 'T'})->to_edge, "C2S");
 }
 
 TEST(MapMovements, DiagonalApproachMatchesByBearing) {

@@ -155,7 +155,7 @@ TEST(Reconstruct, StagesOnTheCrossing) {
     EXPECT_DOUBLE_EQ(table.summary[0].counted, 651.0);  // 217 per interval x (1 + 2)
     EXPECT_DOUBLE_EQ(table.summary[0].share(), 1.0);
     // Northbound arrives from the south leg (Cross Street) and turns left onto Main Street west.
-    const auto* nbl = table.find("X1", "NB", 'L');
+    const auto* nbl = table.find({"X1", "NB", 'L'});
     ASSERT_NE(nbl, nullptr);
     EXPECT_EQ(net.find_edge(nbl->from_edge)->name, "Cross Street");
     EXPECT_EQ(net.find_edge(nbl->to_edge)->name, "Main Street");
