@@ -21,14 +21,7 @@ if [ ! -f "$DATA/tmc_15min_long.csv" ]; then
 fi
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
-python3 - "$DATA/intersections.csv" "$WORK/sites.csv" <<'PY'
-import csv, sys
-rows = list(csv.DictReader(open(sys.argv[1])))
-with open(sys.argv[2], "w") as out:
-    out.write("intersection,osm_node,signal_id\n")
-    for r in rows:
-        out.write(f"{r['gridsmart_id']},{r['osm_node_id']},{r['synchro_intid']}\n")
-PY
+python3 scripts/chattanooga_sites.py "$DATA/intersections.csv" "$WORK/sites.csv"
 # SUMO's programs, timed: each wrapper appends "program seconds" to $WORK/tools.txt.
 mkdir -p "$WORK/shim"
 for tool in netconvert duarouter jtrrouter sumo; do

@@ -20,14 +20,7 @@ fi
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 # Sites by OSM node, from intersections.csv (gridsmart_id, osm_node_id).
-python3 - "$DATA/intersections.csv" "$WORK/sites.csv" <<'PY'
-import csv, sys
-rows = list(csv.DictReader(open(sys.argv[1])))
-with open(sys.argv[2], "w") as out:
-    out.write("intersection,osm_node\n")
-    for r in rows:
-        out.write(f"{r['gridsmart_id']},{r['osm_node_id']}\n")
-PY
+python3 scripts/chattanooga_sites.py "$DATA/intersections.csv" "$WORK/sites.csv" --no-signal-id
 
 seconds() { python3 -c 'import time; print(f"{time.monotonic():.3f}")'; }
 best_of() {  # best_of NAME ARGS...: runs reconstruct ROUNDS times, prints the best wall time

@@ -44,9 +44,7 @@ OUT=${GOLDEN_OUT:-$ROOT/build/golden-out}
 SITES=$ROOT/build/golden-in/chattanooga-sites.csv
 chattanooga_sites() {
   mkdir -p "$(dirname "$SITES")"
-  python3 -c "import csv,sys; rows=list(csv.DictReader(open(sys.argv[1]))); \
-    open(sys.argv[2],'w').write('intersection,osm_node,signal_id\n' + ''.join('%s,%s,%s\n' % (r['gridsmart_id'], r['osm_node_id'], r['synchro_intid']) for r in rows))" \
-    "$CHATT/intersections.csv" "$SITES"
+  python3 scripts/chattanooga_sites.py "$CHATT/intersections.csv" "$SITES"
 }
 
 # outputs BIN DEST: every output of the packs, made by the commands in BIN, moved to DEST.
