@@ -709,7 +709,7 @@ TEST(Period, HoldsWholeIntervalsInsideAndSelectsOnce) {
     EXPECT_FALSE(pm.holds(56700, 57600));  // the warm-up's interval
     EXPECT_FALSE(pm.holds(64500, 65400));  // straddles the end
     EXPECT_TRUE(Period{}.holds(0, 86400));
-    EXPECT_TRUE(Period{std::nullopt, 900.0}.holds(0, 900));
+    EXPECT_TRUE((Period{std::nullopt, 900.0}.holds(0, 900)));
     Table t;
     t.source = "c.csv";
     t.rows = {{"A", "NB", 'T', 56700, 57600, 5, 2}, {"A", "NB", 'T', 57600, 58500, 7, 3}, {"A", "NB", 'L', 64800, 65700, 1, 4}};
