@@ -103,7 +103,8 @@ void write_counted_programs(const net::Network& net, const counts::Table& period
         if (counted.timing.find(signals::timing_id(site))) timed.push_back(site);
     signals::ProgramSet programs = signals::build_programs(net, timed, counted.timing, movements::classify_site, build);
     programs.made_from = "the counted flows (docs/signals.md)";
-    for (auto& w : signals::check_greens(net, programs, false)) result.warnings.push_back(std::move(w));
+    // no two crossing links green together: ours (an error), netconvert's that stay (a warning)
+    for (auto& w : signals::check_greens(net, programs)) result.warnings.push_back(std::move(w));
     signals::write_tls(programs, tls);
     result.warnings.insert(result.warnings.end(), counted.notes.begin(), counted.notes.end());
     result.warnings.insert(result.warnings.end(), programs.warnings.begin(), programs.warnings.end());
@@ -417,6 +418,21 @@ void add_counted_turn_lanes(Work& w, const signals::CountedTimingOptions& option
     result.counted_timing = std::move(counted.sites);
 }
 
+// Stage: right turn on red (lib/signals/lights.hpp): where our programs let right turns go on
+// red, netconvert's right-on-red junction logic makes them yield to every foe (every light
+// re-guessed: netconvert honours the type only for programs it guesses). Not on a given
+// .net.xml: its junction logic and its other lights' programs are the user's (there a right
+// turn whose row lacks a green foe waits for its phase, programs.hpp).
+void right_turn_on_red(Work& w, bool counted_programs) {
+    if (!(w.timing || counted_programs) || !w.config.net_file.empty()) return;
+    auto rtor = signals::right_on_red_junctions(w.net, w.result.sites, w.timing ? &*w.timing : nullptr);
+    if (!rtor.empty()) {
+        signals::relight(w.net, {}, true, w.staged.net(), rtor);
+        reload_network(w, true);
+    }
+    stage("right turn on red: " + std::to_string(rtor.size()) + " junctions get netconvert's right-on-red logic");
+}
+
 // Stage: drivers (lib/calib): SUMO's default car calibrated to the saturation flow; the demand
 // stage writes it as the default vType of routes.rou.xml (read before any vehicle, kept by
 // calibration rounds).
@@ -539,6 +555,7 @@ void build_network_stages(Work& w, const mapbuild::BuildResult& build, const sig
     crop_corridor(w);
     widen_to_timing_lanes(w);
     if (counted_programs && !w.config.keep_map_lanes) add_counted_turn_lanes(w, counted);
+    right_turn_on_red(w, counted_programs);
 }
 
 } // namespace

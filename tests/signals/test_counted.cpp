@@ -2,8 +2,10 @@
 // programs (signals/lights.hpp), against hand computations on the cross fixture.
 #include "signals/counted.hpp"
 
+#include "core/errors.hpp"
 #include "movements/movements.hpp"
 #include "net/network.hpp"
+#include "signals/greens.hpp"
 #include "signals/lanes.hpp"
 #include "signals/lights.hpp"
 #include "signals/programs.hpp"
@@ -14,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace fs = std::filesystem;
 using namespace crossroads;
@@ -157,6 +160,35 @@ TEST(CountedTiming, ProgramsOfTheCrossAddUpAndFollowThePhases) {
     EXPECT_EQ(greens, (std::vector<std::string>{"2+5", "2+6", "4+8"}));
 }
 
+TEST(CountedTiming, OverlappingFansOfThroughLanesGreenNoTwoFoes) {
+    // The eastbound lanes fan out as 0 -> 0 and 1, 1 -> 1 and 2 (cross-fan): both reach exit lane
+    // 1, and the junction's logic makes lane 0's link there yield to lane 1's. With both 'G' the
+    // two streams would meet on exit lane 1 (Chattanooga 0415 westbound, links 8 and 9): the link
+    // that yields is 'g', the lanes' other links keep their 'G', and the check passes.
+    auto net = net::Network::load(test::fixture_net("cross-fan"));
+    signals::CountedTimingOptions options;
+    options.add_lanes = false;
+    auto counted = signals::timing_from_counts(net, {kSite}, {{"site-c", kFlows}}, movements::classify_site, options);
+    auto set = signals::build_programs(net, {kSite}, counted.timing, movements::classify_site);
+    ASSERT_EQ(set.programs.size(), 1u) << (set.kept.empty() ? "" : set.kept.front().reason);
+    std::map<std::pair<int, int>, int> link;  // (from lane, to lane) -> tl link index
+    for (const auto& c : net.connections())
+        if (c.from == "W2C" && c.to == "C2E") link[{c.from_lane, c.to_lane}] = c.link_index;
+    ASSERT_EQ(link.size(), 4u);
+    const signals::ProgramPhase* through = nullptr;
+    for (const auto& phase : set.programs[0].phases)
+        if (phase.name == "2+6") through = &phase;
+    ASSERT_TRUE(through);
+    auto state = [&](int from, int to) { return through->state[static_cast<size_t>(link.at({from, to}))]; };
+    EXPECT_EQ(state(0, 1), 'g') << through->state;
+    EXPECT_EQ(state(1, 1), 'G') << through->state;
+    EXPECT_EQ(state(0, 0), 'G') << through->state;
+    EXPECT_EQ(state(1, 2), 'G') << through->state;
+    EXPECT_NO_THROW(signals::check_greens(net, set));
+    for (const auto& phase : set.programs[0].phases)
+        EXPECT_TRUE(signals::conflicting_greens(net, "C", "utdf", {phase.state}).empty()) << phase.name;
+}
+
 TEST(CountedTiming, UnsignalisedSitesGetNoPlan) {
     auto net = net::Network::load(test::fixture_net("tee"));
     movements::SiteJunction tee{"site-t", "T", {}, ""};
@@ -205,4 +237,35 @@ TEST(Lights, NemaProgramsAreReGuessed) {
     ASSERT_EQ(out.tl_logics().size(), 1u);
     EXPECT_EQ(out.tl_logics()[0].id, "C");
     EXPECT_EQ(out.tl_logics()[0].type, "actuated");
+}
+
+TEST(Lights, RightTurnsOnRedYieldWhereTheJunctionHasRightOnRedLogic) {
+    // The southbound right turn (N2C -> C2W, on the major road) merges with the westbound through
+    // (E2C -> C2W). In netconvert's plain traffic-light logic the turn yields to nothing there
+    // (the two are never green together in its program and the turn has the priority road), so
+    // its 's' during 2+6 would merge blind: the program gives it 'r'. With the right-on-red logic
+    // its row names the through, the turn may go on red, and the program greens no two foes.
+    fs::path dir = test::scratch_dir("lights-right-on-red");
+    auto net = net::Network::load(test::fixture_net("cross"));
+    signals::CountedTimingOptions options;
+    options.add_lanes = false;
+    auto sbr_in_main_street_phase = [&](const net::Network& n) {
+        auto counted = signals::timing_from_counts(n, {kSite}, {{"site-c", kFlows}}, movements::classify_site, options);
+        auto set = signals::build_programs(n, {kSite}, counted.timing, movements::classify_site);
+        EXPECT_NO_THROW(signals::check_greens(n, set));
+        int link = -1;
+        for (const auto& c : n.connections())
+            if (c.from == "N2C" && c.to == "C2W") link = c.link_index;
+        EXPECT_EQ(set.programs.size(), 1u);
+        for (const auto& phase : set.programs.at(0).phases)
+            if (phase.name == "2+6") return phase.state.at(static_cast<size_t>(link));
+        return '?';
+    };
+    EXPECT_EQ(sbr_in_main_street_phase(net), 'r');
+    auto junctions = signals::right_on_red_junctions(net, {kSite}, nullptr);
+    EXPECT_EQ(junctions, std::vector<std::string>{"C"});
+    signals::relight(net, {}, true, dir / "rtor.net.xml", junctions);
+    auto rtor = net::Network::load(dir / "rtor.net.xml");
+    EXPECT_EQ(rtor.find_junction("C")->type, "traffic_light_right_on_red");
+    EXPECT_EQ(sbr_in_main_street_phase(rtor), 's');
 }
