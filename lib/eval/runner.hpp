@@ -2,6 +2,7 @@
 // One run of the policy runner: a pack's rv-XXX scenario in libsumo, the controlled junctions'
 // snapshots filled from plain getters every step, the policy's actions applied, the metrics
 // collected (policy-runner.md).
+#include "eval/case_run.hpp"
 #include "eval/options.hpp"
 #include "eval/results.hpp"
 
@@ -25,11 +26,6 @@ std::vector<double> pack_rates(const std::filesystem::path& pack);
 // controllable junction, every rate folder exists, every policy can be built (weights files
 // loaded and matched). Throws InputError / UsageError; returns the controlled junction ids.
 std::vector<std::string> check_inputs(const EvalConfig& config);
-
-// Called every step after a junction's snapshot is filled and before the policy decides (the
-// simulation is live: a test can compare the snapshot with libsumo's own getters).
-using StepHook = std::function<void(int step, const policy::ControlledJunction& junction,
-                                    const policy::JunctionSnapshot& snapshot)>;
 
 // Runs one case in this process (libsumo: one simulation per process at a time).
 Results run_case(const EvalConfig& config, const CaseSpec& spec, const StepHook& hook = {});

@@ -23,6 +23,10 @@ JunctionController::JunctionController(ControlledJunction junction, const std::s
     : m_junction(std::move(junction)), m_options(options),
       m_impl(std::make_unique<Impl>(make_policy(policy_spec), options)) {}
 
+JunctionController::JunctionController(ControlledJunction junction, std::unique_ptr<Policy> policy,
+                                       const ControlOptions& options)
+    : m_junction(std::move(junction)), m_options(options), m_impl(std::make_unique<Impl>(std::move(policy), options)) {}
+
 JunctionController::~JunctionController() = default;
 JunctionController::JunctionController(JunctionController&&) noexcept = default;
 JunctionController& JunctionController::operator=(JunctionController&&) noexcept = default;

@@ -41,6 +41,8 @@ public:
     // InputError for a bad weights file). One controller per controlled junction: the queue
     // policy keeps per-junction state.
     JunctionController(ControlledJunction junction, const std::string& policy_spec, const ControlOptions& options);
+    // The same with a policy object (a learner's exploring policy in a training rollout).
+    JunctionController(ControlledJunction junction, std::unique_ptr<Policy> policy, const ControlOptions& options);
     ~JunctionController();
     JunctionController(JunctionController&&) noexcept;
     JunctionController& operator=(JunctionController&&) noexcept;
