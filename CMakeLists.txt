@@ -41,6 +41,12 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
+# libtorch (Debian's libtorch-dev) is optional: with it lib/qnet, `train` and eval's torch:
+# policies are built; without it everything else is (-DCROSSROADS_WITH_TORCH=OFF skips it).
+option(CROSSROADS_WITH_TORCH "build lib/qnet and train when libtorch is installed" ON)
+if(CROSSROADS_WITH_TORCH)
+  find_package(Torch QUIET)
+endif()
 find_path(FCCP_INCLUDE_DIR libfccp/csv.h REQUIRED)
 # libsumo ships no pkg-config or CMake package file.
 find_path(LIBSUMO_INCLUDE_DIR libsumo/libsumo.h REQUIRED)

@@ -12,3 +12,10 @@ foreach(entry IN LISTS tool_libs)
     crossroads_tool(${tool} LIBS ${lib})
   endif()
 endforeach()
+
+# train needs libtorch (lib/qnet); without it the other commands build as before. eval links it
+# where it is, for --policy torch:FILE.pt.
+if(TARGET crossroads_qnet)
+  crossroads_tool(train LIBS crossroads_qnet)
+  target_link_libraries(eval PRIVATE crossroads_qnet)
+endif()

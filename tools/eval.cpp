@@ -4,6 +4,9 @@
 #include "core/text.hpp"
 #include "eval/eval.hpp"
 #include "eval/options.hpp"
+#ifdef CROSSROADS_HAVE_TORCH
+#include "qnet/torch_policy.hpp"
+#endif
 
 #include <CLI/CLI.hpp>
 
@@ -12,6 +15,9 @@
 
 int main(int argc, char** argv) {
     crossroads::handle_interrupts();  // first, before any thread exists
+#ifdef CROSSROADS_HAVE_TORCH
+    crossroads::qnet::register_torch_policy();  // --policy torch:FILE.pt
+#endif
     using namespace crossroads;
     eval::EvalConfig config;
     std::string policies, rates, mechanism = "on", blackout, drop, notl = "allway";
@@ -19,7 +25,7 @@ int main(int argc, char** argv) {
     CLI::App app{"eval: evaluates traffic-light, no-light and robot-vehicle policies on a scenario pack "
                  "(policy-runner.md). Exit codes: 0 ok, 1 internal, 2 usage, 3 input, 4 SUMO failed."};
     app.add_option("--scenario", config.scenario, "the scenario pack (networks/NAME)");
-    app.add_option("--policy", policies, "tl, notl, go, queue or mlp:FILE; a comma list sweeps");
+    app.add_option("--policy", policies, "tl, notl, go, queue, mlp:FILE or torch:FILE.pt; a comma list sweeps");
     app.add_option("--rv-rate", rates, "RV rate(s) in [0, 1]: 0.5, a list 0.2,0.6,1 or a range 0.2:1:0.1");
     app.add_option("--steps", config.steps, "measured steps (1 s each)")->capture_default_str();
     app.add_option("--warmup", config.warmup, "steps before measuring")->capture_default_str();

@@ -102,6 +102,7 @@ std::vector<fs::path> input_paths(const EvalConfig& c) {
     std::vector<fs::path> inputs{c.scenario};
     for (const auto& p : c.policies)
         if (p.rfind("mlp:", 0) == 0) inputs.emplace_back(p.substr(4));
+        else if (p.rfind("torch:", 0) == 0) inputs.emplace_back(p.substr(6));
     inputs.insert(inputs.end(), c.merge.begin(), c.merge.end());
     return inputs;
 }

@@ -111,8 +111,10 @@ void validate(const EvalConfig& c) {
     if (c.rv_drop && c.rv_drop->at_step > c.warmup + c.steps)
         throw UsageError("--rv-drop: step " + std::to_string(c.rv_drop->at_step) + " is after the end of the run");
     for (const auto& p : c.policies) {
-        bool known = p == "tl" || p == "notl" || p == "go" || p == "queue" || p.rfind("mlp:", 0) == 0;
-        if (!known) throw UsageError("--policy: unknown policy '" + p + "' (expected tl, notl, go, queue or mlp:FILE)");
+        bool known = p == "tl" || p == "notl" || p == "go" || p == "queue" || p.rfind("mlp:", 0) == 0 ||
+                     p.rfind("torch:", 0) == 0;
+        if (!known)
+            throw UsageError("--policy: unknown policy '" + p + "' (expected tl, notl, go, queue, mlp:FILE or torch:FILE)");
         if (p == "mlp:") throw UsageError("--policy: mlp needs a weights file, as mlp:FILE");
     }
     if (c.blackout_at)

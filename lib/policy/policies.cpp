@@ -80,6 +80,13 @@ Action MlpPolicy::decide_one(const PolicyInput&, int, const float* observation) 
     return q[1] > q[0] ? Action::go : Action::stop;
 }
 
+namespace {
+std::map<std::string, PolicyMaker>& makers() {
+    static std::map<std::string, PolicyMaker> registered;
+    return registered;
+}
+} // namespace
+
 std::unique_ptr<Policy> make_policy(const std::string& spec) {
     if (spec == "go") return std::make_unique<GoPolicy>();
     if (spec == "queue") return std::make_unique<QueuePolicy>();
@@ -95,7 +102,16 @@ std::unique_ptr<Policy> make_policy(const std::string& spec) {
         if (it == cache.end()) it = cache.emplace(file, MlpNetwork::load(file)).first;
         return std::make_unique<MlpPolicy>(it->second);
     }
-    throw UsageError("unknown policy '" + spec + "' (expected tl, notl, go, queue or mlp:FILE)");
+    if (spec.rfind("torch:", 0) == 0) {
+        std::string file = spec.substr(6);
+        if (file.empty()) throw UsageError("--policy torch:FILE needs a TorchScript file (.pt)");
+        if (auto it = makers().find("torch"); it != makers().end()) return it->second(file);
+        throw UsageError("--policy " + spec + ": this build of Crossroads has no libtorch (torch: policies need "
+                         "libtorch-dev at configure time: scripts/install-deps.sh, then cmake again); mlp:FILE runs without it");
+    }
+    throw UsageError("unknown policy '" + spec + "' (expected tl, notl, go, queue, mlp:FILE or torch:FILE)");
 }
+
+void register_policy_kind(const std::string& kind, PolicyMaker maker) { makers()[kind] = std::move(maker); }
 
 } // namespace crossroads::policy

@@ -6,6 +6,7 @@
 #include "policy/snapshot.hpp"
 #include "policy/streams.hpp"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -79,7 +80,14 @@ private:
     MlpNetwork m_network;
 };
 
-// "go", "queue" or "mlp:FILE". UsageError for another name, InputError for a bad FILE.
+// "go", "queue", "mlp:FILE" or a registered "KIND:FILE". UsageError for another name,
+// InputError for a bad FILE.
 std::unique_ptr<Policy> make_policy(const std::string& spec);
+
+// Policies whose code lives in a library `policy` cannot depend on: `torch:FILE` (a TorchScript
+// Q-network, lib/qnet) is registered by the programs built with libtorch; without it make_policy
+// says that this build has none.
+using PolicyMaker = std::function<std::unique_ptr<Policy>(const std::string& file)>;
+void register_policy_kind(const std::string& kind, PolicyMaker maker);
 
 } // namespace crossroads::policy

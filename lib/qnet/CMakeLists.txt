@@ -1,0 +1,11 @@
+# The learner's networks on libtorch (optional: without find_package(Torch) neither this library
+# nor `train` is built (find_package in the top CMakeLists.txt), and torch: policies say so). <torch/torch.h> is compiled only here.
+if(Torch_FOUND)
+  crossroads_module(qnet
+    SOURCES network.cpp dqn.cpp torch_policy.cpp train.cpp report.cpp
+    DEPS crossroads_learn crossroads_eval crossroads_policy crossroads_report crossroads_core nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})
+  target_compile_definitions(crossroads_qnet PUBLIC CROSSROADS_HAVE_TORCH=1)
+  message(STATUS "libtorch found: building lib/qnet and train")
+else()
+  message(STATUS "libtorch not found: train is not built, torch: policies are refused")
+endif()

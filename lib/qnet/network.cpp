@@ -1,0 +1,138 @@
+#include "qnet/net_impl.hpp"
+
+#include "core/errors.hpp"
+#include "core/output.hpp"
+#include "core/text.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace crossroads::qnet {
+namespace fs = std::filesystem;
+
+std::vector<int> parse_hidden(const std::string& text, const std::string& option) {
+    std::vector<int> sizes;
+    for (const auto& part : split(text, ',')) {
+        auto n = parse_integer(trim(part));
+        if (!n || *n < 1 || *n > 4096) throw UsageError(option + ": expected layer sizes such as 512,512,512, got '" + text + "'");
+        sizes.push_back(static_cast<int>(*n));
+    }
+    if (sizes.empty()) throw UsageError(option + ": at least one hidden layer");
+    return sizes;
+}
+
+namespace {
+
+// TorchScript source of forward for `layers` hidden layers: matmul keeps both one observation
+// [97] and a batch [N, 97] working.
+std::string forward_source(size_t layers, bool dueling) {
+    std::string s = "def forward(self, x):\n    h = x\n";
+    for (size_t i = 0; i < layers; ++i)
+        s += "    h = torch.relu(torch.matmul(h, self.w" + std::to_string(i) + ".t()) + self.b" + std::to_string(i) + ")\n";
+    if (dueling) {
+        s += "    v = torch.matmul(h, self.wv.t()) + self.bv\n";
+        s += "    a = torch.matmul(h, self.wa.t()) + self.ba\n";
+        s += "    return v + a - a.mean(dim=-1, keepdim=True)\n";
+    } else {
+        s += "    return torch.matmul(h, self.wa.t()) + self.ba\n";
+    }
+    return s;
+}
+
+void add_linear(torch::jit::Module& m, const std::string& name, int in, int out) {
+    double bound = 1.0 / std::sqrt(static_cast<double>(in));
+    m.register_parameter("w" + name, torch::empty({out, in}).uniform_(-bound, bound), false);
+    m.register_parameter("b" + name, torch::empty({out}).uniform_(-bound, bound), false);
+}
+
+} // namespace
+
+std::vector<torch::Tensor> Net::Impl::parameters() const {
+    std::vector<torch::Tensor> out;
+    for (const auto& p : module.parameters()) out.push_back(p);
+    return out;
+}
+
+torch::Tensor Net::Impl::forward(const torch::Tensor& batch) const {
+    return const_cast<torch::jit::Module&>(module).forward({batch}).toTensor();
+}
+
+Net::Net() : m_impl(std::make_unique<Impl>()) {}
+Net::~Net() = default;
+Net::Net(Net&&) noexcept = default;
+Net& Net::operator=(Net&&) noexcept = default;
+
+Net Net::create(const NetShape& shape, uint64_t seed) {
+    torch::manual_seed(seed);
+    Net net;
+    net.m_impl->module = torch::jit::Module("CrossroadsQNet");
+    net.m_impl->inputs = shape.inputs;
+    int in = shape.inputs;
+    for (size_t i = 0; i < shape.hidden.size(); ++i) {
+        add_linear(net.m_impl->module, std::to_string(i), in, shape.hidden[i]);
+        in = shape.hidden[i];
+    }
+    if (shape.dueling) add_linear(net.m_impl->module, "v", in, 1);
+    add_linear(net.m_impl->module, "a", in, 2);
+    net.m_impl->module.define(forward_source(shape.hidden.size(), shape.dueling));
+    return net;
+}
+
+Net Net::load(const fs::path& file, int inputs) {
+    Net net;
+    try {
+        net.m_impl->module = torch::jit::load(file.string());
+    } catch (const std::exception& e) {
+        throw InputError(file.string(), std::string("not a TorchScript module (torch.jit.save): ") +
+                                            split(e.what(), '\n').front());
+    }
+    net.m_impl->inputs = inputs;
+    torch::NoGradGuard no_grad;
+    torch::Tensor q;
+    try {
+        q = net.m_impl->forward(torch::zeros({1, inputs}));
+    } catch (const std::exception& e) {
+        throw InputError(file.string(), "its forward does not take a batch of " + std::to_string(inputs) +
+                                            "-value observations: " + split(e.what(), '\n').front());
+    }
+    if (q.dim() != 2 || q.size(0) != 1 || q.size(1) != 2)
+        throw InputError(file.string(), "its forward must return two Q-values (stop, go) per observation, not a tensor of shape " +
+                                            std::string(c10::str(q.sizes())));
+    return net;
+}
+
+Net Net::clone() const {
+    Net copy;
+    copy.m_impl->module = m_impl->module.deepcopy();
+    copy.m_impl->inputs = m_impl->inputs;
+    return copy;
+}
+
+void Net::copy_from(const Net& other) {
+    torch::NoGradGuard no_grad;
+    auto mine = m_impl->parameters();
+    auto theirs = other.m_impl->parameters();
+    for (size_t i = 0; i < mine.size(); ++i) mine[i].copy_(theirs[i]);
+}
+
+void Net::save(const fs::path& file) const {
+    fs::path tmp = file;
+    tmp += ".tmp-" + std::to_string(::getpid());
+    m_impl->module.save(tmp.string());
+    fs::rename(tmp, file);
+}
+
+std::array<float, 2> Net::q_values(const float* observation) const {
+    torch::NoGradGuard no_grad;
+    auto x = torch::from_blob(const_cast<float*>(observation), {m_impl->inputs}, torch::kFloat32);
+    auto q = m_impl->forward(x).contiguous();
+    const float* p = q.data_ptr<float>();
+    return {p[0], p[1]};
+}
+
+void use_one_thread() {
+    torch::set_num_threads(1);
+    torch::set_num_interop_threads(1);
+}
+
+} // namespace crossroads::qnet

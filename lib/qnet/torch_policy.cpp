@@ -1,0 +1,29 @@
+#include "qnet/torch_policy.hpp"
+
+#include "policy/observation.hpp"
+
+#include <map>
+#include <mutex>
+
+namespace crossroads::qnet {
+
+policy::Action TorchPolicy::decide_one(const policy::PolicyInput&, int, const float* observation) {
+    auto q = m_net.q_values(observation);
+    return q[1] > q[0] ? policy::Action::go : policy::Action::stop;
+}
+
+void register_torch_policy() {
+    use_one_thread();
+    policy::register_policy_kind("torch", [](const std::string& file) -> std::unique_ptr<policy::Policy> {
+        // One load per file and process (a corridor has a controller per junction); each
+        // controller gets its own copy, as mlp's do.
+        static std::mutex mutex;
+        static std::map<std::string, Net> cache;
+        std::lock_guard<std::mutex> lock(mutex);
+        auto it = cache.find(file);
+        if (it == cache.end()) it = cache.emplace(file, Net::load(file, policy::kObservationSize)).first;
+        return std::make_unique<TorchPolicy>(it->second.clone());
+    });
+}
+
+} // namespace crossroads::qnet

@@ -1,0 +1,23 @@
+#pragma once
+// `--policy torch:FILE.pt` (policy-runner.md): a TorchScript module, observation in, (Q_stop, Q_go)
+// out, the larger wins; written by `train` or exported from Python with torch.jit.save.
+#include "policy/policies.hpp"
+#include "qnet/network.hpp"
+
+namespace crossroads::qnet {
+
+class TorchPolicy : public policy::Policy {
+public:
+    explicit TorchPolicy(Net net) : m_net(std::move(net)) {}
+    std::string name() const override { return "torch"; }
+    bool needs_observation() const override { return true; }
+    policy::Action decide_one(const policy::PolicyInput&, int, const float* observation) override;
+
+private:
+    Net m_net;
+};
+
+// Makes policy::make_policy understand torch:FILE in this program (and sets one torch thread).
+void register_torch_policy();
+
+} // namespace crossroads::qnet
