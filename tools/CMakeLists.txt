@@ -13,9 +13,12 @@ foreach(entry IN LISTS tool_libs)
   endif()
 endforeach()
 
-# train needs libtorch (lib/qnet); without it the other commands build as before. eval links it
-# where it is, for --policy torch:FILE.pt.
+# train needs libtorch (lib/qnet); without it the other commands build as before. eval does not
+# link it (loading libtorch costs about a second per process): --policy torch:FILE.pt loads the
+# plugin crossroads-torch-policy.so beside it (lib/qnet/torch_plugin.cpp), built with it.
 if(TARGET crossroads_qnet)
   crossroads_tool(train LIBS crossroads_qnet)
-  target_link_libraries(eval PRIVATE crossroads_qnet)
+  if(TARGET eval)
+    add_dependencies(eval crossroads_torch_policy)
+  endif()
 endif()

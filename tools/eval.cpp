@@ -4,9 +4,6 @@
 #include "core/text.hpp"
 #include "eval/eval.hpp"
 #include "eval/options.hpp"
-#ifdef CROSSROADS_HAVE_TORCH
-#include "qnet/torch_policy.hpp"
-#endif
 
 #include <CLI/CLI.hpp>
 
@@ -15,9 +12,6 @@
 
 int main(int argc, char** argv) {
     crossroads::handle_interrupts();  // first, before any thread exists
-#ifdef CROSSROADS_HAVE_TORCH
-    crossroads::qnet::register_torch_policy();  // --policy torch:FILE.pt
-#endif
     using namespace crossroads;
     eval::EvalConfig config;
     std::string policies, rates, mechanism = "on", blackout, drop, notl = "allway";

@@ -2,6 +2,9 @@
 
 #include "core/errors.hpp"
 
+#include <dlfcn.h>
+
+#include <filesystem>
 #include <map>
 #include <mutex>
 
@@ -85,6 +88,23 @@ std::map<std::string, PolicyMaker>& makers() {
     static std::map<std::string, PolicyMaker> registered;
     return registered;
 }
+// A policy kind built as a plugin beside the program (crossroads-KIND-policy.so, exporting
+// crossroads_KIND_policy_maker): `eval` registers torch: this way, so that only the runs that use
+// a TorchScript policy load libtorch. A missing plugin leaves the kind unregistered.
+void load_plugin(const std::string& kind) {
+    std::error_code ec;
+    auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) return;
+    auto path = self.parent_path() / ("crossroads-" + kind + "-policy.so");
+    if (!std::filesystem::exists(path)) return;
+    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) throw Error("cannot load " + path.string() + ": " + ::dlerror());
+    auto entry = reinterpret_cast<void* (*)()>(::dlsym(handle, ("crossroads_" + kind + "_policy_maker").c_str()));
+    if (!entry) throw Error(path.string() + " is not a Crossroads policy plugin");
+    std::unique_ptr<PolicyMaker> maker(static_cast<PolicyMaker*>(entry()));
+    makers()[kind] = *maker;  // the plugin stays loaded for the rest of the process
+}
+
 } // namespace
 
 std::unique_ptr<Policy> make_policy(const std::string& spec) {
@@ -105,6 +125,7 @@ std::unique_ptr<Policy> make_policy(const std::string& spec) {
     if (spec.rfind("torch:", 0) == 0) {
         std::string file = spec.substr(6);
         if (file.empty()) throw UsageError("--policy torch:FILE needs a TorchScript file (.pt)");
+        if (makers().find("torch") == makers().end()) load_plugin("torch");
         if (auto it = makers().find("torch"); it != makers().end()) return it->second(file);
         throw UsageError("--policy " + spec + ": this build of Crossroads has no libtorch (torch: policies need "
                          "libtorch-dev at configure time: scripts/install-deps.sh, then cmake again); mlp:FILE runs without it");

@@ -17,7 +17,11 @@ private:
     Net m_net;
 };
 
-// Makes policy::make_policy understand torch:FILE in this program (and sets one torch thread).
+// Makes TorchPolicy objects from a file name (one load per file and process: a corridor has a
+// controller per junction; each gets its own copy).
+policy::PolicyMaker torch_policy_maker();
+// Makes policy::make_policy understand torch:FILE in this program (and sets one torch thread);
+// `eval` gets the same through the plugin (torch_plugin.cpp).
 void register_torch_policy();
 
 } // namespace crossroads::qnet
