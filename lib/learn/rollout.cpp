@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <deque>
 #include <fstream>
 #include <map>
 #include <random>
@@ -82,7 +83,7 @@ private:
     const EpisodeSpec& m_spec;
     std::vector<Transition>& m_out;
     EpisodeStats& m_stats;
-    std::vector<std::vector<Decision>> m_records;
+    std::deque<std::vector<Decision>> m_records;  // a deque: the policies hold references while it grows
     std::vector<std::map<long, Trajectory>> m_trajectories;
     std::vector<Transition> m_discard;  // transitions completed during the warm-up
 };
