@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
     app.add_option("--eval-every", c.eval_every, "every N-th round is an evaluation round (greedy, epsilon 0); 0: none")->capture_default_str();
     app.add_option("--checkpoint-every", c.checkpoint_every, "rounds between checkpoints (DIR replaced whole each time)")->capture_default_str();
     app.add_flag("--resume", c.resume, "continue the run whose checkpoint is in --out");
+    app.add_option("--stop-after", c.stop_after, "end with a checkpoint after N rounds of this run (0: run to --rounds)")->capture_default_str();
     app.add_option("--lambda-local", c.rollout.reward.lambda_local, "reward: lambda_L (equation 3)")->capture_default_str();
     app.add_option("--w-max", c.rollout.reward.w_max, "reward: w_max, s (equation 4)")->capture_default_str();
     app.add_option("--conflict-punishment", c.rollout.reward.conflict_punishment, "reward: p_c of a conflict (equation 5)")->capture_default_str();

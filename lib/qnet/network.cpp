@@ -5,6 +5,7 @@
 #include "core/text.hpp"
 
 #include <cmath>
+#include <dlfcn.h>
 #include <cstdio>
 
 namespace crossroads::qnet {
@@ -131,8 +132,20 @@ std::array<float, 2> Net::q_values(const float* observation) const {
 }
 
 void use_one_thread() {
+    // OpenBLAS (Debian's libopenblas0-pthread behind libblas.so.3) starts a thread per core and
+    // spins them; torch::set_num_threads does not reach it in this build. With the learner and two
+    // workers on two cores, 500 Adam steps of a 97-128-128-128 network took 33 s with it and 8 s
+    // with one thread (measured here under load).
+    if (auto set = reinterpret_cast<void (*)(int)>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
     torch::set_num_threads(1);
-    torch::set_num_interop_threads(1);
+    try {
+        torch::set_num_interop_threads(1);
+    } catch (const std::exception&) {
+        // only allowed once, before any inter-op work: a second call changes nothing
+    }
+    // The graph executor's profiling runs and re-optimisations cost more than they give on a
+    // forward of a few matrix products: run the ops as written.
+    torch::jit::setGraphExecutorOptimize(false);
 }
 
 } // namespace crossroads::qnet

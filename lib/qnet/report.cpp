@@ -17,7 +17,8 @@ json curve_json(const std::vector<RoundStats>& curve) {
         out.push_back({{"round", s.round}, {"epsilon", s.epsilon}, {"mean_reward", s.mean_reward},
                        {"conflict_rate", s.conflict_rate}, {"avg_waiting_time", s.avg_waiting_time},
                        {"steps_per_second", s.steps_per_second}, {"vehicle_steps", s.vehicle_steps},
-                       {"decisions", s.decisions}, {"replay", s.replay}, {"updates", s.updates}, {"seconds", s.seconds}});
+                       {"decisions", s.decisions}, {"replay", s.replay}, {"updates", s.updates}, {"seconds", s.seconds},
+                       {"learn_seconds", s.learn_seconds}});
     return out;
 }
 
@@ -36,6 +37,7 @@ std::vector<RoundStats> curve_from_json(const json& j) {
         s.replay = e.at("replay");
         s.updates = e.at("updates");
         s.seconds = e.at("seconds");
+        s.learn_seconds = e.at("learn_seconds");
         out.push_back(s);
     }
     return out;
@@ -44,12 +46,13 @@ std::vector<RoundStats> curve_from_json(const json& j) {
 namespace {
 
 std::string curve_csv(const std::vector<RoundStats>& curve) {
-    std::string out = "round,epsilon,mean_reward,conflict_rate,avg_waiting_time,vehicle_steps_per_second,decisions,replay,updates,seconds\n";
+    std::string out = "round,epsilon,mean_reward,conflict_rate,avg_waiting_time,vehicle_steps_per_second,decisions,replay,updates,seconds,learn_seconds\n";
     for (const auto& s : curve)
         out += std::to_string(s.round) + "," + report::csv_number(s.epsilon, 4) + "," + report::csv_number(s.mean_reward, 6) +
                "," + report::csv_number(s.conflict_rate, 6) + "," + report::csv_number(s.avg_waiting_time, 4) + "," +
                report::csv_number(s.steps_per_second, 0) + "," + std::to_string(s.decisions) + "," +
-               std::to_string(s.replay) + "," + std::to_string(s.updates) + "," + report::csv_number(s.seconds, 2) + "\n";
+               std::to_string(s.replay) + "," + std::to_string(s.updates) + "," + report::csv_number(s.seconds, 2) + "," +
+               report::csv_number(s.learn_seconds, 2) + "\n";
     return out;
 }
 

@@ -23,6 +23,7 @@ struct RoundStats {
     long replay = 0;
     long updates = 0;
     double seconds = 0;
+    double learn_seconds = 0;     // of the Adam steps (run while the workers simulate)
 };
 
 nlohmann::json curve_json(const std::vector<RoundStats>& curve);

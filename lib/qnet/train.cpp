@@ -31,6 +31,8 @@ void validate(const TrainConfig& c) {
     if (c.out.empty()) throw UsageError("--out DIR is required");
     if (c.jobs < 1 || c.jobs > 64) throw UsageError("--jobs must be 1..64");
     if (c.rounds < 1) throw UsageError("--rounds must be at least 1");
+    if (c.checkpoint_every < 1 || c.stop_after < 0) throw UsageError("--checkpoint-every must be >= 1, --stop-after >= 0");
+    if (c.target_update < 1 || c.updates_per_round < 0) throw UsageError("--target-update must be >= 1, --updates-per-round >= 0");
     if (c.batch < 1 || c.rollout.n_step < 1) throw UsageError("--batch and --n-step must be at least 1");
     if (c.rollout.gamma <= 0 || c.rollout.gamma > 1) throw UsageError("--gamma must be in (0, 1]");
     if (c.episode_steps < 1 || c.episode_warmup < 0) throw UsageError("--episode-steps must be >= 1, --episode-warmup >= 0");
@@ -106,6 +108,7 @@ std::vector<pid_t> Trainer::spawn_workers(const std::vector<learn::EpisodeSpec>&
     for (char** e = environ; *e; ++e)
         if (std::string(*e).rfind("CROSSROADS_QUIET=", 0) != 0) env.emplace_back(*e);
     env.emplace_back("CROSSROADS_QUIET=1");
+    env.emplace_back("OPENBLAS_NUM_THREADS=1");  // before the library starts its threads (use_one_thread)
     std::vector<pid_t> pids;
     for (size_t i = 0; i < episodes.size(); ++i) {
         fs::path dir = work / ("episode-" + std::to_string(i));
@@ -172,8 +175,10 @@ RoundStats Trainer::round(int r, const fs::path& work) {
     m_learner.online().save(work / "policy.pt");
     auto episodes = sample_episodes(m_c, r);
     auto pids = spawn_workers(episodes, work);
+    auto learn_start = std::chrono::steady_clock::now();
     learn(m_c.updates_per_round, r);
     RoundStats stats;
+    stats.learn_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - learn_start).count();
     stats.round = r + 1;
     stats.epsilon = episodes.front().epsilon;
     collect(pids, work, stats);
@@ -235,22 +240,23 @@ void print_round(const RoundStats& s, int rounds) {
     if (quiet()) return;
     std::fprintf(stderr,
                  "train: round %d/%d%s: mean reward %.4f, conflict rate %.2f%%, avg waiting %.2f s, %.0f vehicle-steps/s, "
-                 "epsilon %.2f, replay %ld, updates %ld [%.1f s]\n",
+                 "epsilon %.2f, replay %ld, updates %ld [%.1f s, learning %.1f s]\n",
                  s.round, rounds, s.epsilon == 0 ? " (greedy)" : "", s.mean_reward, 100 * s.conflict_rate,
-                 s.avg_waiting_time, s.steps_per_second, s.epsilon, s.replay, s.updates, s.seconds);
+                 s.avg_waiting_time, s.steps_per_second, s.epsilon, s.replay, s.updates, s.seconds, s.learn_seconds);
 }
 
 void Trainer::run() {
     OutputClaim claim(m_c.out, "train", m_c.scenarios);
     if (m_c.resume) resume();
     auto staging = std::make_unique<StagingDir>(claim);
-    for (int r = m_start; r < m_c.rounds; ++r) {
+    const int end = m_c.stop_after > 0 ? std::min(m_c.rounds, m_start + m_c.stop_after) : m_c.rounds;
+    for (int r = m_start; r < end; ++r) {
         m_curve.push_back(round(r, staging->path() / ".work"));
         print_round(m_curve.back(), m_c.rounds);
-        if ((r + 1) % m_c.checkpoint_every == 0 || r + 1 == m_c.rounds) {
+        if ((r + 1) % m_c.checkpoint_every == 0 || r + 1 == end) {
             checkpoint(*staging, r + 1);
             staging->commit();
-            if (r + 1 < m_c.rounds) staging = std::make_unique<StagingDir>(claim);
+            if (r + 1 < end) staging = std::make_unique<StagingDir>(claim);
         }
     }
 }

@@ -43,6 +43,7 @@ struct TrainConfig {
     int eval_every = 5;           // every N-th round is greedy (epsilon 0): the curve's evaluation points
     int checkpoint_every = 5;     // rounds between checkpoints (DIR replaced whole)
     bool resume = false;
+    int stop_after = 0;           // > 0: end with a checkpoint after this many rounds of this run (resume later)
     std::filesystem::path self;   // this program, for the workers
     std::string command_line;     // for train.json
 };
