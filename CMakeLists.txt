@@ -43,8 +43,9 @@ find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 # libtorch (Debian's libtorch-dev) is optional: with it lib/qnet, `train` and eval's torch:
 # policies are built; without it everything else is (-DCROSSROADS_WITH_TORCH=OFF skips it).
+# Not in the sanitizer and fuzzing builds: Debian's libtorch is not instrumented.
 option(CROSSROADS_WITH_TORCH "build lib/qnet and train when libtorch is installed" ON)
-if(CROSSROADS_WITH_TORCH)
+if(CROSSROADS_WITH_TORCH AND NOT CROSSROADS_SANITIZE AND NOT CROSSROADS_FUZZ)
   find_package(Torch QUIET)
 endif()
 find_path(FCCP_INCLUDE_DIR libfccp/csv.h REQUIRED)

@@ -12,6 +12,7 @@ packages=(
   libeigen3-dev libfccp-dev libgtest-dev
   libcli11-dev libpugixml-dev nlohmann-json3-dev libssl-dev
   libgsf-1-dev
+  libtorch-dev libopenblas0-pthread
   python3 python3-numpy
 )
 if [ "${1:-}" = fuzz ]; then

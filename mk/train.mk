@@ -1,0 +1,33 @@
+# The learned RV policy (README "make train", docs/train.md): `train` on the packs below, then the
+# result and its training record copied into data/policies/$(TRAIN_NAME)/ (policy.pt for
+# `eval --policy torch:data/policies/$(TRAIN_NAME)/policy.pt`, train.json with the command, seed
+# and time, curve.csv, report.html). A policy in data/policies/ comes from this target only.
+# The network is 97-128-128-128-2, not the paper's 3 x 512: a decision's forward pass costs about
+# 0.6 ms at 3 x 512 in a rollout (13.6 s for a 400-step demo episode at 3.75x demand with a greedy
+# policy, against 1.8 s with a 64-64 net), which neither the 60-minute budget nor eval's speed
+# (make bench) affords; --hidden 512,512,512 trains the paper's size.
+# Demands: 2.5x and 3.75x the packs' flows (3.75x is where the demo corridor congests without
+# RVs, mk/eval.mk); to be replaced by each pack's own congested demand once those are defined.
+TRAIN          := $(BIN)/train
+TRAIN_PACKS    ?= demo $(GENERATED)
+TRAIN_NAME     ?= wang2024-dqn
+TRAIN_OUT      ?= reports/train
+TRAIN_SEED     ?= 1
+TRAIN_JOBS     ?= 2
+TRAIN_RATES    ?= 0.5:1:0.1
+TRAIN_DEMAND   ?= 2.5,3.75
+TRAIN_OPTIONS  ?= --hidden 128,128,128 --rounds 80 --episode-steps 600 --episode-warmup 100 \
+                  --updates-per-round 1000 --target-update 2000 --learn-start 5000 --epsilon-fraction 0.4 \
+                  --eval-every 5 --checkpoint-every 5
+TRAIN_POLICY   := data/policies/$(TRAIN_NAME)
+
+$(TRAIN): build
+	@test -x $@ || { echo "$@ is missing: libtorch-dev is not installed (scripts/install-deps.sh), so train was not built"; exit 1; }
+
+train: $(TRAIN) $(foreach p,$(TRAIN_PACKS),networks/$(p)/mix.json)
+	$(TRAIN) $(foreach p,$(TRAIN_PACKS),--scenario networks/$(p)) --rv-rates $(TRAIN_RATES) --demand-scale $(TRAIN_DEMAND) \
+	  --seed $(TRAIN_SEED) --jobs $(TRAIN_JOBS) $(TRAIN_OPTIONS) --out $(TRAIN_OUT)
+	rm -rf $(TRAIN_POLICY).new && mkdir -p $(TRAIN_POLICY).new
+	cp $(TRAIN_OUT)/policy.pt $(TRAIN_OUT)/train.json $(TRAIN_OUT)/curve.csv $(TRAIN_OUT)/report.html $(TRAIN_POLICY).new/
+	rm -rf $(TRAIN_POLICY) && mv $(TRAIN_POLICY).new $(TRAIN_POLICY)
+	@echo "train: $(TRAIN_POLICY)/policy.pt (record: $(TRAIN_POLICY)/train.json, curve: $(TRAIN_POLICY)/report.html)"
