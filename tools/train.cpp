@@ -17,7 +17,7 @@ std::vector<double> parse_scales(const std::string& text) {
     std::vector<double> out;
     for (const auto& part : crossroads::split(text, ',')) {
         auto v = crossroads::parse_double(crossroads::trim(part));
-        if (!v || *v <= 0 || *v > 100) throw crossroads::UsageError("--demand-scale: expected factors such as 1,2.5,3.75, got '" + text + "'");
+        if (!v) throw crossroads::UsageError("--demand-scale: expected factors such as 1,2.5,3.75, got '" + text + "'");
         out.push_back(*v);
     }
     return out;

@@ -4,6 +4,7 @@
 #include "core/output.hpp"
 #include "core/process.hpp"
 #include "core/progress.hpp"
+#include "core/ranges.hpp"
 #include "eval/runner.hpp"
 #include "learn/replay.hpp"
 #include "qnet/report.hpp"
@@ -25,17 +26,41 @@ using json = nlohmann::json;
 
 namespace {
 
+// The documented ranges (docs/option-ranges.md), before anything is read or written.
+void check_ranges(const TrainConfig& c) {
+    using L = long long;
+    check_range("--seed", static_cast<L>(c.seed), 0, kMaxSeed);
+    check_range("--jobs", static_cast<L>(c.jobs), 1, 64);
+    check_range("--rounds", static_cast<L>(c.rounds), 1, 100000);
+    check_range("--stop-after", static_cast<L>(c.stop_after), 0, 100000);
+    check_range("--episode-steps", static_cast<L>(c.episode_steps), 1, 86400);
+    check_range("--episode-warmup", static_cast<L>(c.episode_warmup), 0, 86400);
+    check_range("--n-step", static_cast<L>(c.rollout.n_step), 1, 100);
+    check_range("--gamma", c.rollout.gamma, 0.0, 1.0);
+    check_range("--lr", c.dqn.learning_rate, 1e-7, 1.0);
+    check_range("--batch", static_cast<L>(c.batch), 1, 4096);
+    check_range("--replay-capacity", static_cast<L>(c.replay_capacity), 1, 10000000);
+    check_range("--priority-alpha", c.priority_alpha, 0.0, 1.0);
+    check_range("--priority-beta", c.priority_beta, 0.0, 1.0);
+    check_range("--epsilon-start", c.epsilon_start, 0.0, 1.0);
+    check_range("--epsilon-end", c.epsilon_end, 0.0, 1.0);
+    check_range("--epsilon-fraction", c.epsilon_fraction, 0.0, 1.0);
+    check_range("--updates-per-round", static_cast<L>(c.updates_per_round), 0, 1000000);
+    check_range("--target-update", static_cast<L>(c.target_update), 1, 10000000);
+    check_range("--learn-start", static_cast<L>(c.learn_start), 1, 10000000);
+    check_range("--eval-every", static_cast<L>(c.eval_every), 0, 100000);
+    check_range("--checkpoint-every", static_cast<L>(c.checkpoint_every), 1, 100000);
+    check_range("--lambda-local", c.rollout.reward.lambda_local, 0.0, 100.0);
+    check_range("--w-max", c.rollout.reward.w_max, 1.0, 86400.0);
+    check_range("--conflict-punishment", c.rollout.reward.conflict_punishment, -100.0, 0.0);
+    for (double f : c.demand_scales) check_range("--demand-scale", f, 0.01, 10.0);
+}
+
 void validate(const TrainConfig& c) {
     if (c.scenarios.empty()) throw UsageError("--scenario networks/NAME is required (repeat it for more packs)");
     if (c.rv_rates.empty()) throw UsageError("--rv-rates is required");
     if (c.out.empty()) throw UsageError("--out DIR is required");
-    if (c.jobs < 1 || c.jobs > 64) throw UsageError("--jobs must be 1..64");
-    if (c.rounds < 1) throw UsageError("--rounds must be at least 1");
-    if (c.checkpoint_every < 1 || c.stop_after < 0) throw UsageError("--checkpoint-every must be >= 1, --stop-after >= 0");
-    if (c.target_update < 1 || c.updates_per_round < 0) throw UsageError("--target-update must be >= 1, --updates-per-round >= 0");
-    if (c.batch < 1 || c.rollout.n_step < 1) throw UsageError("--batch and --n-step must be at least 1");
-    if (c.rollout.gamma <= 0 || c.rollout.gamma > 1) throw UsageError("--gamma must be in (0, 1]");
-    if (c.episode_steps < 1 || c.episode_warmup < 0) throw UsageError("--episode-steps must be >= 1, --episode-warmup >= 0");
+    check_ranges(c);
     for (double r : c.rv_rates)
         if (r <= 0) throw UsageError("--rv-rates: a rate of 0 has no RV to learn from");
     for (const auto& s : c.scenarios)

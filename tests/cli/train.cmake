@@ -26,6 +26,8 @@ crossroads_cli_test(NAME train.refuses-rate-zero EXIT 2 COMMAND train --scenario
   STDERR "a rate of 0 has no RV" NO_FILES @TMP@/out)
 crossroads_cli_test(NAME train.names-a-missing-rate-folder EXIT 3 COMMAND train --scenario ${train_pack} --rv-rates 0.7 --out @TMP@/out
   STDERR "no rate folder for --rv-rate 0.7.*the pack has the rates 0, 0.5, 1" NO_FILES @TMP@/out)
+crossroads_cli_test(NAME train.option-out-of-range EXIT 2 COMMAND train --scenario ${train_pack} --gamma 1.5 --out @TMP@/out
+  STDERR "--gamma: expected a number from 0 to 1, got 1.5" NO_FILES @TMP@/out)
 crossroads_cli_test(NAME train.bad-hidden-sizes EXIT 2 COMMAND train --scenario ${train_pack} --hidden 64,x --out @TMP@/out
   STDERR "--hidden: expected layer sizes")
 crossroads_cli_test(NAME train.resume-needs-a-checkpoint EXIT 2
