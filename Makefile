@@ -7,7 +7,7 @@ BIN       := $(BUILD)/bin
 SHARED    ?= ../shared
 export SUMO_HOME ?= /usr/share/sumo
 
-.PHONY: all deps build test test-unit asan fuzz demo packs bench eval-demo clean help dev header-check function-length format-check tidy golden
+.PHONY: all deps build test test-unit asan fuzz demo packs bench eval-demo clean help dev header-check function-length format-check tidy golden train
 
 all: build
 
@@ -18,6 +18,7 @@ help:
 	@echo "make packs     every scenario pack into networks/ with its GEH report in reports/"
 	@echo "make bench     benchmarks (speed ratios measured side by side)"
 	@echo "make eval-demo policy runner experiments on the demo pack"
+	@echo "make train     learn the RV policy (train) and ship it with its record in data/policies/"
 	@echo "make asan      build the unit tests with AddressSanitizer+UBSan in build-asan/ and run them (not the real-data ones)"
 	@echo "make dev       a -Werror Debug build in build-dev/ with every lib/ header compiled on its own (header-check)"
 	@echo "make function-length / format-check / tidy   functions over 80 lines, clang-format and clang-tidy reports"
@@ -92,3 +93,4 @@ clean:
 include mk/packs.mk
 include mk/bench.mk
 include mk/eval.mk
+include mk/train.mk

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
     CLI::App app{"eval: evaluates traffic-light, no-light and robot-vehicle policies on a scenario pack "
                  "(policy-runner.md). Exit codes: 0 ok, 1 internal, 2 usage, 3 input, 4 SUMO failed."};
     app.add_option("--scenario", config.scenario, "the scenario pack (networks/NAME)");
-    app.add_option("--policy", policies, "tl, notl, go, queue or mlp:FILE; a comma list sweeps");
+    app.add_option("--policy", policies, "tl, notl, go, queue, mlp:FILE or torch:FILE.pt; a comma list sweeps");
     app.add_option("--rv-rate", rates, "RV rate(s) in [0, 1]: 0.5, a list 0.2,0.6,1 or a range 0.2:1:0.1");
     app.add_option("--steps", config.steps, "measured steps (1 s each)")->capture_default_str();
     app.add_option("--warmup", config.warmup, "steps before measuring")->capture_default_str();
