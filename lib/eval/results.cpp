@@ -38,7 +38,8 @@ const std::vector<std::string> kCollisionColumns{"policy",        "rv_rate",    
                                                  "junction",      "collider_lane", "victim_lane", "collider_speed", "victim_speed", "collider_link",
                                                  "victim_link",   "foes",        "class"};
 const std::vector<std::string> kSeriesColumns{"policy",   "rv_rate",          "seed",            "step",
-                                              "vehicles", "avg_waiting_time", "mean_speed_zone", "rv_share"};
+                                              "vehicles", "avg_waiting_time", "mean_speed_zone", "rv_share",
+                                              "queue_error", "waiting_error"};
 
 std::string num(double v, int decimals = 3) { return report::csv_number(v, decimals); }
 
@@ -133,7 +134,8 @@ std::string series_csv(const std::vector<SeriesRow>& rows) {
     report::CsvWriter w(kSeriesColumns);
     for (const auto& r : rows)
         w.row({r.policy, num(r.rv_rate, 4), std::to_string(r.seed), std::to_string(r.step), std::to_string(r.vehicles),
-               num(r.avg_waiting_time), num(r.mean_speed_zone), num(r.rv_share, 4)});
+               num(r.avg_waiting_time), num(r.mean_speed_zone), num(r.rv_share, 4),
+               r.queue_error ? num(*r.queue_error, 2) : "", r.waiting_error ? num(*r.waiting_error, 2) : ""});
     return w.str();
 }
 
@@ -213,6 +215,8 @@ std::vector<SeriesRow> read_series_csv(const fs::path& path) {
         r.avg_waiting_time = real(5);
         r.mean_speed_zone = real(6);
         r.rv_share = real(7);
+        if (!get(8).empty()) r.queue_error = real(8);
+        if (!get(9).empty()) r.waiting_error = real(9);
         rows.push_back(std::move(r));
     });
     return rows;

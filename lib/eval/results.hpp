@@ -40,6 +40,11 @@ struct SeriesRow {
     double avg_waiting_time = 0;  // their mean waiting time in the current passage, s
     double mean_speed_zone = 0;   // their mean speed, m/s
     double rv_share = 0;          // RV share of the vehicles in the network
+    // With --obs v2v: the mean relative error (%) of the RVs' V2V estimates of queue length and
+    // waiting time against the truth this step (policy/observation.hpp EstimationError); empty
+    // without v2v or when no stream had a true value above zero.
+    std::optional<double> queue_error;
+    std::optional<double> waiting_error;
 };
 
 // One run's scalars that are not in the CSV rows (what happened when, and the verdicts).

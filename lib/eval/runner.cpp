@@ -271,6 +271,14 @@ PlainRun run_plain(const EvalConfig& c, const CaseSpec& spec) {
 
 namespace {
 
+// This step's V2V estimation error over every controlled junction, in percent (series.csv).
+void add_estimation_error(const std::vector<policy::JunctionController>& controllers, SeriesRow& row) {
+    policy::EstimationError e;
+    for (const auto& controller : controllers) e += controller.estimation_error();
+    if (e.queue_count > 0) row.queue_error = 100.0 * e.queue_sum / static_cast<double>(e.queue_count);
+    if (e.waiting_count > 0) row.waiting_error = 100.0 * e.waiting_sum / static_cast<double>(e.waiting_count);
+}
+
 Results run_case_in_sumo(const EvalConfig& c, const CaseSpec& spec, const StepHook& hook) {
     auto wall_start = std::chrono::steady_clock::now();
     ScenarioPaths paths{c.scenario};
@@ -557,7 +565,9 @@ Results run_case_in_sumo(const EvalConfig& c, const CaseSpec& spec, const StepHo
             }
         }
         out.series.push_back({spec.policy, spec.rv_rate, spec.seed, k, tracker.zone_vehicles(), tracker.zone_waiting_mean(),
-                              tracker.zone_speed_mean(), alive > 0 ? static_cast<double>(alive_rv) / alive : 0.0});
+                              tracker.zone_speed_mean(), alive > 0 ? static_cast<double>(alive_rv) / alive : 0.0,
+                              std::nullopt, std::nullopt});
+        if (control_on && c.obs == "v2v") add_estimation_error(controllers, out.series.back());
         if (k % 50 == 49) progress.update(k + 1, std::to_string(alive) + " vehicles");
     }
     double loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();

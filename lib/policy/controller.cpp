@@ -42,19 +42,20 @@ void JunctionController::step(const JunctionSnapshot& snapshot, std::vector<Acti
     truth_stats(snapshot, m_options.zone, impl.truth);
     PolicyInput input{m_junction, snapshot, controlled, impl.truth};
     impl.policy->begin_step(input);
+    m_error = {};
     if (!any) return;
     const bool v2v = m_options.obs == ObservationSource::v2v;
     const bool observe = impl.policy->needs_observation();
-    if (v2v && observe) V2VEstimator::find_leads(snapshot, impl.leads);
+    if (v2v) V2VEstimator::find_leads(snapshot, impl.leads);
     for (size_t i = 0; i < n; ++i) {
         if (!controlled[i]) continue;
+        if (v2v) {
+            impl.v2v.estimate(m_junction, snapshot, impl.leads, int(i), m_options.zone, impl.estimate);
+            m_error.add(impl.truth, impl.estimate);
+        }
         const float* obs = nullptr;
         if (observe) {
-            const StreamStats* stats = &impl.truth;
-            if (v2v) {
-                impl.v2v.estimate(m_junction, snapshot, impl.leads, int(i), m_options.zone, impl.estimate);
-                stats = &impl.estimate;
-            }
+            const StreamStats* stats = v2v ? &impl.estimate : &impl.truth;
             const auto& v = snapshot.zone[i];
             build_observation(snapshot, *stats, stream_leg(v.stream), v.distance, m_options.zone,
                               impl.observation.data());

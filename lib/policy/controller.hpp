@@ -2,6 +2,7 @@
 // What the runner calls every step for one controlled junction: the policy decides for every
 // controlled RV in the zone, then the conflict-resolution mechanism (paper 3.3) post-processes.
 // No simulator here: the runner fills the JunctionSnapshot and applies the returned actions.
+#include "policy/observation.hpp"
 #include "policy/snapshot.hpp"
 #include "policy/streams.hpp"
 
@@ -60,12 +61,17 @@ public:
 
     const ControlledJunction& junction() const { return m_junction; }
     const DecisionCounts& counts() const { return m_counts; }
+    // With --obs v2v: the V2V estimate of every controlled RV against the truth in the last
+    // step (empty otherwise), for series.csv (paper Figure 21). Every policy pays for it, not
+    // only those that read the observation, so that the error does not depend on the policy.
+    const EstimationError& estimation_error() const { return m_error; }
 
 private:
     struct Impl;
     ControlledJunction m_junction;
     ControlOptions m_options;
     DecisionCounts m_counts;
+    EstimationError m_error;
     std::unique_ptr<Impl> m_impl;
 };
 

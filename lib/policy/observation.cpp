@@ -44,6 +44,27 @@ void truth_stats(const JunctionSnapshot& snapshot, double zone, StreamStats& out
     }
 }
 
+void EstimationError::add(const StreamStats& truth, const StreamStats& estimate) {
+    for (size_t s = 0; s < size_t(kStreams); ++s) {
+        if (truth.queue[s] > 0) {
+            queue_sum += std::fabs(truth.queue[s] - estimate.queue[s]) / truth.queue[s];
+            ++queue_count;
+        }
+        if (truth.waiting[s] > 0) {
+            waiting_sum += std::fabs(truth.waiting[s] - estimate.waiting[s]) / truth.waiting[s];
+            ++waiting_count;
+        }
+    }
+}
+
+EstimationError& EstimationError::operator+=(const EstimationError& o) {
+    queue_sum += o.queue_sum;
+    queue_count += o.queue_count;
+    waiting_sum += o.waiting_sum;
+    waiting_count += o.waiting_count;
+    return *this;
+}
+
 void build_observation(const JunctionSnapshot& snapshot, const StreamStats& stats, int ego_leg, double ego_distance,
                        double zone, float* out) {
     auto order = observation_streams(ego_leg);

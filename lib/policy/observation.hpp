@@ -35,6 +35,19 @@ struct StreamStats {
 // w_j = mean waiting time of the RVs in the zone on j.
 void truth_stats(const JunctionSnapshot& snapshot, double zone, StreamStats& out);
 
+// The relative error of a V2V estimate against the truth (paper 4.10, Figure 21):
+// |truth - estimate| / truth over the streams whose truth is above zero (where it is zero the
+// relative error is undefined), summed so that the runner can average over receivers, junctions
+// and steps.
+struct EstimationError {
+    double queue_sum = 0;    // sum of relative errors of l_j
+    long queue_count = 0;
+    double waiting_sum = 0;  // sum of relative errors of w_j
+    long waiting_count = 0;
+    void add(const StreamStats& truth, const StreamStats& estimate);
+    EstimationError& operator+=(const EstimationError& o);
+};
+
 // Writes the 97 values for the ego `snapshot.zone[ego]` into out[0..96]. `stats` is the truth or
 // the ego's V2V estimate; occupancy (local perception) and d always come from the snapshot.
 void build_observation(const JunctionSnapshot& snapshot, const StreamStats& stats, int ego_leg, double ego_distance,
