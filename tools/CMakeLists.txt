@@ -3,7 +3,8 @@ set(tool_libs
   "reconstruct=crossroads_reconstruct"
   "geh-report=crossroads_calib"
   "mix=crossroads_mix"
-  "eval=crossroads_eval")
+  "eval=crossroads_eval"
+  "paper=crossroads_experiments")
 foreach(entry IN LISTS tool_libs)
   string(REPLACE "=" ";" pair "${entry}")
   list(GET pair 0 tool)

@@ -17,6 +17,18 @@
 #include <sstream>
 
 namespace crossroads::eval {
+
+double mean(const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+double spread(const std::vector<double>& v) {
+    if (v.size() < 2) return 0.0;
+    double m = mean(v), s = 0;
+    for (double x : v) s += (x - m) * (x - m);
+    return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -76,18 +88,6 @@ void read_csv(const fs::path& path, const std::vector<std::string>& columns, F&&
         };
         row(get, real, integer);
     }
-}
-
-double mean(const std::vector<double>& v) {
-    double s = 0;
-    for (double x : v) s += x;
-    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-double spread(const std::vector<double>& v) {  // sample standard deviation
-    if (v.size() < 2) return 0.0;
-    double m = mean(v), s = 0;
-    for (double x : v) s += (x - m) * (x - m);
-    return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
 json run_json(const RunInfo& r) {

@@ -75,6 +75,11 @@ struct Results {
     void append(const Results& other);
 };
 
+// Mean and spread (sample standard deviation; 0 for fewer than two values) over seeds, as
+// summary.json gives them; also used by the paper's tables (lib/experiments).
+double mean(const std::vector<double>& values);
+double spread(const std::vector<double>& values);
+
 inline constexpr double kCongestedSpeed = 1.0;  // m/s (paper 4.6)
 
 std::string results_csv(const std::vector<ResultRow>& rows);
