@@ -7,7 +7,7 @@ BIN       := $(BUILD)/bin
 SHARED    ?= ../shared
 export SUMO_HOME ?= /usr/share/sumo
 
-.PHONY: all deps build test test-unit asan fuzz demo packs bench eval-demo clean help
+.PHONY: all deps build test test-unit asan fuzz demo packs bench eval-demo paper clean help
 
 all: build
 
@@ -18,6 +18,7 @@ help:
 	@echo "make packs     every scenario pack into networks/ with its GEH report in reports/"
 	@echo "make bench     benchmarks (speed ratios measured side by side)"
 	@echo "make eval-demo policy runner experiments on the demo pack"
+	@echo "make paper     the paper's experiments (Table 3, congestion map, blackout, drop, V2V) into reports/paper"
 	@echo "make asan      build the unit tests with AddressSanitizer+UBSan in build-asan/ and run them (not the real-data ones)"
 	@echo "make fuzz      build the libFuzzer targets (clang) in build-fuzz/ and run each for FUZZ_SECONDS (default 120)"
 
@@ -62,3 +63,4 @@ clean:
 include mk/packs.mk
 include mk/bench.mk
 include mk/eval.mk
+include mk/paper.mk
