@@ -124,23 +124,26 @@ std::vector<Cell> probe_cells(const PlanInput& in) {
 }
 
 std::vector<Cell> main_cells(const PlanInput& in) {
+    // Table 3 and the events of every pack first, the large map grid last: a run cut short
+    // (or split over a cluster) has the tables that need the fewest runs soonest.
     std::vector<Cell> out;
     const Settings& s = in.settings;
     for (size_t p = 0; p < in.packs.size(); ++p) {
         const PackInfo& pack = in.packs[p];
-        if (auto it = in.congested_scale.find(pack.name); it != in.congested_scale.end()) {
-            double scale = it->second;
-            out.push_back(make_cell(in, Experiment::table3, pack, scale_tag(scale), with(in.rv_policies, "tl"), s.table_rates,
-                                    s.seeds, scale));
-            out.push_back(make_cell(in, Experiment::table3_notl, pack, scale_tag(scale), {"notl"}, {1}, s.seeds, scale));
-            if (p == 0) add_event_cells(in, pack, scale, out);
-        }
+        auto it = in.congested_scale.find(pack.name);
+        if (it == in.congested_scale.end()) continue;
+        double scale = it->second;
+        out.push_back(make_cell(in, Experiment::table3, pack, scale_tag(scale), with(in.rv_policies, "tl"), s.table_rates,
+                                s.seeds, scale));
+        out.push_back(make_cell(in, Experiment::table3_notl, pack, scale_tag(scale), {"notl"}, {1}, s.seeds, scale));
+        if (p == 0) add_event_cells(in, pack, scale, out);
+    }
+    if (!in.packs.empty()) add_v2v_cells(in, in.packs.front(), out);
+    for (const auto& pack : in.packs)
         for (auto mode : s.modes)
             for (double scale : map_scales(s, pack))
                 out.push_back(make_cell(in, Experiment::map_rv, pack, std::string(eval::lights_off_name(mode)) + "-" + scale_tag(scale),
                                         in.rv_policies, s.map_rates, s.map_seeds, scale, mode));
-        if (p == 0) add_v2v_cells(in, pack, out);
-    }
     return out;
 }
 

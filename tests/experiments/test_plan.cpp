@@ -53,6 +53,8 @@ TEST(Plan, CellsNeedingTheCongestedDemandWaitForIt) {
     in.congested_scale["cross"] = 2;
     auto cells = main_cells(in);
     EXPECT_EQ(cells.size(), before + 5u);  // table3, table3-notl, blackout, one drop, drop-notl
+    EXPECT_EQ(cells[0].experiment, Experiment::table3);  // the tables first, the map grid last
+    EXPECT_EQ(cells.back().experiment, Experiment::map_rv);
     EXPECT_EQ(cells[0].config.policies, (std::vector<std::string>{"tl", "go"}));
     EXPECT_DOUBLE_EQ(cells[0].config.demand_scale, 2);
     EXPECT_EQ(cells[2].config.blackout_at, 100);
