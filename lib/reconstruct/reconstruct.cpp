@@ -109,7 +109,8 @@ void write_counted_programs(const net::Network& net, const counts::Table& period
         if (counted.timing.find(signals::timing_id(site))) timed.push_back(site);
     signals::ProgramSet programs = signals::build_programs(net, timed, counted.timing, movements::classify_site, build);
     programs.made_from = "the counted flows (docs/signals.md)";
-    for (auto& w : signals::check_greens(net, programs, false)) result.warnings.push_back(std::move(w));
+    // no two crossing links green together: ours (an error), netconvert's that stay (a warning)
+    for (auto& w : signals::check_greens(net, programs)) result.warnings.push_back(std::move(w));
     signals::write_tls(programs, tls);
     result.warnings.insert(result.warnings.end(), counted.notes.begin(), counted.notes.end());
     result.warnings.insert(result.warnings.end(), programs.warnings.begin(), programs.warnings.end());
@@ -438,6 +439,21 @@ Result run(const ReconstructConfig& config) {
               std::to_string(lanes.approaches.size()) + " approaches widened");
         result.widened = std::move(lanes.approaches);
         result.counted_timing = std::move(counted.sites);
+    }
+    // stage: right turn on red (lib/signals/lights.hpp): where our programs let right turns go on
+    // red, netconvert's right-on-red junction logic makes them yield to every foe (every light
+    // re-guessed: netconvert honours the type only for programs it guesses). Not on a given
+    // .net.xml: its junction logic and its other lights' programs are the user's (there a right
+    // turn whose row lacks a green foe waits for its phase, programs.hpp).
+    if ((timing || counted_programs) && config.net_file.empty()) {
+        auto rtor = signals::right_on_red_junctions(net, result.sites, timing ? &*timing : nullptr);
+        if (!rtor.empty()) {
+            signals::relight(net, {}, true, staged.net(), rtor);
+            net = net::Network::load(staged.net());
+            result.sites = resolve_sites(net, inputs, config);
+            result.movements = movements::map_movements(net, inputs.counts, result.sites);
+        }
+        stage("right turn on red: " + std::to_string(rtor.size()) + " junctions get netconvert's right-on-red logic");
     }
 
     // stage: drivers (lib/calib): SUMO's default car calibrated to the saturation flow; the
