@@ -7,7 +7,7 @@ BIN       := $(BUILD)/bin
 SHARED    ?= ../shared
 export SUMO_HOME ?= /usr/share/sumo
 
-.PHONY: all deps build test test-unit asan fuzz demo packs bench eval-demo clean help dev header-check function-length format-check tidy golden train
+.PHONY: all deps build test test-unit asan fuzz demo packs bench eval-demo clean help dev header-check function-length format-check tidy golden train paper
 
 all: build
 
@@ -19,6 +19,7 @@ help:
 	@echo "make bench     benchmarks (speed ratios measured side by side)"
 	@echo "make eval-demo policy runner experiments on the demo pack"
 	@echo "make train     learn the RV policy (train) and ship it with its record in data/policies/"
+	@echo "make paper     the paper's experiments (Table 3, congestion map, blackout, drop, V2V) into reports/paper"
 	@echo "make asan      build the unit tests with AddressSanitizer+UBSan in build-asan/ and run them (not the real-data ones)"
 	@echo "make dev       a -Werror Debug build in build-dev/ with every lib/ header compiled on its own (header-check)"
 	@echo "make function-length / format-check / tidy   functions over 80 lines, clang-format and clang-tidy reports"
@@ -94,3 +95,4 @@ include mk/packs.mk
 include mk/bench.mk
 include mk/eval.mk
 include mk/train.mk
+include mk/paper.mk

@@ -17,6 +17,18 @@
 #include <sstream>
 
 namespace crossroads::eval {
+
+double mean(const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+double spread(const std::vector<double>& v) {
+    if (v.size() < 2) return 0.0;
+    double m = mean(v), s = 0;
+    for (double x : v) s += (x - m) * (x - m);
+    return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -38,7 +50,8 @@ const std::vector<std::string> kCollisionColumns{"policy",        "rv_rate",    
                                                  "junction",      "collider_lane", "victim_lane", "collider_speed", "victim_speed", "collider_link",
                                                  "victim_link",   "foes",        "class"};
 const std::vector<std::string> kSeriesColumns{"policy",   "rv_rate",          "seed",            "step",
-                                              "vehicles", "avg_waiting_time", "mean_speed_zone", "rv_share"};
+                                              "vehicles", "avg_waiting_time", "mean_speed_zone", "rv_share",
+                                              "queue_error", "waiting_error"};
 
 std::string num(double v, int decimals = 3) { return report::csv_number(v, decimals); }
 
@@ -75,18 +88,6 @@ void read_csv(const fs::path& path, const std::vector<std::string>& columns, F&&
         };
         row(get, real, integer);
     }
-}
-
-double mean(const std::vector<double>& v) {
-    double s = 0;
-    for (double x : v) s += x;
-    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-double spread(const std::vector<double>& v) {  // sample standard deviation
-    if (v.size() < 2) return 0.0;
-    double m = mean(v), s = 0;
-    for (double x : v) s += (x - m) * (x - m);
-    return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
 json run_json(const RunInfo& r) {
@@ -133,7 +134,8 @@ std::string series_csv(const std::vector<SeriesRow>& rows) {
     report::CsvWriter w(kSeriesColumns);
     for (const auto& r : rows)
         w.row({r.policy, num(r.rv_rate, 4), std::to_string(r.seed), std::to_string(r.step), std::to_string(r.vehicles),
-               num(r.avg_waiting_time), num(r.mean_speed_zone), num(r.rv_share, 4)});
+               num(r.avg_waiting_time), num(r.mean_speed_zone), num(r.rv_share, 4),
+               r.queue_error ? num(*r.queue_error, 2) : "", r.waiting_error ? num(*r.waiting_error, 2) : ""});
     return w.str();
 }
 
@@ -213,6 +215,8 @@ std::vector<SeriesRow> read_series_csv(const fs::path& path) {
         r.avg_waiting_time = real(5);
         r.mean_speed_zone = real(6);
         r.rv_share = real(7);
+        if (!get(8).empty()) r.queue_error = real(8);
+        if (!get(9).empty()) r.waiting_error = real(9);
         rows.push_back(std::move(r));
     });
     return rows;
