@@ -17,6 +17,18 @@
 namespace crossroads::eval {
 namespace fs = std::filesystem;
 
+namespace {
+
+// This step's V2V estimation error over every controlled junction, in percent (series.csv).
+void add_estimation_error(const std::vector<policy::JunctionController>& controllers, SeriesRow& row) {
+    policy::EstimationError e;
+    for (const auto& controller : controllers) e += controller.estimation_error();
+    if (e.queue_count > 0) row.queue_error = 100.0 * e.queue_sum / static_cast<double>(e.queue_count);
+    if (e.waiting_count > 0) row.waiting_error = 100.0 * e.waiting_sum / static_cast<double>(e.waiting_count);
+}
+
+} // namespace
+
 // The collision events of each step, classified. With --collision.action warn the vehicles of a
 // collision drive on, and SUMO reports the pair again every step they still overlap: a pair that
 // was reported the step before is the same collision, not a new one.
@@ -434,7 +446,9 @@ void CaseRun::record_step() {
     }
     m_out.series.push_back({m_spec.policy, m_spec.rv_rate, m_spec.seed, m_k, m_tracker.zone_vehicles(),
                             m_tracker.zone_waiting_mean(), m_tracker.zone_speed_mean(),
-                            m_alive > 0 ? static_cast<double>(m_alive_rv) / m_alive : 0.0});
+                            m_alive > 0 ? static_cast<double>(m_alive_rv) / m_alive : 0.0, std::nullopt,
+                            std::nullopt});
+    if (m_control_on && m_config.obs == "v2v") add_estimation_error(m_controllers, m_out.series.back());
     if (m_k % 50 == 49) m_progress.update(m_k + 1, std::to_string(m_alive) + " vehicles");
 }
 
