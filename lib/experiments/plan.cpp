@@ -35,10 +35,16 @@ std::vector<std::string> rv_policies(const fs::path& dir) {
     std::vector<std::string> out{"go", "queue"};
     std::vector<std::string> files;
     std::error_code ec;
+    // A file is an mlp weights file, or a TorchScript module when it ends in .pt; a folder is
+    // what `make train` ships (policy.pt beside its training record).
     if (!dir.empty() && fs::is_directory(dir, ec))
-        for (const auto& entry : fs::directory_iterator(dir, ec))
-            if (entry.is_regular_file() && entry.path().filename().string().front() != '.')
-                files.push_back("mlp:" + entry.path().string());
+        for (const auto& entry : fs::directory_iterator(dir, ec)) {
+            if (entry.path().filename().string().front() == '.') continue;
+            if (entry.is_regular_file())
+                files.push_back((entry.path().extension() == ".pt" ? "torch:" : "mlp:") + entry.path().string());
+            else if (entry.is_directory() && fs::is_regular_file(entry.path() / "policy.pt", ec))
+                files.push_back("torch:" + (entry.path() / "policy.pt").string());
+        }
     std::sort(files.begin(), files.end());
     out.insert(out.end(), files.begin(), files.end());
     return out;

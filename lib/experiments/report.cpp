@@ -18,10 +18,16 @@ using report::csv_number;
 std::string percent(double rate) { return std::to_string(eval::rate_percent(rate)) + "%"; }
 std::string opt(const std::optional<double>& v, int decimals = 1) { return v ? csv_number(*v, decimals) : ""; }
 
-// A file-name-safe short name of a policy: mlp:data/policies/x.json -> mlp-x.
+// A file-name-safe short name of a policy: mlp:data/policies/x.json -> mlp-x,
+// torch:data/policies/x.pt -> torch-x, torch:data/policies/NAME/policy.pt -> torch-NAME.
 std::string policy_tag(const std::string& policy) {
-    if (policy.rfind("mlp:", 0) != 0) return policy;
-    return "mlp-" + std::filesystem::path(policy.substr(4)).stem().string();
+    for (const std::string kind : {"mlp", "torch"}) {
+        if (policy.rfind(kind + ":", 0) != 0) continue;
+        std::filesystem::path file(policy.substr(kind.size() + 1));
+        std::string name = file.filename() == "policy.pt" ? file.parent_path().filename().string() : file.stem().string();
+        return kind + "-" + name;
+    }
+    return policy;
 }
 
 const PackInfo* pack_named(const std::vector<PackInfo>& packs, const std::string& name) {

@@ -8,6 +8,7 @@
 
 using namespace crossroads;
 using namespace crossroads::experiments;
+namespace fs = std::filesystem;
 
 TEST(Plan, ScalesStartAt150VehPerHourWhenTheDemandIsKnown) {
     Settings s = full_settings();
@@ -32,6 +33,20 @@ TEST(Plan, EveryFileInThePoliciesFolderJoinsGoAndQueue) {
     EXPECT_EQ(p[1], "queue");
     EXPECT_EQ(p[2], "mlp:" + (dir / "a.json").string());
     EXPECT_EQ(rv_policies(dir / "missing").size(), 2u);
+}
+
+// What `make train` ships (data/policies/NAME/policy.pt with its record) and a bare TorchScript
+// file join as torch: policies; the record's json beside policy.pt is not taken for weights.
+TEST(Plan, TrainedPoliciesJoinAsTorchPolicies) {
+    auto dir = test::scratch_dir("experiments-torch-policies");
+    fs::create_directories(dir / "dqn");
+    write_file_atomic(dir / "dqn" / "policy.pt", "x");
+    write_file_atomic(dir / "dqn" / "train.json", "{}");
+    write_file_atomic(dir / "small.pt", "x");
+    auto p = rv_policies(dir);
+    ASSERT_EQ(p.size(), 4u);
+    EXPECT_EQ(p[2], "torch:" + (dir / "dqn" / "policy.pt").string());
+    EXPECT_EQ(p[3], "torch:" + (dir / "small.pt").string());
 }
 
 TEST(Plan, CellsNeedingTheCongestedDemandWaitForIt) {
