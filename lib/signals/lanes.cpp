@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <unistd.h>
@@ -149,69 +150,64 @@ std::vector<int> split_lanes(int lanes, int exit_lanes, const std::vector<bool>&
     return best;
 }
 
-LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
-                             const Timing& timing, const Classifier& classify) {
-    LanePlan plan;
-    for (const auto& site : sites) {
-        const Intersection* in = timing.find(timing_id(site));
-        if (!in || in->lane_counts.empty()) continue;
-        auto moves = classify(net, site);
-        std::map<std::string, std::vector<const movements::MappedMovement*>> by_approach;
-        for (const auto& m : moves) by_approach[m.approach].push_back(&m);
-        // Named references, not a structured binding: clang 14 (the fuzz build) cannot capture one.
-        for (const auto& entry : by_approach) {
-            const std::string& approach = entry.first;
-            const auto& list = entry.second;
-            auto count = [&](char turn) -> const LaneCount* {
-                auto it = in->lane_counts.find(approach + turn);
-                return it == in->lane_counts.end() ? nullptr : &it->second;
-            };
-            const LaneCount *l = count('L'), *t = count('T'), *r = count('R');
-            if (!l && !t && !r) continue;  // the timing says nothing about this approach's lanes
-            std::string edge_id = approach_edge(list);
-            const net::Edge* edge = net.find_edge(edge_id);
-            if (!edge) continue;
-            // A turn leaving from an edge of its own (a channelised right) keeps that edge.
-            auto on_edge = [&](char turn) {
-                return std::any_of(list.begin(), list.end(),
-                                   [&](const auto* m) { return m->movement == turn && m->from_edge == edge_id; });
-            };
-            WidenedApproach w;
-            w.intersection = site.intersection;
-            w.signal_id = timing_id(site);
-            w.approach = approach;
-            w.edge = edge_id;
-            w.left = l && on_edge('L') ? l->lanes : 0;
-            w.through = t ? t->lanes : 0;
-            w.right = r && on_edge('R') ? r->lanes : 0;
-            w.lanes_before = static_cast<int>(edge->lanes.size());
-            w.lanes_after = w.left + w.through + w.right;
-            w.origin = t ? t->origin : l ? l->origin : r->origin;
-            if (w.lanes_after < w.lanes_before) continue;
-            w.lanes_of = lay_out(w.left, w.through, w.right, t ? t->shared : 0);
-            if (w.lanes_after == w.lanes_before) {
-                // As many lanes as the map: laid out anew only where the timing gives a turn or
-                // the through more lanes than the map's connections do.
-                std::map<char, std::set<int>> mapped;
-                for (const auto* c : net.connections_from(edge_id)) mapped[movement_of(*c)].insert(c->from_lane);
-                bool short_of_lanes = false;
-                for (char turn : {'L', 'T', 'R'}) {
-                    auto mine = w.lanes_of.find(turn);
-                    if (mine != w.lanes_of.end() && mapped.count(turn) &&
-                        mine->second.size() > mapped[turn].size())
-                        short_of_lanes = true;
-                }
-                if (!short_of_lanes) continue;
-                w.relaid = true;
-            }
-            plan.approaches.push_back(std::move(w));
+namespace {
+
+// One approach of a site widened to the timing's lane counts, or nothing where the timing
+// says nothing about its lanes or the map already has them.
+std::optional<WidenedApproach> widen_approach(const net::Network& net, const movements::SiteJunction& site,
+                                              const Intersection& in, const std::string& approach,
+                                              const std::vector<const movements::MappedMovement*>& list) {
+    auto count = [&](char turn) -> const LaneCount* {
+        auto it = in.lane_counts.find(approach + turn);
+        return it == in.lane_counts.end() ? nullptr : &it->second;
+    };
+    const LaneCount *l = count('L'), *t = count('T'), *r = count('R');
+    if (!l && !t && !r) return std::nullopt;  // the timing says nothing about this approach's lanes
+    std::string edge_id = approach_edge(list);
+    const net::Edge* edge = net.find_edge(edge_id);
+    if (!edge) return std::nullopt;
+    // A turn leaving from an edge of its own (a channelised right) keeps that edge.
+    auto on_edge = [&](char turn) {
+        return std::any_of(list.begin(), list.end(),
+                           [&](const auto* m) { return m->movement == turn && m->from_edge == edge_id; });
+    };
+    WidenedApproach w;
+    w.intersection = site.intersection;
+    w.signal_id = timing_id(site);
+    w.approach = approach;
+    w.edge = edge_id;
+    w.left = l && on_edge('L') ? l->lanes : 0;
+    w.through = t ? t->lanes : 0;
+    w.right = r && on_edge('R') ? r->lanes : 0;
+    w.lanes_before = static_cast<int>(edge->lanes.size());
+    w.lanes_after = w.left + w.through + w.right;
+    w.origin = t ? t->origin : l ? l->origin : r->origin;
+    if (w.lanes_after < w.lanes_before) return std::nullopt;
+    w.lanes_of = lay_out(w.left, w.through, w.right, t ? t->shared : 0);
+    if (w.lanes_after == w.lanes_before) {
+        // As many lanes as the map: laid out anew only where the timing gives a turn or
+        // the through more lanes than the map's connections do.
+        std::map<char, std::set<int>> mapped;
+        for (const auto* c : net.connections_from(edge_id)) mapped[movement_of(*c)].insert(c->from_lane);
+        bool short_of_lanes = false;
+        for (char turn : {'L', 'T', 'R'}) {
+            auto mine = w.lanes_of.find(turn);
+            if (mine != w.lanes_of.end() && mapped.count(turn) && mine->second.size() > mapped[turn].size())
+                short_of_lanes = true;
         }
+        if (!short_of_lanes) return std::nullopt;
+        w.relaid = true;
     }
-    // Exit stubs, after all approaches are known (an approach is never also a stub).
+    return w;
+}
+
+// Exit stubs, after all approaches are known (an approach is never also a stub): a short exit
+// with fewer lanes than a widened through, onto a road with room for them all.
+std::vector<WidenedApproach> exit_stubs(const net::Network& net, const std::vector<WidenedApproach>& approaches) {
     std::set<std::string> approach_edges;
-    for (const auto& w : plan.approaches) approach_edges.insert(w.edge);
+    for (const auto& w : approaches) approach_edges.insert(w.edge);
     std::vector<WidenedApproach> stubs;
-    for (const auto& w : plan.approaches) {
+    for (const auto& w : approaches) {
         if (w.through < 2) continue;
         std::set<std::string> exits;
         for (const auto* c : net.connections_from(w.edge))
@@ -239,23 +235,25 @@ LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movement
             approach_edges.insert(exit_id);
         }
     }
-    plan.approaches.insert(plan.approaches.end(), stubs.begin(), stubs.end());
-    return plan;
+    return stubs;
 }
 
-LanePatch lane_patch(const net::Network& net, const LanePlan& plan) {
-    std::map<std::string, const WidenedApproach*> widened;
-    for (const auto& w : plan.approaches) widened[w.edge] = &w;
-    auto lanes_after = [&](const std::string& edge) {
+// What the steps of lane_patch share: the widened edges and the connections they replace.
+struct Relinking {
+    const net::Network& net;
+    std::map<std::string, const WidenedApproach*> widened;  // by edge
+    std::set<LaneLink> removed, added;
+
+    int lanes_after(const std::string& edge) const {
         auto it = widened.find(edge);
         if (it != widened.end()) return it->second->lanes_after;
         const net::Edge* e = net.find_edge(edge);
         return e ? static_cast<int>(e->lanes.size()) : 1;
-    };
+    }
 
     // Which lanes of an exit go straight on at its end: the layout of a widened exit, else the
     // map's connections (empty where none does).
-    auto goes_on = [&](const std::string& exit, int exit_lanes) {
+    std::vector<bool> goes_on(const std::string& exit, int exit_lanes) const {
         std::vector<bool> out(static_cast<size_t>(exit_lanes), false);
         if (auto next = widened.find(exit); next != widened.end()) {
             if (auto t = next->second->lanes_of.find('T'); t != next->second->lanes_of.end())
@@ -266,56 +264,60 @@ LanePatch lane_patch(const net::Network& net, const LanePlan& plan) {
         }
         if (std::none_of(out.begin(), out.end(), [](bool b) { return b; })) out.clear();
         return out;
-    };
-
-    std::set<LaneLink> removed, added;
-    for (const auto& w : plan.approaches) {
-        // Out of the widened edge: each movement from its lanes.
-        for (const auto* c : net.connections_from(w.edge)) {
-            removed.insert({c->from, c->to, c->from_lane, c->to_lane});
-            char m = movement_of(*c);
-            auto lanes = w.lanes_of.find(m);
-            if (lanes == w.lanes_of.end() || lanes->second.empty()) continue;
-            bool signalised = !c->tl.empty();
-            int exit_lanes = lanes_after(c->to);
-            for (auto [from_lane, to_lane] : lane_links(m, lanes->second, exit_lanes, widened.count(c->to) > 0, signalised,
-                                                        signalised ? goes_on(c->to, exit_lanes) : std::vector<bool>{}))
-                added.insert({c->from, c->to, from_lane, to_lane});
-        }
-        // Into it, from edges that are not widened themselves (those connect from their lanes):
-        // each movement's lanes spread over all of its lanes.
-        std::map<std::pair<std::string, char>, std::set<int>> into;  // (from edge, movement) -> its lanes
-        if (w.relaid) continue;  // its lanes are the map's: the connections into it stay
-        for (const auto& c : net.connections()) {
-            if (c.to != w.edge || widened.count(c.from)) continue;
-            const net::Edge* from = net.find_edge(c.from);
-            if (!from || from->is_internal()) continue;
-            removed.insert({c.from, c.to, c.from_lane, c.to_lane});
-            into[{c.from, movement_of(c)}].insert(c.from_lane);
-        }
-        for (auto& [key, lane_set] : into) {
-            // A lane of the edge before that leads nowhere (OSM's extra lane ending at a lane
-            // drop) continues straight on now that the widened edge has room for it.
-            if (key.second == 'T') {
-                std::set<int> connected;
-                for (const auto* c : net.connections_from(key.first)) connected.insert(c->from_lane);
-                int lanes = static_cast<int>(net.find_edge(key.first)->lanes.size());
-                for (int lane = 0; lane < lanes; ++lane)
-                    if (!connected.count(lane) && net.find_edge(key.first)->lanes[static_cast<size_t>(lane)].allows_passenger())
-                        lane_set.insert(lane);
-            }
-            for (auto [from_lane, to_lane] : lane_links(key.second, {lane_set.begin(), lane_set.end()}, w.lanes_after, true, false, {}))
-                added.insert({key.first, w.edge, from_lane, to_lane});
-        }
     }
+};
 
-    LanePatch patch;
+// Out of the widened edge: each movement from its lanes.
+void relink_out_of(Relinking& r, const WidenedApproach& w) {
+    for (const auto* c : r.net.connections_from(w.edge)) {
+        r.removed.insert({c->from, c->to, c->from_lane, c->to_lane});
+        char m = movement_of(*c);
+        auto lanes = w.lanes_of.find(m);
+        if (lanes == w.lanes_of.end() || lanes->second.empty()) continue;
+        bool signalised = !c->tl.empty();
+        int exit_lanes = r.lanes_after(c->to);
+        for (auto [from_lane, to_lane] : lane_links(m, lanes->second, exit_lanes, r.widened.count(c->to) > 0, signalised,
+                                                    signalised ? r.goes_on(c->to, exit_lanes) : std::vector<bool>{}))
+            r.added.insert({c->from, c->to, from_lane, to_lane});
+    }
+}
+
+// Into the widened edge, from edges that are not widened themselves (those connect from their
+// lanes): each movement's lanes spread over all of its lanes.
+void relink_into(Relinking& r, const WidenedApproach& w) {
+    if (w.relaid) return;  // its lanes are the map's: the connections into it stay
+    std::map<std::pair<std::string, char>, std::set<int>> into;  // (from edge, movement) -> its lanes
+    for (const auto& c : r.net.connections()) {
+        if (c.to != w.edge || r.widened.count(c.from)) continue;
+        const net::Edge* from = r.net.find_edge(c.from);
+        if (!from || from->is_internal()) continue;
+        r.removed.insert({c.from, c.to, c.from_lane, c.to_lane});
+        into[{c.from, movement_of(c)}].insert(c.from_lane);
+    }
+    for (auto& [key, lane_set] : into) {
+        // A lane of the edge before that leads nowhere (OSM's extra lane ending at a lane
+        // drop) continues straight on now that the widened edge has room for it.
+        if (key.second == 'T') {
+            std::set<int> connected;
+            for (const auto* c : r.net.connections_from(key.first)) connected.insert(c->from_lane);
+            int lanes = static_cast<int>(r.net.find_edge(key.first)->lanes.size());
+            for (int lane = 0; lane < lanes; ++lane)
+                if (!connected.count(lane) && r.net.find_edge(key.first)->lanes[static_cast<size_t>(lane)].allows_passenger())
+                    lane_set.insert(lane);
+        }
+        for (auto [from_lane, to_lane] : lane_links(key.second, {lane_set.begin(), lane_set.end()}, w.lanes_after, true, false, {}))
+            r.added.insert({key.first, w.edge, from_lane, to_lane});
+    }
+}
+
+// The edge file: each widened edge's lane count; new lanes take the permissions of the
+// edge's rightmost lane.
+std::string widened_edges_xml(const net::Network& net, const LanePlan& plan) {
     std::ostringstream edges;
     edges << "<edges>\n";
     for (const auto& w : plan.approaches) {
         const net::Edge* e = net.find_edge(w.edge);
         edges << "    <edge id=\"" << report::xml_escape(w.edge) << "\" numLanes=\"" << w.lanes_after << "\">\n";
-        // New lanes take the permissions of the edge's rightmost lane.
         const net::Lane& model = e->lanes.front();
         for (int i = w.lanes_before; i < w.lanes_after; ++i) {
             edges << "        <lane index=\"" << i << "\"";
@@ -326,18 +328,51 @@ LanePatch lane_patch(const net::Network& net, const LanePlan& plan) {
         edges << "    </edge>\n";
     }
     edges << "</edges>\n";
-    patch.edges_xml = edges.str();
+    return edges.str();
+}
 
+std::string connections_xml(const Relinking& r) {
     std::ostringstream con;
     con << "<connections>\n";
     auto attributes = [](const LaneLink& l) {
         return "from=\"" + report::xml_escape(l.from) + "\" to=\"" + report::xml_escape(l.to) + "\" fromLane=\"" +
                std::to_string(l.from_lane) + "\" toLane=\"" + std::to_string(l.to_lane) + "\"";
     };
-    for (const auto& l : removed) con << "    <delete " << attributes(l) << "/>\n";
-    for (const auto& l : added) con << "    <connection " << attributes(l) << "/>\n";
+    for (const auto& l : r.removed) con << "    <delete " << attributes(l) << "/>\n";
+    for (const auto& l : r.added) con << "    <connection " << attributes(l) << "/>\n";
     con << "</connections>\n";
-    patch.connections_xml = con.str();
+    return con.str();
+}
+
+} // namespace
+
+LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
+                             const Timing& timing, const Classifier& classify) {
+    LanePlan plan;
+    for (const auto& site : sites) {
+        const Intersection* in = timing.find(timing_id(site));
+        if (!in || in->lane_counts.empty()) continue;
+        auto moves = classify(net, site);
+        std::map<std::string, std::vector<const movements::MappedMovement*>> by_approach;
+        for (const auto& m : moves) by_approach[m.approach].push_back(&m);
+        for (const auto& [approach, list] : by_approach)
+            if (auto w = widen_approach(net, site, *in, approach, list)) plan.approaches.push_back(std::move(*w));
+    }
+    std::vector<WidenedApproach> stubs = exit_stubs(net, plan.approaches);
+    plan.approaches.insert(plan.approaches.end(), stubs.begin(), stubs.end());
+    return plan;
+}
+
+LanePatch lane_patch(const net::Network& net, const LanePlan& plan) {
+    Relinking r{net, {}, {}, {}};
+    for (const auto& w : plan.approaches) r.widened[w.edge] = &w;
+    for (const auto& w : plan.approaches) {
+        relink_out_of(r, w);
+        relink_into(r, w);
+    }
+    LanePatch patch;
+    patch.edges_xml = widened_edges_xml(net, plan);
+    patch.connections_xml = connections_xml(r);
     return patch;
 }
 
