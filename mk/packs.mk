@@ -80,9 +80,7 @@ CHATT_WARMUP ?= 1800
 
 $(PACK_WORK)/chattanooga-sites.csv: $(CHATT)/intersections.csv
 	@mkdir -p $(PACK_WORK)
-	python3 -c "import csv,sys; rows=list(csv.DictReader(open(sys.argv[1]))); \
-	  open(sys.argv[2],'w').write('intersection,osm_node,signal_id\n' + ''.join('%s,%s,%s\n' % (r['gridsmart_id'], r['osm_node_id'], r['synchro_intid']) for r in rows))" \
-	  $< $@.tmp && mv $@.tmp $@
+	python3 scripts/chattanooga_sites.py $< $@.tmp && mv $@.tmp $@
 
 networks/chattanooga/manifest.json: $(CHATT)/osm/shallowford.osm.xml $(CHATT)/tmc_15min_long.csv \
     $(CHATT)/signal/Synchro_signal.csv $(PACK_WORK)/chattanooga-sites.csv $(RECONSTRUCT)

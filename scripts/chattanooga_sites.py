@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The Chattanooga corridor's sites file from its intersections.csv (gridsmart_id, osm_node_id,
-synchro_intid), as mk/packs.mk derives it: intersection,osm_node,signal_id (--no-signal-id:
-intersection,osm_node). Shared by bench/ and scripts/golden.sh.
+synchro_intid), the sites file of mk/packs.mk: intersection,osm_node,signal_id (--no-signal-id:
+intersection,osm_node). Shared by mk/packs.mk, bench/, scripts/golden.sh and tests/cli/eval.cmake.
 Usage: chattanooga_sites.py INTERSECTIONS.csv OUT.csv [--no-signal-id]"""
 import csv
 import sys

@@ -29,6 +29,12 @@ const std::vector<std::pair<std::string, bool>>& known_attributes() {
 VehicleType idm(const std::string& id, const std::string& color) {
     // SUMO 1.15's passenger defaults, written out so a reader of the pack sees every value:
     // accel 2.6, decel 4.5, emergencyDecel 9, tau 1 s, IDM delta 4, minGap 2.5 m, length 5 m.
+    // One change: IDM's internal integration step `stepping` 0.05 s instead of 0.25 s. With 0.25
+    // an IDM vehicle waiting for a gap at a minor link inside the junction (a permissive left)
+    // does not stop precisely and rolls past the waiting line into the oncoming stream (SUMO
+    // issue #13369, fixed after 1.15). Under tl, 3 seeds: 4-5 such collisions on the demo pack at
+    // its own demand with 0.25; 2 on Chattanooga with 0.1 and 7 with 0.1 plus jmTimegapMinor 2;
+    // none on any pack with 0.05.
     return VehicleType{id,
                        {{"vClass", "passenger"},
                         {"carFollowModel", "IDM"},
@@ -37,6 +43,7 @@ VehicleType idm(const std::string& id, const std::string& color) {
                         {"emergencyDecel", "9"},
                         {"tau", "1.0"},
                         {"delta", "4"},
+                        {"stepping", "0.05"},
                         {"minGap", "2.5"},
                         {"length", "5"},
                         {"maxSpeed", "55.55"},
