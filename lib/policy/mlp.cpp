@@ -96,7 +96,7 @@ MlpNetwork MlpNetwork::parse(const std::string& text, const std::string& name) {
     const json& layers = member(doc, "layers", name, "");
     if (!layers.is_array() || layers.empty()) fail(name, "layers", "expected a non-empty array");
 
-    MlpNetwork net;
+    std::vector<Layer> parsed;
     int expected_in = kObservationSize;
     for (size_t k = 0; k < layers.size(); ++k) {
         std::string where = "layers[" + std::to_string(k) + "]";
@@ -127,12 +127,28 @@ MlpNetwork MlpNetwork::parse(const std::string& text, const std::string& name) {
             for (int c = 0; c < in; ++c) l.weights(r, c) = as_float(row[size_t(c)], name, rf);
             l.bias(r) = as_float(bias[size_t(r)], name, where + ".bias");
         }
-        net.m_layers.push_back(std::move(l));
+        parsed.push_back(std::move(l));
         expected_in = out;
     }
     if (expected_in != 2)
         fail(name, "layers[" + std::to_string(layers.size() - 1) + "].out",
              "the last layer must have 2 outputs (Q for stop, go), got " + std::to_string(expected_in));
+    return from_layers(std::move(parsed));
+}
+
+MlpNetwork MlpNetwork::from_layers(std::vector<Layer> layers) {
+    Eigen::Index in = kObservationSize;
+    for (size_t k = 0; k < layers.size(); ++k) {
+        const Layer& l = layers[k];
+        if (l.weights.cols() != in || l.weights.rows() != l.bias.size() || l.bias.size() == 0)
+            throw Error("network layer " + std::to_string(k) + ": " + std::to_string(l.weights.rows()) + "x" +
+                        std::to_string(l.weights.cols()) + " weights with " + std::to_string(l.bias.size()) +
+                        " biases after " + std::to_string(in) + " values");
+        in = l.weights.rows();
+    }
+    if (layers.empty() || in != 2) throw Error("a network must end in 2 outputs (Q for stop, go)");
+    MlpNetwork net;
+    net.m_layers = std::move(layers);
     for (const auto& l : net.m_layers) net.m_buffers.emplace_back(l.bias.size());
     net.m_input.resize(kObservationSize);
     return net;

@@ -29,6 +29,9 @@ public:
     static MlpNetwork load(const std::filesystem::path& path);
     // The same from text (`name` is used in error messages).
     static MlpNetwork parse(const std::string& text, const std::string& name);
+    // From layers already in memory (a trained network's, qnet::Net::to_mlp). Throws Error when
+    // their sizes do not chain from kObservationSize inputs to 2 outputs.
+    static MlpNetwork from_layers(std::vector<Layer> layers);
 
     int inputs() const { return m_layers.empty() ? 0 : int(m_layers.front().weights.cols()); }
     const std::vector<Layer>& layers() const { return m_layers; }

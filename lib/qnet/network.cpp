@@ -3,10 +3,12 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/text.hpp"
+#include "policy/mlp.hpp"
 
 #include <cmath>
-#include <dlfcn.h>
 #include <cstdio>
+#include <dlfcn.h>
+#include <map>
 
 namespace crossroads::qnet {
 namespace fs = std::filesystem;
@@ -46,7 +48,90 @@ void add_linear(torch::jit::Module& m, const std::string& name, int in, int out)
     m.register_parameter("b" + name, torch::empty({out}).uniform_(-bound, bound), false);
 }
 
+using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+policy::MlpNetwork::Layer layer_of(const torch::Tensor& w, const torch::Tensor& b, policy::Activation activation) {
+    policy::MlpNetwork::Layer layer;
+    layer.weights = Eigen::Map<const RowMajor>(w.data_ptr<float>(), w.size(0), w.size(1));
+    layer.bias = Eigen::Map<const Eigen::VectorXf>(b.data_ptr<float>(), b.size(0));
+    layer.activation = activation;
+    return layer;
+}
+
+// Q = V + A - mean(A) with V = wv h + bv and A = Wa h + ba: row i of the folded layer is
+// wv + Wa_i - mean_j Wa_j, its bias bv + ba_i - mean_j ba_j.
+policy::MlpNetwork::Layer fold_dueling(const policy::MlpNetwork::Layer& value, const policy::MlpNetwork::Layer& advantage) {
+    policy::MlpNetwork::Layer q;
+    Eigen::RowVectorXf mean_w = advantage.weights.colwise().mean();
+    float mean_b = advantage.bias.mean();
+    q.weights = advantage.weights.rowwise() + (value.weights.row(0) - mean_w);
+    q.bias = advantage.bias.array() + (value.bias(0) - mean_b);
+    q.activation = policy::Activation::linear;
+    return q;
+}
+
+// Observations that reach every unit of a layer with varied signs, without touching torch's
+// random generator (training must stay deterministic).
+torch::Tensor probe_observations(int inputs) {
+    constexpr int kProbes = 8;
+    std::vector<float> values(size_t(kProbes * inputs));
+    for (size_t k = 0; k < values.size(); ++k) values[k] = float(std::sin(0.7 * double(k) + 0.3));
+    return torch::from_blob(values.data(), {kProbes, inputs}, torch::kFloat32).clone();
+}
+
 } // namespace
+
+std::optional<policy::MlpNetwork> Net::to_mlp() const {
+    torch::NoGradGuard no_grad;
+    std::map<std::string, torch::Tensor> named;
+    for (const auto& p : m_impl->module.named_parameters(/*recurse=*/true))
+        named[p.name] = p.value.detach().to(torch::kFloat32).contiguous();
+    auto take = [&](const std::string& name) -> std::optional<torch::Tensor> {
+        auto it = named.find(name);
+        if (it == named.end()) return std::nullopt;
+        torch::Tensor t = it->second;
+        named.erase(it);
+        return t;
+    };
+    std::vector<policy::MlpNetwork::Layer> layers;
+    for (int i = 0;; ++i) {
+        auto w = take("w" + std::to_string(i)), b = take("b" + std::to_string(i));
+        if (!w || !b) {
+            if (w || b) return std::nullopt;
+            break;
+        }
+        if (w->dim() != 2 || b->dim() != 1) return std::nullopt;
+        layers.push_back(layer_of(*w, *b, policy::Activation::relu));
+    }
+    auto wa = take("wa"), ba = take("ba"), wv = take("wv"), bv = take("bv");
+    if (!wa || !ba || wa->dim() != 2 || ba->dim() != 1 || bool(wv) != bool(bv) || !named.empty()) return std::nullopt;
+    auto advantage = layer_of(*wa, *ba, policy::Activation::linear);
+    if (wv) {
+        if (wv->dim() != 2 || wv->size(0) != 1 || bv->dim() != 1 || wv->size(1) != wa->size(1)) return std::nullopt;
+        layers.push_back(fold_dueling(layer_of(*wv, *bv, policy::Activation::linear), advantage));
+    } else {
+        layers.push_back(std::move(advantage));
+    }
+    std::optional<policy::MlpNetwork> mlp;
+    try {
+        mlp = policy::MlpNetwork::from_layers(std::move(layers));
+    } catch (const Error&) {
+        return std::nullopt;
+    }
+    // The parameter names are ours, but a module saved elsewhere could compute something else
+    // with them: keep the fold only where it gives the module's own Q-values.
+    torch::Tensor x = probe_observations(m_impl->inputs);
+    torch::Tensor q = m_impl->forward(x).contiguous();
+    if (q.dim() != 2 || q.size(0) != x.size(0) || q.size(1) != 2) return std::nullopt;
+    for (int64_t r = 0; r < x.size(0); ++r) {
+        auto mine = mlp->q_values(x[r].data_ptr<float>());
+        for (int a = 0; a < 2; ++a) {
+            float theirs = q[r][a].item<float>();
+            if (std::abs(mine[size_t(a)] - theirs) > 1e-4f * (1.0f + std::abs(theirs))) return std::nullopt;
+        }
+    }
+    return mlp;
+}
 
 std::vector<torch::Tensor> Net::Impl::parameters() const {
     std::vector<torch::Tensor> out;

@@ -6,8 +6,13 @@
 #include <array>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
+
+namespace crossroads::policy {
+class MlpNetwork;
+}
 
 namespace crossroads::qnet {
 
@@ -39,6 +44,12 @@ public:
     std::array<float, 2> q_values(const float* observation) const;
     // Copies every parameter from `other` (same shape).
     void copy_from(const Net& other);
+    // The same function as a plain Eigen network (the dueling head folded into the last layer,
+    // which is exact: V + A - mean(A) is linear in the last hidden layer), for a module of the
+    // form create() makes, whoever saved it; nullopt for any other module. A forward of a
+    // 97-128-128-128 net through TorchScript costs more than a SUMO step of the demo; through
+    // Eigen it costs microseconds (docs/train.md).
+    std::optional<policy::MlpNetwork> to_mlp() const;
 
     struct Impl;
     Impl& impl() { return *m_impl; }

@@ -1,9 +1,11 @@
 #include "qnet/torch_policy.hpp"
 
+#include "policy/mlp.hpp"
 #include "policy/observation.hpp"
 
 #include <map>
 #include <mutex>
+#include <optional>
 
 namespace crossroads::qnet {
 
@@ -14,12 +16,21 @@ policy::Action TorchPolicy::decide_one(const policy::PolicyInput&, int, const fl
 
 policy::PolicyMaker torch_policy_maker() {
     return [](const std::string& file) -> std::unique_ptr<policy::Policy> {
+        struct Loaded {
+            Net net;
+            std::optional<policy::MlpNetwork> mlp;  // the same function on Eigen, where it folds
+        };
         static std::mutex mutex;
-        static std::map<std::string, Net> cache;
+        static std::map<std::string, Loaded> cache;
         std::lock_guard<std::mutex> lock(mutex);
         auto it = cache.find(file);
-        if (it == cache.end()) it = cache.emplace(file, Net::load(file, policy::kObservationSize)).first;
-        return std::make_unique<TorchPolicy>(it->second.clone());
+        if (it == cache.end()) {
+            Net net = Net::load(file, policy::kObservationSize);
+            auto mlp = net.to_mlp();
+            it = cache.emplace(file, Loaded{std::move(net), std::move(mlp)}).first;
+        }
+        if (it->second.mlp) return std::make_unique<policy::MlpPolicy>(*it->second.mlp);
+        return std::make_unique<TorchPolicy>(it->second.net.clone());
     };
 }
 

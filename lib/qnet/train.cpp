@@ -7,6 +7,7 @@
 #include "core/ranges.hpp"
 #include "eval/runner.hpp"
 #include "learn/replay.hpp"
+#include "policy/mlp.hpp"
 #include "qnet/report.hpp"
 
 #include <nlohmann/json.hpp>
@@ -300,7 +301,12 @@ void run_worker(const fs::path& dir) {
     use_one_thread();
     auto [spec, options] = learn::read_episode_spec(dir / "episode.json");
     Net net = Net::load(dir.parent_path() / "policy.pt");
-    learn::QFunction q = [&net](const float* observation) { return net.q_values(observation); };
+    // The worker only acts: the Eigen copy of the network decides as the TorchScript one does,
+    // at a fraction of the cost per step.
+    auto mlp = net.to_mlp();
+    learn::QFunction q = [&net, &mlp](const float* observation) {
+        return mlp ? mlp->q_values(observation) : net.q_values(observation);
+    };
     std::vector<learn::Transition> transitions;
     auto stats = learn::run_episode(spec, options, q, transitions);
     learn::write_transitions(dir / "transitions.bin", transitions);

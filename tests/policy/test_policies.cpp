@@ -84,6 +84,23 @@ TEST(Mlp, QValuesOfTheTinyNetworkByHand) {
     EXPECT_EQ(policy.decide_one(in, 0, o.data()), Action::go);
 }
 
+TEST(Mlp, LayersInMemoryMustChainFromTheObservationToTwoOutputs) {
+    MlpNetwork net = MlpNetwork::load(tiny_mlp());
+    auto layers = net.layers();
+    MlpNetwork same = MlpNetwork::from_layers(layers);
+    std::array<float, 97> o{};
+    o[0] = 0.5f;
+    EXPECT_EQ(same.q_values(o.data()), net.q_values(o.data()));
+    auto short_input = layers;
+    short_input[0].weights = Eigen::MatrixXf::Zero(short_input[0].weights.rows(), 96);
+    EXPECT_THROW(MlpNetwork::from_layers(short_input), Error);
+    auto three_outputs = layers;
+    three_outputs.back().weights = Eigen::MatrixXf::Zero(3, three_outputs.back().weights.cols());
+    three_outputs.back().bias = Eigen::VectorXf::Zero(3);
+    EXPECT_THROW(MlpNetwork::from_layers(three_outputs), Error);
+    EXPECT_THROW(MlpNetwork::from_layers({}), Error);
+}
+
 TEST(Mlp, RefusesMismatchedFiles) {
     expect_input_error(variant("layout", "\"wang2024-97\"", "\"wang2024-96\""), "observation.layout", "wang2024-97");
     expect_input_error(variant("size", "\"size\": 97", "\"size\": 96"), "observation.size", "expected 97, got 96");

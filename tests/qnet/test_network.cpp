@@ -91,3 +91,44 @@ TEST(Network, EvalRunsATorchPolicy) {
         if (row.intersection == "all" && row.stream == "all") conflict_row = row.conflict_rate.has_value();
     EXPECT_TRUE(conflict_row);  // an RV policy: its decisions were counted
 }
+
+TEST(Network, TheEigenCopyGivesTheModulesOwnQValues) {
+    for (bool dueling : {true, false}) {
+        NetShape shape;
+        shape.hidden = {16, 8};
+        shape.dueling = dueling;
+        Net net = Net::create(shape, 5);
+        auto mlp = net.to_mlp();
+        ASSERT_TRUE(mlp.has_value()) << "dueling " << dueling;
+        ASSERT_EQ(mlp->layers().size(), 3u);  // two hidden, the head folded into one
+        for (float x : {-1.0f, 0.0f, 0.3f, 2.5f}) {
+            auto o = observation(x);
+            auto expected = net.q_values(o.data());
+            auto got = mlp->q_values(o.data());
+            EXPECT_NEAR(got[0], expected[0], 1e-5) << "dueling " << dueling << " x " << x;
+            EXPECT_NEAR(got[1], expected[1], 1e-5) << "dueling " << dueling << " x " << x;
+        }
+    }
+}
+
+TEST(Network, AModuleThatComputesSomethingElseWithOurNamesHasNoEigenCopy) {
+    // The parameter names of create(), but a forward that doubles the Q-values: the fold would
+    // decide differently, so the module must run as TorchScript.
+    auto file = scratch("other-forward") / "policy.pt";
+    {
+        torch::jit::Module m("Other");
+        m.register_parameter("w0", torch::ones({4, 97}) * 0.01, false);
+        m.register_parameter("b0", torch::zeros({4}), false);
+        m.register_parameter("wa", torch::ones({2, 4}), false);
+        m.register_parameter("ba", torch::tensor({0.5f, -0.5f}), false);
+        m.define("def forward(self, x):\n    h = torch.relu(torch.matmul(x, self.w0.t()) + self.b0)\n"
+                 "    return 2.0 * (torch.matmul(h, self.wa.t()) + self.ba)\n");
+        m.save(file.string());
+    }
+    Net other = Net::load(file);
+    EXPECT_FALSE(other.to_mlp().has_value());
+    // and it still runs, through TorchScript
+    auto o = observation(1.0f);
+    auto q = other.q_values(o.data());
+    EXPECT_NEAR(q[0] - q[1], 2.0f, 1e-5);
+}
