@@ -15,9 +15,7 @@ export CROSSROADS_QUIET=1
 if [ ! -d "$CHATT" ]; then echo "geh-report bench: $CHATT not found, skipped"; exit 0; fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-python3 -c "import csv,sys; rows=list(csv.DictReader(open(sys.argv[1]))); \
-  open(sys.argv[2],'w').write('intersection,osm_node,signal_id\n' + ''.join('%s,%s,%s\n' % (r['gridsmart_id'], r['osm_node_id'], r['synchro_intid']) for r in rows))" \
-  "$CHATT/intersections.csv" "$work/sites.csv"
+python3 scripts/chattanooga_sites.py "$CHATT/intersections.csv" "$work/sites.csv"
 "$BIN/reconstruct" --map "$CHATT/osm/shallowford.osm.xml" --counts "$CHATT/tmc_15min_long.csv" \
   --sites "$work/sites.csv" --signals "$CHATT/signal/Synchro_signal.csv" --resplit -b 16:00 -e 18:00 \
   --out "$work/scenario" -- --tls.set 1717049926 > "$work/reconstruct.log" 2>&1
