@@ -46,6 +46,37 @@ float as_float(const json& value, const std::string& name, const std::string& fi
     return float(v);
 }
 
+// One entry of "layers": its sizes (in must be `expected_in`), activation, weights and bias.
+MlpNetwork::Layer parse_layer(const json& layer, int expected_in, const std::string& name, const std::string& where) {
+    int in = as_int(member(layer, "in", name, where), name, where + ".in");
+    int out = as_int(member(layer, "out", name, where), name, where + ".out");
+    if (in != expected_in)
+        fail(name, where + ".in", "expected " + std::to_string(expected_in) + ", got " + std::to_string(in));
+    if (out <= 0) fail(name, where + ".out", "must be positive");
+    const json& act = member(layer, "activation", name, where);
+    MlpNetwork::Layer l;
+    if (act == "relu") l.activation = Activation::relu;
+    else if (act == "linear") l.activation = Activation::linear;
+    else fail(name, where + ".activation", "expected \"relu\" or \"linear\", got " + act.dump());
+    const json& weights = member(layer, "weights", name, where);
+    if (!weights.is_array() || weights.size() != size_t(out))
+        fail(name, where + ".weights", "expected " + std::to_string(out) + " rows (one per output)");
+    const json& bias = member(layer, "bias", name, where);
+    if (!bias.is_array() || bias.size() != size_t(out))
+        fail(name, where + ".bias", "expected " + std::to_string(out) + " values");
+    l.weights.resize(out, in);
+    l.bias.resize(out);
+    for (int r = 0; r < out; ++r) {
+        const json& row = weights[size_t(r)];
+        std::string rf = where + ".weights[" + std::to_string(r) + "]";
+        if (!row.is_array() || row.size() != size_t(in))
+            fail(name, rf, "expected " + std::to_string(in) + " values (one per input)");
+        for (int c = 0; c < in; ++c) l.weights(r, c) = as_float(row[size_t(c)], name, rf);
+        l.bias(r) = as_float(bias[size_t(r)], name, where + ".bias");
+    }
+    return l;
+}
+
 } // namespace
 
 MlpNetwork MlpNetwork::load(const std::filesystem::path& path) {
@@ -99,36 +130,9 @@ MlpNetwork MlpNetwork::parse(const std::string& text, const std::string& name) {
     std::vector<Layer> parsed;
     int expected_in = kObservationSize;
     for (size_t k = 0; k < layers.size(); ++k) {
-        std::string where = "layers[" + std::to_string(k) + "]";
-        const json& layer = layers[k];
-        int in = as_int(member(layer, "in", name, where), name, where + ".in");
-        int out = as_int(member(layer, "out", name, where), name, where + ".out");
-        if (in != expected_in)
-            fail(name, where + ".in", "expected " + std::to_string(expected_in) + ", got " + std::to_string(in));
-        if (out <= 0) fail(name, where + ".out", "must be positive");
-        const json& act = member(layer, "activation", name, where);
-        Layer l;
-        if (act == "relu") l.activation = Activation::relu;
-        else if (act == "linear") l.activation = Activation::linear;
-        else fail(name, where + ".activation", "expected \"relu\" or \"linear\", got " + act.dump());
-        const json& weights = member(layer, "weights", name, where);
-        if (!weights.is_array() || weights.size() != size_t(out))
-            fail(name, where + ".weights", "expected " + std::to_string(out) + " rows (one per output)");
-        const json& bias = member(layer, "bias", name, where);
-        if (!bias.is_array() || bias.size() != size_t(out))
-            fail(name, where + ".bias", "expected " + std::to_string(out) + " values");
-        l.weights.resize(out, in);
-        l.bias.resize(out);
-        for (int r = 0; r < out; ++r) {
-            const json& row = weights[size_t(r)];
-            std::string rf = where + ".weights[" + std::to_string(r) + "]";
-            if (!row.is_array() || row.size() != size_t(in))
-                fail(name, rf, "expected " + std::to_string(in) + " values (one per input)");
-            for (int c = 0; c < in; ++c) l.weights(r, c) = as_float(row[size_t(c)], name, rf);
-            l.bias(r) = as_float(bias[size_t(r)], name, where + ".bias");
-        }
+        Layer l = parse_layer(layers[k], expected_in, name, "layers[" + std::to_string(k) + "]");
+        expected_in = int(l.weights.rows());
         parsed.push_back(std::move(l));
-        expected_in = out;
     }
     if (expected_in != 2)
         fail(name, "layers[" + std::to_string(layers.size() - 1) + "].out",

@@ -77,6 +77,88 @@ void set_clearances(const net::Network& net, std::vector<InternalLane>& internal
     }
 }
 
+// An incoming lane of a controlled stream: its length, stop line and heading at the line.
+IncomingLane incoming_lane(const net::Network& net, const std::string& id, int leg) {
+    IncomingLane lane;
+    lane.id = id;
+    lane.leg = leg;
+    const net::Lane* nl = net.find_lane(id);
+    if (!nl) return lane;
+    lane.length = nl->length;
+    if (!nl->shape.empty()) lane.stop_line = nl->shape.back();
+    if (nl->shape.size() >= 2) {
+        const net::Point& a = nl->shape[nl->shape.size() - 2];
+        const net::Point& b = nl->shape.back();
+        double len = std::hypot(b.x - a.x, b.y - a.y);
+        if (len > 1e-9) {
+            lane.dir_x = (b.x - a.x) / len;
+            lane.dir_y = (b.y - a.y) / len;
+        }
+    }
+    return lane;
+}
+
+struct LegLink {
+    const net::Connection* connection;
+    int leg;
+    int turn;
+    int lane_order;
+};
+
+// The junction's connections from its N/E/S/W legs in incLanes order, then file order within a
+// lane (the fallback request numbering); `leg_edges` gets each leg's incoming edge.
+std::vector<LegLink> links_by_lane(const net::Network& net, const net::Junction& junction,
+                                   std::array<std::string, kLegs>& leg_edges) {
+    std::unordered_map<std::string, int> lane_order;  // incoming lane -> position in incLanes
+    for (size_t i = 0; i < junction.incoming_lanes.size(); ++i) lane_order.emplace(junction.incoming_lanes[i], int(i));
+    std::vector<LegLink> links;
+    for (const auto& leg : net.legs(junction.id)) {
+        int l = leg_from_bound(leg.bound);
+        if (l < 0) continue;
+        leg_edges[size_t(l)] = leg.edge;
+        for (const net::Connection* c : net.connections_from(leg.edge)) {
+            int turn = turn_from_dir(c->dir);
+            if (turn < 0) continue;
+            auto order = lane_order.find(lane_id(c->from, c->from_lane));
+            links.push_back({c, l, turn, order == lane_order.end() ? 1 << 20 : order->second});
+        }
+    }
+    std::stable_sort(links.begin(), links.end(), [](const LegLink& a, const LegLink& b) { return a.lane_order < b.lane_order; });
+    return links;
+}
+
+// Appends the internal lanes of one link of stream `s` (each once) with their offsets along the
+// link; returns their positions in `internal`, in order (the occupancy map's chain).
+std::vector<int> append_chain(const net::Network& net, const std::vector<std::string>& chain, int s,
+                              std::vector<InternalLane>& internal, std::unordered_map<std::string, int>& index) {
+    double total = 0;
+    for (const auto& id : chain)
+        if (const net::Lane* nl = net.find_lane(id)) total += nl->length;
+    double offset = 0;
+    std::vector<int> positions;
+    for (const auto& id : chain) {
+        const net::Lane* nl = net.find_lane(id);
+        double len = nl ? nl->length : 0;
+        if (index.emplace(id, int(internal.size())).second) {
+            internal.push_back({id, s, offset, len, total, {}});
+            positions.push_back(int(internal.size()) - 1);
+        }
+        offset += len;
+    }
+    return positions;
+}
+
+// Streams a and b conflict: by the paper's table, or where any of their links are foes in the net.
+bool streams_conflict(const net::Junction& junction, const Stream& a, const Stream& b, int sa, int sb,
+                      const StreamOptions& options) {
+    if (sa == sb || !a.present || !b.present) return false;
+    if (options.conflicts == ConflictSource::paper) return paper_conflicts(sa, sb, options.control_right);
+    for (int la : a.link_indices)
+        for (int lb : b.link_indices)
+            if (junction.foes(la, lb)) return true;
+    return false;
+}
+
 } // namespace
 
 const char* stream_name(int stream) { return stream >= 0 && stream < kStreams ? kStreamNames[stream] : "?"; }
@@ -207,32 +289,9 @@ ControlledJunction ControlledJunction::build(const net::Network& net, const std:
     // Each link's request index and internal lanes (net::Network::junction_links).
     std::unordered_map<const net::Connection*, net::JunctionLink> link_of;
     for (auto& link : net.junction_links(junction_id)) link_of.emplace(link.connection, std::move(link));
-    std::unordered_map<std::string, int> lane_order;  // incoming lane -> position in incLanes
-    for (size_t i = 0; i < junction.incoming_lanes.size(); ++i) lane_order.emplace(junction.incoming_lanes[i], int(i));
     std::vector<std::vector<int>> chains;  // per connection: its lanes in m_internal, in order
 
-    struct Link {
-        const net::Connection* connection;
-        int leg;
-        int turn;
-        int lane_order;
-    };
-    std::vector<Link> links;
-    for (const auto& leg : net.legs(junction_id)) {
-        int l = leg_from_bound(leg.bound);
-        if (l < 0) continue;
-        cj.m_leg_edges[l] = leg.edge;
-        for (const net::Connection* c : net.connections_from(leg.edge)) {
-            int turn = turn_from_dir(c->dir);
-            if (turn < 0) continue;
-            auto order = lane_order.find(lane_id(c->from, c->from_lane));
-            links.push_back({c, l, turn, order == lane_order.end() ? 1 << 20 : order->second});
-        }
-    }
-    // incLanes order, then file order within a lane: the fallback request numbering.
-    std::stable_sort(links.begin(), links.end(), [](const Link& a, const Link& b) { return a.lane_order < b.lane_order; });
-
-    for (const Link& link : links) {
+    for (const LegLink& link : links_by_lane(net, junction, cj.m_leg_edges)) {
         const net::Connection& c = *link.connection;
         int s = stream_index(link.leg, link.turn);
         Stream& stream = cj.m_streams[s];
@@ -240,23 +299,7 @@ ControlledJunction ControlledJunction::build(const net::Network& net, const std:
         std::string lid = lane_id(c.from, c.from_lane);
         auto [it, inserted] = cj.m_lane_index.emplace(lid, int(cj.m_lanes.size()));
         if (inserted) {
-            IncomingLane lane;
-            lane.id = lid;
-            lane.leg = link.leg;
-            if (const net::Lane* nl = net.find_lane(lid)) {
-                lane.length = nl->length;
-                if (!nl->shape.empty()) lane.stop_line = nl->shape.back();
-                if (nl->shape.size() >= 2) {
-                    const net::Point& a = nl->shape[nl->shape.size() - 2];
-                    const net::Point& b = nl->shape.back();
-                    double len = std::hypot(b.x - a.x, b.y - a.y);
-                    if (len > 1e-9) {
-                        lane.dir_x = (b.x - a.x) / len;
-                        lane.dir_y = (b.y - a.y) / len;
-                    }
-                }
-            }
-            cj.m_lanes.push_back(lane);
+            cj.m_lanes.push_back(incoming_lane(net, lid, link.leg));
             cj.m_lane_streams.emplace_back();
         }
         int lane = it->second;
@@ -268,22 +311,9 @@ ControlledJunction ControlledJunction::build(const net::Network& net, const std:
         // The internal chain of this link, for the occupancy map.
         auto found = link_of.find(&c);
         static const std::vector<std::string> kNoChain;
-        const std::vector<std::string>& chain = found == link_of.end() ? kNoChain : found->second.internal_lanes;
         if (found != link_of.end()) stream.link_indices.push_back(found->second.request);
-        double total = 0;
-        for (const auto& id : chain)
-            if (const net::Lane* nl = net.find_lane(id)) total += nl->length;
-        double offset = 0;
-        chains.emplace_back();
-        for (const auto& id : chain) {
-            const net::Lane* nl = net.find_lane(id);
-            double len = nl ? nl->length : 0;
-            if (cj.m_internal_index.emplace(id, int(cj.m_internal.size())).second) {
-                cj.m_internal.push_back({id, s, offset, len, total, {}});
-                chains.back().push_back(int(cj.m_internal.size()) - 1);
-            }
-            offset += len;
-        }
+        chains.push_back(append_chain(net, found == link_of.end() ? kNoChain : found->second.internal_lanes, s,
+                                      cj.m_internal, cj.m_internal_index));
     }
     for (int s = 0; s < kStreams; ++s) {
         Stream& stream = cj.m_streams[s];
@@ -293,21 +323,9 @@ ControlledJunction ControlledJunction::build(const net::Network& net, const std:
 
     set_clearances(net, cj.m_internal, chains);
 
-    for (int a = 0; a < kStreams; ++a) {
-        for (int b = 0; b < kStreams; ++b) {
-            bool conflict = false;
-            if (a != b && cj.m_streams[a].present && cj.m_streams[b].present) {
-                if (options.conflicts == ConflictSource::paper) {
-                    conflict = paper_conflicts(a, b, options.control_right);
-                } else {
-                    for (int la : cj.m_streams[a].link_indices)
-                        for (int lb : cj.m_streams[b].link_indices)
-                            if (junction.foes(la, lb)) conflict = true;
-                }
-            }
-            cj.m_conflicts[a][b] = conflict;
-        }
-    }
+    for (int a = 0; a < kStreams; ++a)
+        for (int b = 0; b < kStreams; ++b)
+            cj.m_conflicts[a][b] = streams_conflict(junction, cj.m_streams[a], cj.m_streams[b], a, b, options);
     return cj;
 }
 
