@@ -3,7 +3,7 @@
 # the generated 3-, 4- and 7-lane packs, written to reports/paper/ beside the paper's numbers.
 # The eval runs are kept in reports/paper-runs/ (one folder per eval sweep): a stopped
 # `make paper` goes on where it stopped, and a changed setting reruns only what it changes.
-#   make paper               the full grid (about 45 min on this 2-core machine, docs/paper.md)
+#   make paper               the full grid (about 10 min on an idle 2-core machine, docs/paper.md)
 #   make paper-quick         one seed, short runs, a small grid (what make test runs on its own pack)
 #   make paper-jobs          the runs not done yet as command lines (PAPER_JOBS_FILE) for a cluster;
 #                            run them, then `make paper-jobs` again (twice: Table 3, blackout and
