@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
     app.add_option("--lambda-local", c.rollout.reward.lambda_local, "reward: lambda_L (equation 3)")->capture_default_str();
     app.add_option("--w-max", c.rollout.reward.w_max, "reward: w_max, s (equation 4)")->capture_default_str();
     app.add_option("--conflict-punishment", c.rollout.reward.conflict_punishment, "reward: p_c of a conflict (equation 5)")->capture_default_str();
+    app.add_option("--lambda-global", c.rollout.reward.lambda_global,
+                   "reward: lambda_G of the zone's mean waiting (not in the paper; 0: the paper's reward)")->capture_default_str();
     app.add_option("--worker", worker, "(internal) run one rollout episode in DIR")->group("");
     try {
         app.parse(argc, argv);

@@ -94,10 +94,11 @@ void Collector::decided(int step, size_t j, const policy::JunctionSnapshot& snap
     if (m_trajectories.size() <= j) m_trajectories.resize(j + 1);
     auto& trajectories = m_trajectories[j];
     const bool keep = step >= m_spec.warmup;
+    const double zone = m_options.reward.lambda_global != 0 ? zone_waiting(snap) : 0.0;
     for (auto& [rank, t] : trajectories) {
         if (t.action < 0) continue;
         double r = reward(t.action ? policy::Action::go : policy::Action::stop, stream_waiting(snap, t.stream), t.conflict,
-                          m_options.reward);
+                          m_options.reward, zone);
         t.steps.reward(r);
         t.action = -1;
         if (keep) m_stats.reward_sum += r;
@@ -162,7 +163,7 @@ void write_episode_spec(const fs::path& file, const EpisodeSpec& s, const Rollou
            {"seed", s.seed}, {"warmup", s.warmup}, {"steps", s.steps}, {"epsilon", s.epsilon},
            {"explore_seed", s.explore_seed}, {"n_step", o.n_step}, {"gamma", o.gamma},
            {"lambda_local", o.reward.lambda_local}, {"w_max", o.reward.w_max},
-           {"conflict_punishment", o.reward.conflict_punishment}};
+           {"conflict_punishment", o.reward.conflict_punishment}, {"lambda_global", o.reward.lambda_global}};
     write_file_atomic(file, j.dump(1) + "\n");
 }
 
@@ -183,6 +184,7 @@ std::pair<EpisodeSpec, RolloutOptions> read_episode_spec(const fs::path& file) {
     o.reward.lambda_local = j.at("lambda_local");
     o.reward.w_max = j.at("w_max");
     o.reward.conflict_punishment = j.at("conflict_punishment");
+    o.reward.lambda_global = j.value("lambda_global", 0.0);
     return {s, o};
 }
 

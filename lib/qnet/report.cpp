@@ -88,7 +88,8 @@ json record(const TrainConfig& c, const std::vector<RoundStats>& curve, double s
             {"epsilon_fraction", c.epsilon_fraction}, {"updates_per_round", c.updates_per_round},
             {"target_update", c.target_update}, {"learn_start", c.learn_start}, {"eval_every", c.eval_every},
             {"lambda_local", c.rollout.reward.lambda_local}, {"w_max", c.rollout.reward.w_max},
-            {"conflict_punishment", c.rollout.reward.conflict_punishment}, {"training_seconds", seconds},
+            {"conflict_punishment", c.rollout.reward.conflict_punishment},
+            {"lambda_global", c.rollout.reward.lambda_global}, {"training_seconds", seconds},
             {"policy", "policy.pt"}, {"policy_format", "TorchScript: observation [N, 97] (wang2024-97) -> Q [N, 2] (stop, go)"}};
 }
 

@@ -54,6 +54,7 @@ void check_ranges(const TrainConfig& c) {
     check_range("--lambda-local", c.rollout.reward.lambda_local, 0.0, 100.0);
     check_range("--w-max", c.rollout.reward.w_max, 1.0, 86400.0);
     check_range("--conflict-punishment", c.rollout.reward.conflict_punishment, -100.0, 0.0);
+    check_range("--lambda-global", c.rollout.reward.lambda_global, 0.0, 100.0);
     for (double f : c.demand_scales) check_range("--demand-scale", f, 0.01, 10.0);
 }
 

@@ -45,3 +45,16 @@ TEST(Reward, WaitingBeyondWMaxIsClippedAndTheOptionsApply) {
     o.conflict_punishment = -0.5;
     EXPECT_DOUBLE_EQ(learn::reward(Action::go, 50, true, o), 2 * 0.5 - 0.5);
 }
+
+TEST(Reward, TheGlobalTermChargesTheZonesWaitingWhicheverTheAction) {
+    policy::JunctionSnapshot snap;
+    snap.zone = {vehicle(3, 40), vehicle(0, 100, false), vehicle(5, 10)};
+    EXPECT_DOUBLE_EQ(learn::zone_waiting(snap), 50.0);
+    EXPECT_DOUBLE_EQ(learn::zone_waiting(policy::JunctionSnapshot{}), 0.0);
+    learn::RewardOptions o;
+    EXPECT_DOUBLE_EQ(learn::reward(Action::go, 50, false, o, 100), 0.25);  // off by default: the paper's
+    o.lambda_global = 2;
+    EXPECT_DOUBLE_EQ(learn::reward(Action::go, 50, false, o, 100), 0.25 - 2 * 0.5);
+    EXPECT_DOUBLE_EQ(learn::reward(Action::stop, 50, true, o, 100), -0.25 - 1.0 - 2 * 0.5);
+    EXPECT_DOUBLE_EQ(learn::reward(Action::stop, 0, false, o, 900), -2.0);  // clipped at w_max
+}
