@@ -2,12 +2,14 @@
 # result and its training record copied into data/policies/$(TRAIN_NAME)/ (policy.pt for
 # `eval --policy torch:data/policies/$(TRAIN_NAME)/policy.pt`, train.json with the command, seed
 # and time, curve.csv, report.html). A policy in data/policies/ comes from this target only.
-# The network is 97-128-128-128-2, not the paper's 3 x 512: a decision's forward pass costs about
-# 0.6 ms at 3 x 512 in a rollout (13.6 s for a 400-step demo episode at 3.75x demand with a greedy
-# policy, against 1.8 s with a 64-64 net), which neither the 60-minute budget nor eval's speed
-# (make bench) affords; --hidden 512,512,512 trains the paper's size.
-# Demands: 2.5x and 3.75x the packs' flows (3.75x is where the demo corridor congests without
-# RVs, mk/eval.mk); to be replaced by each pack's own congested demand once those are defined.
+# The network is 97-128-128-128-2, not the paper's 3 x 512: acting through Eigen (Net::to_mlp) it
+# runs at 0.96 of go's vehicle-steps per second, 3 x 512 at 0.68 (bench/policy.sh); --hidden
+# 512,512,512 trains the paper's size.
+# Demands: 1, 1.5 and 2x the packs' flows, the congested demands `make paper` finds (demo 1x,
+# 3-lane 1.5x, 4- and 7-lane 2x: reports/paper/congested_demand.csv), each drawn for every pack.
+# --lambda-global 1 adds the zone's waiting to the paper's reward (docs/train.md): with the
+# paper's reward alone 300 rounds gave a policy that waits more than go. The whole target takes
+# about 6 minutes here.
 TRAIN          := $(BIN)/train
 TRAIN_PACKS    ?= demo $(GENERATED)
 TRAIN_NAME     ?= wang2024-dqn
@@ -15,10 +17,10 @@ TRAIN_OUT      ?= reports/train
 TRAIN_SEED     ?= 1
 TRAIN_JOBS     ?= 2
 TRAIN_RATES    ?= 0.5:1:0.1
-TRAIN_DEMAND   ?= 2.5,3.75
-TRAIN_OPTIONS  ?= --hidden 128,128,128 --rounds 80 --episode-steps 600 --episode-warmup 100 \
+TRAIN_DEMAND   ?= 1,1.5,2
+TRAIN_OPTIONS  ?= --hidden 128,128,128 --rounds 300 --lambda-global 1 --episode-steps 600 --episode-warmup 100 \
                   --updates-per-round 1000 --target-update 2000 --learn-start 5000 --epsilon-fraction 0.4 \
-                  --eval-every 5 --checkpoint-every 5
+                  --eval-every 5 --checkpoint-every 25
 TRAIN_POLICY   := data/policies/$(TRAIN_NAME)
 
 $(TRAIN): build
