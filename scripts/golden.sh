@@ -93,7 +93,7 @@ outputs() {
 normalise() {
   sed -E -e '/generated on [0-9]{4}-[0-9]{2}-[0-9]{2}/d' -e '/"created": /d' \
     -e '/(wall_seconds|steps_per_second|seconds_per_run|_seconds"?[:,])/d' \
-    -e 's/\.partial-[0-9]+/.partial-PID/g' -e 's|/\.([a-z]+)-[0-9]+\.|/.\1-PID.|g' "$1"
+    -e 's/\.partial-[0-9]+/.partial-PID/g' -e 's|/\.([a-z-]+)-[0-9]+\.|/.\1-PID.|g' "$1"
 }
 
 # compare A B: every file of either tree, after normalise.
