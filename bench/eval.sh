@@ -10,19 +10,9 @@
 # from plain stepping (RVs stop and queue), so the script also prints the runner's own share of
 # its loop: the time outside SUMO's step (reading the zones, the policy, the commands).
 # Usage: BIN=build/bin bash bench/eval.sh   (EVAL_BENCH_PACK, EVAL_BENCH_STEPS, EVAL_BENCH_ROUNDS)
-set -euo pipefail
-cd "$(dirname "$0")/.."
-BIN=${BIN:-build/bin}
-PACK=${EVAL_BENCH_PACK:-networks/demo}
-STEPS=${EVAL_BENCH_STEPS:-1000}
-ROUNDS=${EVAL_BENCH_ROUNDS:-3}
+PREFIX=EVAL_BENCH
+source "$(dirname "$0")/runner-pack.bash"
 RATE=${EVAL_BENCH_RATE:-1}
-export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} CROSSROADS_QUIET=1
-
-if [ ! -d "$PACK/rv-100" ]; then
-  echo "bench/eval.sh: $PACK has no rv-100 (run 'make demo' first); using the test pack tests/eval/packs/cross"
-  PACK=tests/eval/packs/cross
-fi
 
 best() {  # best vehicle-steps per second of one mode over the rounds so far
   sort -n | tail -1

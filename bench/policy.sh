@@ -6,19 +6,9 @@
 # the test pack (their weights do not matter for the cost of a forward pass; the traffic they
 # make may differ from go's, so vehicle-steps per second, not seconds, are compared).
 # Usage: BIN=build/bin bash bench/policy.sh   (POLICY_BENCH_PACK, POLICY_BENCH_STEPS, POLICY_BENCH_ROUNDS)
-set -euo pipefail
-cd "$(dirname "$0")/.."
-BIN=${BIN:-build/bin}
-PACK=${POLICY_BENCH_PACK:-networks/demo}
-STEPS=${POLICY_BENCH_STEPS:-1000}
-ROUNDS=${POLICY_BENCH_ROUNDS:-3}
-export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo} CROSSROADS_QUIET=1
-
+PREFIX=POLICY_BENCH
+source "$(dirname "$0")/runner-pack.bash"
 if [ ! -x "$BIN/train" ]; then echo "bench/policy.sh: $BIN/train not built (no libtorch), skipped"; exit 0; fi
-if [ ! -d "$PACK/rv-100" ]; then
-  echo "bench/policy.sh: $PACK has no rv-100 (run 'make demo' first); using the test pack tests/eval/packs/cross"
-  PACK=tests/eval/packs/cross
-fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 sizes=(3x128 3x512)  # folder names without commas: --policy splits on them
