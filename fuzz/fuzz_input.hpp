@@ -4,12 +4,12 @@
 // needs a second, buffer-only code path just for fuzzing.
 #include "core/errors.hpp"
 
+#include <unistd.h>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace crossroads::fuzz {
 
@@ -24,7 +24,8 @@ inline const std::filesystem::path& input_file(const uint8_t* data, size_t size,
         }
     };
     static const Scratch scratch{[&] {
-        std::filesystem::path dir = std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
+        std::filesystem::path dir =
+            std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
         return dir / ("crossroads-fuzz-" + std::to_string(getpid()) + "-" + name);
     }()};
     const std::filesystem::path& path = scratch.path;
@@ -44,4 +45,4 @@ int run(Read&& read) {
     return 0;
 }
 
-} // namespace crossroads::fuzz
+}  // namespace crossroads::fuzz

@@ -1,7 +1,7 @@
 // libFuzzer target: the mlp policy loader (lib/policy) on arbitrary bytes, then one forward pass
 // of whatever it accepted.
-#include "fuzz_input.hpp"
 #include "policy/mlp.hpp"
+#include "fuzz_input.hpp"
 
 #include <vector>
 

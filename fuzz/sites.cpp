@@ -1,6 +1,6 @@
 // libFuzzer target: the sites reader on arbitrary bytes.
-#include "fuzz_input.hpp"
 #include "sites/sites.hpp"
+#include "fuzz_input.hpp"
 
 using namespace crossroads;
 

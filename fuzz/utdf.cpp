@@ -1,6 +1,6 @@
 // libFuzzer target: the UTDF reader (lib/signals) on arbitrary bytes as a combined UTDF CSV file.
-#include "fuzz_input.hpp"
 #include "signals/utdf.hpp"
+#include "fuzz_input.hpp"
 
 using namespace crossroads;
 

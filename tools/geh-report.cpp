@@ -12,34 +12,40 @@
 namespace {
 double time_option(const std::string& text, const char* name) {
     auto t = crossroads::parse_time_of_day(text);
-    if (!t) throw crossroads::UsageError(std::string(name) + ": expected HH:MM, HH:MM:SS or seconds, got '" + text + "'");
+    if (!t)
+        throw crossroads::UsageError(std::string(name) + ": expected HH:MM, HH:MM:SS or seconds, got '" + text + "'");
     return *t;
 }
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     crossroads::handle_interrupts();  // first, before any thread exists
     crossroads::calib::GehReportConfig config;
     std::string begin, end;
     CLI::App app{"Simulate a scenario with SUMO and compare its turning counts with the observed counts (GEH)."};
-    app.add_option("--scenario", config.scenario, "scenario directory (net.net.xml, movements.csv, counts.csv, routes.rou.xml)")
+    app.add_option("--scenario", config.scenario,
+                   "scenario directory (net.net.xml, movements.csv, counts.csv, routes.rou.xml)")
         ->required();
     app.add_option("--out,-o", config.out, "report directory (default reports/<scenario name>)");
     // Ranges are checked by calib::validate, with the documented bounds in the message.
     app.add_option("--seeds", config.seeds, "number of seeds (runs), reported as mean and spread");
     app.add_option("--seed", config.seed, "first random seed");
     app.add_option("-b,--begin", begin, "start of the compared period (time of day; default: first count interval)");
-    app.add_option("-e,--end", end, "end of the compared period (time of day; default: end of the last count interval)");
-    app.add_option("--time-to-teleport", config.time_to_teleport, "SUMO's --time-to-teleport (s; -1 disables teleports)");
+    app.add_option("-e,--end", end,
+                   "end of the compared period (time of day; default: end of the last count interval)");
+    app.add_option("--time-to-teleport", config.time_to_teleport,
+                   "SUMO's --time-to-teleport (s; -1 disables teleports)");
     app.add_option("--drain", config.drain,
                    "s simulated after the period without counting, so late departures can still be inserted")
         ->capture_default_str();
     app.add_option("--min-share-geh5", config.acceptance.min_share_geh5,
                    "acceptance: least share of movement-intervals with GEH < 5");
     bool no_diagnosis = false;
-    app.add_flag("--no-diagnosis", no_diagnosis,
-                 "skip the diagnosis (insertion backlog, spill-back, unused lanes, teleports by cause; diagnosis.json)");
-    app.add_option("--max-total-geh", config.acceptance.max_total_geh, "acceptance: GEH of the total flow must be below this");
+    app.add_flag(
+        "--no-diagnosis", no_diagnosis,
+        "skip the diagnosis (insertion backlog, spill-back, unused lanes, teleports by cause; diagnosis.json)");
+    app.add_option("--max-total-geh", config.acceptance.max_total_geh,
+                   "acceptance: GEH of the total flow must be below this");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,7 +1,7 @@
 // mix: writes a scenario pack's mixed-traffic variants, one rv-XXX/ folder per RV rate.
+#include "mix/mix.hpp"
 #include "core/errors.hpp"
 #include "core/interrupt.hpp"
-#include "mix/mix.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -10,8 +10,9 @@
 int main(int argc, char** argv) {
     crossroads::handle_interrupts();  // first, before any thread exists
     crossroads::mix::MixConfig config;
-    CLI::App app{"mix: one rv-XXX/ folder (flows.rou.xml with vehicle types hv and rv, scenario.sumocfg) "
-                 "per robot-vehicle rate of a scenario pack; the RV share is exact per route and interval"};
+    CLI::App app{
+        "mix: one rv-XXX/ folder (flows.rou.xml with vehicle types hv and rv, scenario.sumocfg) "
+        "per robot-vehicle rate of a scenario pack; the RV share is exact per route and interval"};
     app.add_option("--scenario", config.scenario, "scenario pack directory (written by reconstruct)")->required();
     app.add_option("--rv-rates", config.rates, "RV shares in [0,1], whole percents, e.g. 0,0.05,0.1,1")
         ->required()

@@ -14,9 +14,10 @@ int main(int argc, char** argv) {
     experiments::PaperConfig config;
     std::vector<std::string> packs;
     std::string runs;
-    CLI::App app{"paper: runs the paper's experiments (Table 3, the congestion map, blackout, RV drop, V2V error) as eval "
-                 "sweeps and writes them beside the paper's numbers (docs/paper.md). Exit codes: 0 ok, 1 internal, "
-                 "2 usage, 3 input, 4 SUMO failed."};
+    CLI::App app{
+        "paper: runs the paper's experiments (Table 3, the congestion map, blackout, RV drop, V2V error) as eval "
+        "sweeps and writes them beside the paper's numbers (docs/paper.md). Exit codes: 0 ok, 1 internal, "
+        "2 usage, 3 input, 4 SUMO failed."};
     app.add_option("--pack", packs, "scenario packs (networks/NAME); the first also runs blackout, drop and V2V")
         ->expected(1, -1);
     app.add_option("-o,--out", config.out, "the report directory (reports/paper)");

@@ -1,9 +1,9 @@
 // reconstruct: a map and turning-movement counts in, a scenario directory out (README
 // "### reconstruct"). Only option parsing and exit codes here; the work is reconstruct::run.
+#include "reconstruct/reconstruct.hpp"
 #include "core/errors.hpp"
 #include "core/interrupt.hpp"
 #include "core/text.hpp"
-#include "reconstruct/reconstruct.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -21,7 +21,7 @@ double time_option(const std::string& name, const std::string& text) {
     return *seconds;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     crossroads::handle_interrupts();  // first, before any thread exists
@@ -31,12 +31,14 @@ int main(int argc, char** argv) {
     std::vector<std::string> extra_netconvert;
 
     auto* input = app.add_option_group("Input");
-    input->add_option("--map", config.map, "map: OpenStreetMap .osm/.osm.xml, road centre lines .geojson/.gpkg/.shp, or a .net.xml");
+    input->add_option("--map", config.map,
+                      "map: OpenStreetMap .osm/.osm.xml, road centre lines .geojson/.gpkg/.shp, or a .net.xml");
     input->add_option("-n,--net-file,--net", config.net_file, "an existing SUMO network, used as it is");
     std::vector<std::string> counts_paths;
-    input->add_option("--counts", counts_paths,
-                      "turning-movement counts: files or directories (repeatable; each file's layout from its "
-                      "contents: long or wide CSV, GRIDSMART .xls, Miovision TMC CSV)")
+    input
+        ->add_option("--counts", counts_paths,
+                     "turning-movement counts: files or directories (repeatable; each file's layout from its "
+                     "contents: long or wide CSV, GRIDSMART .xls, Miovision TMC CSV)")
         ->required();
     input->add_option("--sites", config.sites, "where the count sites are: intersection,junction | osm_node | lat,lon");
     input->add_option("--signals", config.signals,
@@ -66,8 +68,9 @@ int main(int argc, char** argv) {
     auto* processing = app.add_option_group("Processing");
     processing->add_option("--snap-radius", config.snap_radius, "metres: a lat/lon site snaps to a junction this near")
         ->capture_default_str();
-    processing->add_option("--netconvert-option", config.netconvert_options,
-                           "an extra netconvert argument (repeatable; also everything after --)")
+    processing
+        ->add_option("--netconvert-option", config.netconvert_options,
+                     "an extra netconvert argument (repeatable; also everything after --)")
         ->allow_extra_args(false);
     app.add_option("netconvert", extra_netconvert, "after --: extra netconvert arguments");
     // demand (lib/demand)
@@ -77,32 +80,41 @@ int main(int argc, char** argv) {
                                                        {"boundary", demand::Endpoints::boundary}};
     std::map<std::string, demand::Departures> departures{{"uniform", demand::Departures::uniform},
                                                          {"poisson", demand::Departures::poisson}};
-    demand_group->add_option("--router", config.demand.router, "fit (the de-duplicated route fit) or jtr (jtrrouter baseline)")
-        ->transform(CLI::CheckedTransformer(routers, CLI::ignore_case))->default_str("fit");
-    demand_group->add_option("--endpoints", config.demand.candidates.endpoints,
-                             "paper (main road from end to end, side streets from the upstream to the downstream "
-                             "intersection) or boundary (every route to the network's fringe)")
-        ->transform(CLI::CheckedTransformer(endpoints, CLI::ignore_case))->default_str("paper");
+    demand_group
+        ->add_option("--router", config.demand.router, "fit (the de-duplicated route fit) or jtr (jtrrouter baseline)")
+        ->transform(CLI::CheckedTransformer(routers, CLI::ignore_case))
+        ->default_str("fit");
+    demand_group
+        ->add_option("--endpoints", config.demand.candidates.endpoints,
+                     "paper (main road from end to end, side streets from the upstream to the downstream "
+                     "intersection) or boundary (every route to the network's fringe)")
+        ->transform(CLI::CheckedTransformer(endpoints, CLI::ignore_case))
+        ->default_str("paper");
     demand_group->add_option("--main-road", config.demand.candidates.main_road,
                              "name of the main road (part of the edge names); default: found from the counted chain");
-    demand_group->add_option("--departures", config.demand.departures, "uniform or poisson departures inside each interval")
-        ->transform(CLI::CheckedTransformer(departures, CLI::ignore_case))->default_str("uniform");
-    demand_group->add_option("--seed", config.demand.seed, "random seed (departures, jtrrouter)")->capture_default_str();
+    demand_group
+        ->add_option("--departures", config.demand.departures, "uniform or poisson departures inside each interval")
+        ->transform(CLI::CheckedTransformer(departures, CLI::ignore_case))
+        ->default_str("uniform");
+    demand_group->add_option("--seed", config.demand.seed, "random seed (departures, jtrrouter)")
+        ->capture_default_str();
     demand_group->add_flag("--driveway-left-turns", config.demand.candidates.driveway_left_turns,
                            "let routes turn left out of and into uncounted junctions (driveways); by default they "
                            "enter and leave there by right turns only");
     demand_group->add_flag("--travel-time-shift", config.demand.travel_time_shift,
                            "match a downstream count with vehicles that entered earlier by the free-flow travel time");
-    demand_group->add_option("--fit-penalty", config.demand.fit.penalty,
-                             "price per vehicle in the fit (breaks ties towards fewer, longer trips)")
+    demand_group
+        ->add_option("--fit-penalty", config.demand.fit.penalty,
+                     "price per vehicle in the fit (breaks ties towards fewer, longer trips)")
         ->capture_default_str();
     // calibration (lib/calib)
     auto* calibration_group = app.add_option_group("Calibration");
     calibration_group->add_option("--calibrate", config.calibrate_rounds,
                                   "up to K rounds of simulate, compare with the counts (GEH), correct the route flows");
-    calibration_group->add_flag("--crop-corridor", config.crop_corridor,
-                                "crop the net to the counted corridor (main road, side streets to their first junction, "
-                                "driveway stubs) before the demand");
+    calibration_group->add_flag(
+        "--crop-corridor", config.crop_corridor,
+        "crop the net to the counted corridor (main road, side streets to their first junction, "
+        "driveway stubs) before the demand");
 
     try {
         app.parse(argc, argv);
@@ -112,7 +124,8 @@ int main(int argc, char** argv) {
     }
     try {
         config.counts.paths.assign(counts_paths.begin(), counts_paths.end());
-        config.netconvert_options.insert(config.netconvert_options.end(), extra_netconvert.begin(), extra_netconvert.end());
+        config.netconvert_options.insert(config.netconvert_options.end(), extra_netconvert.begin(),
+                                         extra_netconvert.end());
         if (!begin.empty()) config.begin = time_option("-b/--begin", begin);
         if (!end.empty()) config.end = time_option("-e/--end", end);
         reconstruct::run(config);

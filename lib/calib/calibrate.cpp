@@ -36,7 +36,7 @@ std::vector<size_t> carried(const std::vector<std::string>& edges, const std::ve
     }
     return out;
 }
-} // namespace
+}  // namespace
 
 namespace {
 using Interval = counts::Interval;
@@ -97,11 +97,12 @@ void resample(const demand::RouteFile& routes, const std::vector<size_t>& vehicl
     for (long j = 0; j < extra; ++j) {
         auto v = routes.vehicles[vehicles.front()];
         v.id += ".c" + std::to_string(round) + "." + std::to_string(j);
-        v.depart = interval.begin + (static_cast<double>(j) + 0.5) * (interval.end - interval.begin) / static_cast<double>(extra);
+        v.depart = interval.begin +
+                   (static_cast<double>(j) + 0.5) * (interval.end - interval.begin) / static_cast<double>(extra);
         out.push_back(std::move(v));
     }
 }
-} // namespace
+}  // namespace
 
 demand::RouteFile correct_routes(const demand::RouteFile& routes, const std::vector<ComparisonRow>& rows,
                                  const std::vector<CountedMovement>& movements, double max_step, int round,
@@ -147,9 +148,11 @@ demand::RouteFile correct_routes(const demand::RouteFile& routes, const std::vec
             quotas.push_back(static_cast<double>(vehicles.size()) * factor_of(route, vehicles, interval));
         std::vector<long> n = demand::largest_remainder(quotas);
         size_t k = 0;
-        for (const auto& [route, vehicles] : by_route) resample(routes, vehicles, n[k++], interval, round, out.vehicles);
+        for (const auto& [route, vehicles] : by_route)
+            resample(routes, vehicles, n[k++], interval, round, out.vehicles);
     }
-    std::stable_sort(out.vehicles.begin(), out.vehicles.end(), [](const auto& a, const auto& b) { return a.depart < b.depart; });
+    std::stable_sort(out.vehicles.begin(), out.vehicles.end(),
+                     [](const auto& a, const auto& b) { return a.depart < b.depart; });
     return out;
 }
 
@@ -178,15 +181,14 @@ nlohmann::json round_json(const RoundFigures& r) {
         j["per_intersection"][site] = {{"share_geh_below_5", s.share_geh5}, {"mean_geh", s.mean_geh}};
     return j;
 }
-} // namespace
+}  // namespace
 
 nlohmann::json calibration_entry(const CalibrationResult& result) {
-    nlohmann::json j = {{"best_round", result.best_round}, {"passed", result.passed}, {"rounds", nlohmann::json::array()}};
+    nlohmann::json j = {
+        {"best_round", result.best_round}, {"passed", result.passed}, {"rounds", nlohmann::json::array()}};
     for (const auto& r : result.rounds) j["rounds"].push_back(round_json(r));
     return j;
 }
-
-
 
 namespace {
 RoundFigures round_figures(int round, const Report& report) {
@@ -217,7 +219,7 @@ void record_rounds(const CalibrateOptions& options, const CalibrationResult& res
     entry["routes_before"] = {{"file", original.filename().string()}, {"sha256", sha256_file(original.string())}};
     write_file_atomic(scenario.paths.manifest(), manifest.dump(2) + "\n");
 }
-} // namespace
+}  // namespace
 
 CalibrationResult calibrate(const CalibrateOptions& options) {
     if (options.rounds < 0) throw UsageError("--calibrate needs a number of rounds >= 0");
@@ -265,4 +267,4 @@ CalibrationResult calibrate(const CalibrateOptions& options, Scenario& scenario)
     return result;
 }
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

@@ -20,16 +20,16 @@
 namespace crossroads::calib {
 
 struct CalibrateOptions {
-    int rounds = 3;            // K: corrections at most; K + 1 simulations at most
-    GehReportConfig report;    // scenario, seeds, period, acceptance
-    double max_step = 2.0;     // largest factor by which one route-interval changes per round
+    int rounds = 3;          // K: corrections at most; K + 1 simulations at most
+    GehReportConfig report;  // scenario, seeds, period, acceptance
+    double max_step = 2.0;   // largest factor by which one route-interval changes per round
 };
 
 struct RoundFigures {
-    int round = 0;                 // 0 = the route file as given
+    int round = 0;  // 0 = the route file as given
     Statistics overall;
     std::vector<std::pair<std::string, Statistics>> per_intersection;
-    RunStats run;                  // first seed's run
+    RunStats run;  // first seed's run
     double route_vehicles = 0;
     Verdict verdict;
 };
@@ -50,8 +50,8 @@ struct CalibrationResult {
 // on the Chattanooga corridor, growing under-served routes then only lengthened the backlog and
 // the queues, round after round, while shrinking over-served ones relieves them).
 demand::RouteFile correct_routes(const demand::RouteFile& routes, const std::vector<ComparisonRow>& rows,
-                         const std::vector<CountedMovement>& movements, double max_step, int round,
-                         const std::unordered_set<std::string>* inserted = nullptr, bool allow_growth = true);
+                                 const std::vector<CountedMovement>& movements, double max_step, int round,
+                                 const std::unordered_set<std::string>* inserted = nullptr, bool allow_growth = true);
 
 // Runs the loop on the scenario directory in place. Prints one line per round on stderr.
 CalibrationResult calibrate(const CalibrateOptions& options);
@@ -64,4 +64,4 @@ CalibrationResult calibrate(const CalibrateOptions& options, Scenario& scenario)
 // The rounds (the manifest's "calibration" entry, without the options).
 nlohmann::json calibration_entry(const CalibrationResult& result);
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

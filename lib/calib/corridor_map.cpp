@@ -80,9 +80,10 @@ report::MapPolyline to_map(const Polyline& line) {
     return out;
 }
 
-} // namespace
+}  // namespace
 
-MapGeometry map_geometry(const net::Network& net, const movements::MovementTable& movements, const DiagnosisPlan& plan) {
+MapGeometry map_geometry(const net::Network& net, const movements::MovementTable& movements,
+                         const DiagnosisPlan& plan) {
     MapGeometry map;
     map.bounds = {1e300, 1e300, -1e300, -1e300};
     std::set<std::pair<std::string, std::string>> drawn;
@@ -107,7 +108,9 @@ MapGeometry map_geometry(const net::Network& net, const movements::MovementTable
     return map;
 }
 
-const char* geh_colour(double geh) { return geh < 5 ? "#2ca02c" : geh < 10 ? "#f0a202" : "#d62728"; }
+const char* geh_colour(double geh) {
+    return geh < 5 ? "#2ca02c" : geh < 10 ? "#f0a202" : "#d62728";
+}
 
 std::string corridor_map_svg(const MapGeometry& map, const std::vector<ComparisonRow>& rows,
                              const std::vector<std::string>& spillback_edges) {
@@ -127,8 +130,8 @@ std::string corridor_map_svg(const MapGeometry& map, const std::vector<Compariso
             if (r.whole_period && r.intersection == key.first && r.approach == key.second) {
                 worst = std::max(worst, r.geh());
                 char b[160];
-                std::snprintf(b, sizeof b, " %c observed %.0f, simulated %.0f veh/h, GEH %.2f;", r.movement, r.observed_hourly(),
-                              r.simulated_hourly(), r.geh());
+                std::snprintf(b, sizeof b, " %c observed %.0f, simulated %.0f veh/h, GEH %.2f;", r.movement,
+                              r.observed_hourly(), r.simulated_hourly(), r.geh());
                 title += b;
             }
         report::MapPath p{{}, geh_colour(worst), 6, 1, "approach", title};
@@ -148,4 +151,4 @@ std::string corridor_map_svg(const MapGeometry& map, const std::vector<Compariso
     return report::svg_map(paths, labels, o);
 }
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

@@ -18,11 +18,12 @@ namespace crossroads::calib {
 using Polyline = std::vector<net::Point>;
 
 struct MapGeometry {
-    std::array<double, 4> bounds{};                // xmin, ymin, xmax, ymax shown
-    std::vector<Polyline> roads;                   // passenger edges inside the bounds (background)
-    std::map<std::pair<std::string, std::string>, std::vector<Polyline>> approaches;  // (site, approach) -> its stop-line stretch
-    std::map<std::string, Polyline> link_edges;    // every edge of a watched link
-    std::map<std::string, net::Point> sites;       // site -> its junction's position
+    std::array<double, 4> bounds{};  // xmin, ymin, xmax, ymax shown
+    std::vector<Polyline> roads;     // passenger edges inside the bounds (background)
+    std::map<std::pair<std::string, std::string>, std::vector<Polyline>>
+        approaches;                              // (site, approach) -> its stop-line stretch
+    std::map<std::string, Polyline> link_edges;  // every edge of a watched link
+    std::map<std::string, net::Point> sites;     // site -> its junction's position
     bool empty() const { return sites.empty(); }
 };
 
@@ -36,4 +37,4 @@ const char* geh_colour(double geh);
 std::string corridor_map_svg(const MapGeometry& map, const std::vector<ComparisonRow>& rows,
                              const std::vector<std::string>& spillback_edges);
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

@@ -26,7 +26,7 @@ int gap_between(const net::Network& net, const std::string& from, const std::str
     }
     return -1;
 }
-} // namespace
+}  // namespace
 
 std::vector<CountedMovement> counted_movements(const net::Network& net, const movements::MovementTable& movements,
                                                const std::string& movements_file) {
@@ -122,6 +122,8 @@ void MovementCounter::record(const std::string& from, const std::string& to, dou
     m_events += counted;
 }
 
-void MovementCounter::forget(const std::string& vehicle) { m_vehicles.erase(vehicle); }
+void MovementCounter::forget(const std::string& vehicle) {
+    m_vehicles.erase(vehicle);
+}
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

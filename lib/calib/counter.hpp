@@ -72,8 +72,8 @@ private:
     };
     struct VehicleState {
         Route route;
-        int route_index = 0;     // route[route_index] is the last normal edge reached
-        double left_at = -1;     // when it left route[route_index] (first step on an internal lane), or -1
+        int route_index = 0;           // route[route_index] is the last normal edge reached
+        double left_at = -1;           // when it left route[route_index] (first step on an internal lane), or -1
         std::vector<Passage> history;  // normal edges left, most recent last
     };
     void step(VehicleState& state, const Position& position, double time);
@@ -90,4 +90,4 @@ private:
     double m_now = 0;
 };
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

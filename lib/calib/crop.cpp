@@ -5,9 +5,9 @@
 #include "demand/graph.hpp"
 #include "sumo/tools.hpp"
 
+#include <unistd.h>
 #include <algorithm>
 #include <map>
-#include <unistd.h>
 
 namespace crossroads::calib {
 namespace fs = std::filesystem;
@@ -61,9 +61,10 @@ void follow(const net::Network& net, const std::string& edge, bool upstream, con
         e = next;
     }
 }
-} // namespace
+}  // namespace
 
-CropResult corridor_edges(const net::Network& net, const movements::MovementTable& movements, const CropOptions& options) {
+CropResult corridor_edges(const net::Network& net, const movements::MovementTable& movements,
+                          const CropOptions& options) {
     CropResult r;
     std::set<std::string> sites;
     for (const auto& m : movements.rows) {
@@ -137,4 +138,4 @@ CropResult crop_to_corridor(const net::Network& net, const movements::MovementTa
     return r;
 }
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

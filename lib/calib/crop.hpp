@@ -30,20 +30,21 @@ struct CropOptions {
     // Measured on Chattanooga: a 14 m entry edge west of the first signal could insert only
     // about half of its 890 veh/h, because the signal's queue covers the insertion point.
     double min_entry_length = 250;
-    bool stubs = true;             // entry/exit stubs at uncounted junctions on the links
+    bool stubs = true;  // entry/exit stubs at uncounted junctions on the links
 };
 
 struct CropResult {
-    std::set<std::string> kept;     // edge ids
-    std::set<std::string> stubs;    // of which entry/exit stubs
-    size_t links = 0;               // site-to-site paths found
+    std::set<std::string> kept;   // edge ids
+    std::set<std::string> stubs;  // of which entry/exit stubs
+    size_t links = 0;             // site-to-site paths found
 };
 
 // Which edges to keep (no files written).
-CropResult corridor_edges(const net::Network& net, const movements::MovementTable& movements, const CropOptions& options = {});
+CropResult corridor_edges(const net::Network& net, const movements::MovementTable& movements,
+                          const CropOptions& options = {});
 
 // Writes the cropped network to `out_net` with netconvert (--keep-edges.input-file).
 CropResult crop_to_corridor(const net::Network& net, const movements::MovementTable& movements,
                             const std::filesystem::path& out_net, const CropOptions& options = {});
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

@@ -50,9 +50,11 @@ std::string between(const std::string& text, const std::string& open, char close
     return end == std::string::npos ? "" : text.substr(at, end - at);
 }
 
-std::string minutes(double seconds) { return format_fixed(seconds / 60, 1) + " min"; }
+std::string minutes(double seconds) {
+    return format_fixed(seconds / 60, 1) + " min";
+}
 
-} // namespace
+}  // namespace
 
 Link link_through(const net::Network& net, const std::string& edge) {
     Link link;
@@ -60,8 +62,8 @@ Link link_through(const net::Network& net, const std::string& edge) {
     if (!start) return link;
     std::vector<const net::Edge*> chain{start};
     std::set<const net::Edge*> seen{start};
-    for (const auto* up = continuation(net, *start, true); up && seen.insert(up).second && chain.size() < max_link_edges;
-         up = continuation(net, *up, true))
+    for (const auto* up = continuation(net, *start, true);
+         up && seen.insert(up).second && chain.size() < max_link_edges; up = continuation(net, *up, true))
         chain.insert(chain.begin(), up);
     for (const auto* down = continuation(net, *start, false);
          down && seen.insert(down).second && chain.size() < max_link_edges; down = continuation(net, *down, false))
@@ -97,7 +99,8 @@ DiagnosisPlan plan_diagnosis(const net::Network& net, const std::vector<CountedM
     return plan;
 }
 
-std::vector<size_t> movements_on_route(const std::vector<std::string>& route, const std::vector<CountedMovement>& movements) {
+std::vector<size_t> movements_on_route(const std::vector<std::string>& route,
+                                       const std::vector<CountedMovement>& movements) {
     std::vector<size_t> out;
     for (size_t m = 0; m < movements.size(); ++m)
         for (size_t k = 0; k < route.size(); ++k) {
@@ -133,8 +136,10 @@ std::vector<Teleport> parse_teleports(const std::string& log) {
 }
 
 void EpisodeTracker::sample(bool on, double time, double period) {
-    if (on && m_on) m_episodes.back().end = time + period;
-    else if (on) m_episodes.push_back({time, time + period});
+    if (on && m_on)
+        m_episodes.back().end = time + period;
+    else if (on)
+        m_episodes.push_back({time, time + period});
     m_on = on;
 }
 
@@ -184,9 +189,11 @@ SiteEvidence evidence_of(const DiagnosisPlan& plan, const std::vector<const Comp
 void add_site_findings(IntersectionDiagnosis& site, const DiagnosisPlan& plan, const RunDiagnosis& run,
                        const SiteEvidence& ev, const std::vector<const ComparisonRow*>& rows) {
     for (size_t k : ev.approach_links)
-        if (k < plan.links.size() && !run.spillbacks[k].empty()) site.spillbacks.push_back(spillback_of(plan.links[k], run.spillbacks[k]));
+        if (k < plan.links.size() && !run.spillbacks[k].empty())
+            site.spillbacks.push_back(spillback_of(plan.links[k], run.spillbacks[k]));
     for (size_t k : ev.exit_links)
-        if (k < plan.links.size() && !run.spillbacks[k].empty()) site.exits_blocked.push_back(spillback_of(plan.links[k], run.spillbacks[k]));
+        if (k < plan.links.size() && !run.spillbacks[k].empty())
+            site.exits_blocked.push_back(spillback_of(plan.links[k], run.spillbacks[k]));
     std::set<std::string> from_edges;
     for (const auto* r : rows) from_edges.insert(r->from_edge);
     for (const auto& lane : run.lanes) {
@@ -224,10 +231,12 @@ void explain(MovementFinding& f, const DiagnosisPlan& plan, const RunDiagnosis& 
         f.reasons.push_back(why);
     };
     if (f.simulated_hourly > f.observed_hourly) {
-        add("too-many-routed", "more vehicles simulated than counted: the demand routes too many through this movement");
+        add("too-many-routed",
+            "more vehicles simulated than counted: the demand routes too many through this movement");
         return;
     }
-    if (auto it = run.never_inserted_by_movement.find({f.from_edge, f.to_edge}); it != run.never_inserted_by_movement.end()) {
+    if (auto it = run.never_inserted_by_movement.find({f.from_edge, f.to_edge});
+        it != run.never_inserted_by_movement.end()) {
         long n = 0;
         for (const auto& [entry, k] : it->second) n += k;
         add("insertion-backlog", std::to_string(n) + " of its vehicles were never inserted, waiting at entry " +
@@ -238,33 +247,37 @@ void explain(MovementFinding& f, const DiagnosisPlan& plan, const RunDiagnosis& 
     for (const auto& s : site.spillbacks)
         if (approach && s.edge == approach->edges.front() && s.seconds >= o.min_spillback_seconds)
             add("spill-back", "the queue on " + f.from_edge + " reached back to " +
-                                  (s.at_fringe ? "the network's edge at " + s.edge : "junction " + s.blocked_junction + " (edge " + s.edge + ")") +
+                                  (s.at_fringe ? "the network's edge at " + s.edge
+                                               : "junction " + s.blocked_junction + " (edge " + s.edge + ")") +
                                   " for " + minutes(s.seconds) + " from " + format_time_of_day(s.first) + " (longest " +
                                   minutes(s.longest) + ")" +
                                   ": this approach cannot discharge its demand (green time or lanes)");
     size_t exit_link = link_of(plan, f.to_edge);
     for (const auto& s : site.exits_blocked)
-        if (exit_link < plan.links.size() && s.edge == plan.links[exit_link].edges.front() && s.seconds >= o.min_spillback_seconds)
+        if (exit_link < plan.links.size() && s.edge == plan.links[exit_link].edges.front() &&
+            s.seconds >= o.min_spillback_seconds)
             add("exit-blocked", "exit " + f.to_edge + " was full for " + minutes(s.seconds) + " from " +
                                     format_time_of_day(s.first) + " (longest " + minutes(s.longest) +
-                                    "): the queue of junction " + s.queue_junction +
-                                    " reached back into this one");
+                                    "): the queue of junction " + s.queue_junction + " reached back into this one");
     long teleports = 0;
     for (const auto& [lane, n] : site.teleport_lanes)
         if (edge_of_lane(lane) == f.from_edge || edge_of_lane(lane) == f.to_edge) teleports += n;
     if (teleports > 0)
-        add("teleports", std::to_string(teleports) + " vehicles teleported on its approach or exit lanes (vehicles stuck " +
+        add("teleports", std::to_string(teleports) +
+                             " vehicles teleported on its approach or exit lanes (vehicles stuck " +
                              "for the time-to-teleport: gridlock or a missing connection)");
     for (const auto& lane : site.unused_lanes)
         if (lane.edge == f.from_edge)
-            add("unused-lane", "lane " + lane.lane + " was never used while its neighbours queued: its connections do " +
+            add("unused-lane", "lane " + lane.lane +
+                                   " was never used while its neighbours queued: its connections do " +
                                    "not serve the movements that queue (lane arrows or lane count)");
     if (f.causes.empty())
-        add("too-few-routed", "no backlog, spill-back or teleport on its approach or exit: fewer vehicles were routed "
-                              "through this movement than counted (the demand fit)");
+        add("too-few-routed",
+            "no backlog, spill-back or teleport on its approach or exit: fewer vehicles were routed "
+            "through this movement than counted (the demand fit)");
 }
 
-} // namespace
+}  // namespace
 
 Diagnosis diagnose(const DiagnosisPlan& plan, const RunDiagnosis& run, const std::vector<ComparisonRow>& rows,
                    const DiagnosisOptions& options) {
@@ -297,8 +310,8 @@ Diagnosis diagnose(const DiagnosisPlan& plan, const RunDiagnosis& run, const std
             f.simulated_hourly = w->simulated_hourly();
             f.geh = w->geh();
             for (const auto& r : rows)
-                if (!r.whole_period && r.intersection == name && r.from_edge == w->from_edge && r.to_edge == w->to_edge &&
-                    r.approach == w->approach && r.movement == w->movement) {
+                if (!r.whole_period && r.intersection == name && r.from_edge == w->from_edge &&
+                    r.to_edge == w->to_edge && r.approach == w->approach && r.movement == w->movement) {
                     ++f.intervals;
                     f.failing_intervals += r.geh() >= 5;
                 }
@@ -306,10 +319,11 @@ Diagnosis diagnose(const DiagnosisPlan& plan, const RunDiagnosis& run, const std
             explain(f, plan, run, site, options);
             site.failing.push_back(std::move(f));
         }
-        std::stable_sort(site.failing.begin(), site.failing.end(), [](const auto& a, const auto& b) { return a.geh > b.geh; });
+        std::stable_sort(site.failing.begin(), site.failing.end(),
+                         [](const auto& a, const auto& b) { return a.geh > b.geh; });
         d.intersections.push_back(std::move(site));
     }
     return d;
 }
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

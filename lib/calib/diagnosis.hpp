@@ -28,7 +28,7 @@ struct Link {
     std::vector<std::string> edges;  // upstream first; the last one ends at to_junction
     std::string from_junction;       // the upstream end
     std::string to_junction;
-    bool from_fringe = false;        // nothing enters from_junction but this road's reverse: an entry
+    bool from_fringe = false;  // nothing enters from_junction but this road's reverse: an entry
 };
 
 // What the probe watches in a run, derived from the net and the counted movements.
@@ -44,7 +44,8 @@ DiagnosisPlan plan_diagnosis(const net::Network& net, const std::vector<CountedM
 Link link_through(const net::Network& net, const std::string& edge);
 
 // Indices of the movements a route makes (from_edge then, at most gap edges later, to_edge).
-std::vector<size_t> movements_on_route(const std::vector<std::string>& route, const std::vector<CountedMovement>& movements);
+std::vector<size_t> movements_on_route(const std::vector<std::string>& route,
+                                       const std::vector<CountedMovement>& movements);
 
 struct DiagnosisOptions {
     double sample_period = 5;    // s between queue samples (spill-back, queued lanes)
@@ -75,8 +76,8 @@ struct Teleport {
 struct LaneUse {
     std::string lane;
     std::string edge;
-    bool used = false;         // a vehicle was on it at some step
-    long queued_samples = 0;   // samples with at least min_queue_vehicles halted
+    bool used = false;        // a vehicle was on it at some step
+    long queued_samples = 0;  // samples with at least min_queue_vehicles halted
     long max_halting = 0;
 };
 
@@ -113,11 +114,11 @@ private:
 // --- the diagnosis --------------------------------------------------------------------------
 
 struct SpillBack {
-    std::string edge;           // the link's top edge (leaving the blocked junction)
+    std::string edge;  // the link's top edge (leaving the blocked junction)
     std::vector<std::string> edges;
-    std::string blocked_junction;   // where the queue reached back to (the link's upstream end)
-    std::string queue_junction;     // the junction whose queue it is (the link's downstream end)
-    bool at_fringe = false;         // the queue reached the network's edge: insertion backs up
+    std::string blocked_junction;  // where the queue reached back to (the link's upstream end)
+    std::string queue_junction;    // the junction whose queue it is (the link's downstream end)
+    bool at_fringe = false;        // the queue reached the network's edge: insertion backs up
     double first = 0;
     double seconds = 0;
     double longest = 0;
@@ -143,13 +144,13 @@ struct MovementFinding {
 struct IntersectionDiagnosis {
     std::string site;
     std::string junction;
-    std::vector<SpillBack> spillbacks;       // approach queues that reached the upstream junction
-    std::vector<SpillBack> exits_blocked;    // downstream queues that reached back into this junction
-    std::vector<LaneUse> unused_lanes;       // never used while a neighbour queued
-    std::map<std::string, long> teleports;   // cause -> teleports on its approach and exit links
+    std::vector<SpillBack> spillbacks;           // approach queues that reached the upstream junction
+    std::vector<SpillBack> exits_blocked;        // downstream queues that reached back into this junction
+    std::vector<LaneUse> unused_lanes;           // never used while a neighbour queued
+    std::map<std::string, long> teleports;       // cause -> teleports on its approach and exit links
     std::map<std::string, long> teleport_lanes;  // lane -> teleports there
-    long never_inserted = 0;                 // vehicles of its counted movements never inserted
-    std::vector<MovementFinding> failing;    // worst GEH first
+    long never_inserted = 0;                     // vehicles of its counted movements never inserted
+    std::vector<MovementFinding> failing;        // worst GEH first
 };
 
 struct Diagnosis {
@@ -174,4 +175,4 @@ std::string diagnosis_html(const IntersectionDiagnosis& site);
 std::string diagnosis_summary_markdown(const Diagnosis& diagnosis);
 std::string diagnosis_summary_html(const Diagnosis& diagnosis);
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

@@ -16,9 +16,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int queued = 60;              // cars waiting at the red
-constexpr size_t first_counted = 4;     // 0-based: the 5th car, after the start-up loss
-constexpr size_t last_counted = 39;     // the 40th
+constexpr int queued = 60;           // cars waiting at the red
+constexpr size_t first_counted = 4;  // 0-based: the 5th car, after the start-up loss
+constexpr size_t last_counted = 39;  // the 40th
 
 // The test road: A -> B (600 m, signal at B) -> C, one lane; built once per directory.
 fs::path test_net(const fs::path& dir, double speed) {
@@ -29,26 +29,29 @@ fs::path test_net(const fs::path& dir, double speed) {
     write_file_atomic(dir / "queue.nod.xml",
                       "<nodes>\n    <node id=\"A\" x=\"0\" y=\"0\"/>\n    <node id=\"B\" x=\"600\" y=\"0\" "
                       "type=\"traffic_light\"/>\n    <node id=\"C\" x=\"900\" y=\"0\"/>\n</nodes>\n");
-    write_file_atomic(dir / "queue.edg.xml", std::string("<edges>\n    <edge id=\"AB\" from=\"A\" to=\"B\" numLanes=\"1\" speed=\"") +
-                                                 speed_text + "\"/>\n    <edge id=\"BC\" from=\"B\" to=\"C\" numLanes=\"1\" speed=\"" +
-                                                 speed_text + "\"/>\n</edges>\n");
+    write_file_atomic(dir / "queue.edg.xml",
+                      std::string("<edges>\n    <edge id=\"AB\" from=\"A\" to=\"B\" numLanes=\"1\" speed=\"") +
+                          speed_text + "\"/>\n    <edge id=\"BC\" from=\"B\" to=\"C\" numLanes=\"1\" speed=\"" +
+                          speed_text + "\"/>\n</edges>\n");
     write_file_atomic(dir / "queue.add.xml",
                       "<additional>\n    <tlLogic id=\"B\" type=\"static\" programID=\"queue\" offset=\"0\">\n"
                       "        <phase duration=\"200\" state=\"r\"/>\n        <phase duration=\"400\" state=\"G\"/>\n"
                       "    </tlLogic>\n</additional>\n");
     fs::path tmp = dir / "queue.tmp.net.xml";
-    sumo::run_tool("netconvert", {"--node-files", (dir / "queue.nod.xml").string(), "--edge-files",
-                                  (dir / "queue.edg.xml").string(), "--output-file", tmp.string(), "--no-warnings", "true"});
+    sumo::run_tool("netconvert",
+                   {"--node-files", (dir / "queue.nod.xml").string(), "--edge-files", (dir / "queue.edg.xml").string(),
+                    "--output-file", tmp.string(), "--no-warnings", "true"});
     fs::rename(tmp, net);
     return net;
 }
 
-} // namespace
+}  // namespace
 
 double measure_saturation_flow(double sigma, const fs::path& work_dir, const SaturationOptions& options) {
     fs::path net = test_net(work_dir, options.speed);
     std::string routes = "<routes>\n    <vType id=\"DEFAULT_VEHTYPE\" sigma=\"" + report::csv_number(sigma, 4) +
-                         "\"/>\n    <route id=\"r\" edges=\"AB BC\"/>\n    <flow id=\"f\" route=\"r\" begin=\"0\" end=\"190\" number=\"" +
+                         "\"/>\n    <route id=\"r\" edges=\"AB BC\"/>\n    <flow id=\"f\" route=\"r\" begin=\"0\" "
+                         "end=\"190\" number=\"" +
                          std::to_string(queued) + "\" departLane=\"best\" departSpeed=\"max\"/>\n</routes>\n";
     fs::path route_file = work_dir / "queue.rou.xml", out = work_dir / "queue.vehroute.xml";
     write_file_atomic(route_file, routes);
@@ -56,8 +59,8 @@ double measure_saturation_flow(double sigma, const fs::path& work_dir, const Sat
     for (int seed : options.seeds) {
         sumo::run_tool("sumo", {"--net-file", net.string(), "--route-files", route_file.string(), "--additional-files",
                                 (work_dir / "queue.add.xml").string(), "--end", "600", "--seed", std::to_string(seed),
-                                "--vehroute-output", out.string(), "--vehroute-output.exit-times", "true", "--no-step-log",
-                                "true", "--no-warnings", "true"});
+                                "--vehroute-output", out.string(), "--vehroute-output.exit-times", "true",
+                                "--no-step-log", "true", "--no-warnings", "true"});
         pugi::xml_document doc;
         if (!doc.load_file(out.c_str())) throw Error("cannot read " + out.string());
         std::vector<double> exits;  // leaving AB: the stop line
@@ -65,8 +68,10 @@ double measure_saturation_flow(double sigma, const fs::path& work_dir, const Sat
             if (auto times = split(v.child("route").attribute("exitTimes").as_string(), ' '); !times.empty())
                 if (auto t = parse_double(times.front())) exits.push_back(*t);
         std::sort(exits.begin(), exits.end());
-        if (exits.size() <= last_counted) throw Error("the saturation-flow test discharged only " + std::to_string(exits.size()) + " cars");
-        double headway = (exits[last_counted] - exits[first_counted]) / static_cast<double>(last_counted - first_counted);
+        if (exits.size() <= last_counted)
+            throw Error("the saturation-flow test discharged only " + std::to_string(exits.size()) + " cars");
+        double headway =
+            (exits[last_counted] - exits[first_counted]) / static_cast<double>(last_counted - first_counted);
         sum += 3600.0 / headway;
     }
     return sum / static_cast<double>(options.seeds.size());
@@ -76,7 +81,8 @@ DriverCalibration calibrate_sigma(double target_flow, const fs::path& work_dir, 
     DriverCalibration c;
     c.target = target_flow;
     double lo = 0, hi = 1;
-    double at_lo = measure_saturation_flow(lo, work_dir, options), at_hi = measure_saturation_flow(hi, work_dir, options);
+    double at_lo = measure_saturation_flow(lo, work_dir, options),
+           at_hi = measure_saturation_flow(hi, work_dir, options);
     if (target_flow >= at_lo || target_flow <= at_hi) {
         c.clamped = true;
         c.sigma = target_flow >= at_lo ? lo : hi;
@@ -96,4 +102,4 @@ std::string default_vtype_xml(const DriverCalibration& calibration) {
     return "<vType id=\"DEFAULT_VEHTYPE\" sigma=\"" + report::csv_number(calibration.sigma, 3) + "\"/>";
 }
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

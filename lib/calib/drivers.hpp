@@ -22,18 +22,19 @@ namespace crossroads::calib {
 struct SaturationOptions {
     double speed = net::kDefaultSpeed;  // m/s, the road's limit
     std::vector<int> seeds{1, 2, 3};
-    int iterations = 8;            // bisection steps (sigma to within 1/256)
+    int iterations = 8;  // bisection steps (sigma to within 1/256)
 };
 
 // Queue discharge rate (veh/h per lane) of SUMO's default car with this sigma. Runs netconvert
 // and sumo in `work_dir` (created; left for inspection).
-double measure_saturation_flow(double sigma, const std::filesystem::path& work_dir, const SaturationOptions& options = {});
+double measure_saturation_flow(double sigma, const std::filesystem::path& work_dir,
+                               const SaturationOptions& options = {});
 
 struct DriverCalibration {
-    double target = 0;    // veh/h per lane
+    double target = 0;  // veh/h per lane
     double sigma = 0.5;
-    double measured = 0;  // the flow at `sigma`
-    bool clamped = false; // the target lies outside what sigma in [0, 1] reaches
+    double measured = 0;   // the flow at `sigma`
+    bool clamped = false;  // the target lies outside what sigma in [0, 1] reaches
 };
 
 DriverCalibration calibrate_sigma(double target_flow, const std::filesystem::path& work_dir,
@@ -42,4 +43,4 @@ DriverCalibration calibrate_sigma(double target_flow, const std::filesystem::pat
 // The vType element that applies a calibration to every vehicle without a type of its own.
 std::string default_vtype_xml(const DriverCalibration& calibration);
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

@@ -15,7 +15,9 @@ double SimulatedCounts::get(const std::string& from_edge, const std::string& to_
     return jt == it->second.end() ? 0 : jt->second;
 }
 
-std::string ComparisonRow::label() const { return intersection + " " + approach + " " + std::string(1, movement); }
+std::string ComparisonRow::label() const {
+    return intersection + " " + approach + " " + std::string(1, movement);
+}
 
 namespace {
 void mean_and_sd(const std::vector<double>& values, double& mean, double& sd) {
@@ -29,7 +31,7 @@ void mean_and_sd(const std::vector<double>& values, double& mean, double& sd) {
     for (double v : values) ss += (v - mean) * (v - mean);
     sd = std::sqrt(ss / static_cast<double>(values.size() - 1));  // sample standard deviation
 }
-} // namespace
+}  // namespace
 
 std::vector<ComparisonRow> compare(const movements::MovementTable& movements, const counts::Table& period,
                                    const std::vector<SimulatedCounts>& simulated) {
@@ -133,4 +135,4 @@ Statistics statistics(const std::vector<ComparisonRow>& rows, const std::string&
     return s;
 }
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

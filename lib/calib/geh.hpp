@@ -30,9 +30,9 @@ struct ComparisonRow {
     std::string to_edge;
     double begin = 0;
     double end = 0;
-    double observed = 0;       // vehicles in [begin, end)
-    double simulated = 0;      // vehicles (mean over seeds)
-    double simulated_sd = 0;   // standard deviation over seeds (0 with one seed)
+    double observed = 0;      // vehicles in [begin, end)
+    double simulated = 0;     // vehicles (mean over seeds)
+    double simulated_sd = 0;  // standard deviation over seeds (0 with one seed)
     bool whole_period = false;
 
     double hours() const { return (end - begin) / 3600.0; }
@@ -75,4 +75,4 @@ struct Statistics {
 // one intersection only.
 Statistics statistics(const std::vector<ComparisonRow>& rows, const std::string& intersection = "");
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

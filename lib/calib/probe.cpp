@@ -111,7 +111,8 @@ void DiagnosisProbe::finish() {
         auto [it, fresh] = moves_of.try_emplace(libsumo::Vehicle::getRouteID(id));
         if (fresh) it->second = movements_on_route(*route, m_plan.movements);
         for (size_t m : it->second)
-            ++m_run.never_inserted_by_movement[{m_plan.movements[m].from_edge, m_plan.movements[m].to_edge}][route->front()];
+            ++m_run.never_inserted_by_movement[{m_plan.movements[m].from_edge, m_plan.movements[m].to_edge}]
+                                              [route->front()];
     }
 }
 
@@ -122,4 +123,4 @@ RunDiagnosis DiagnosisProbe::result(const std::filesystem::path& log, long seed)
     return std::move(m_run);
 }
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

@@ -44,10 +44,10 @@ private:
     DiagnosisOptions m_options;
     RouteOf m_route_of;
     std::vector<std::vector<std::vector<WatchedLane>>> m_link_lanes;  // link -> edge -> lanes
-    std::vector<EpisodeTracker> m_trackers;                          // per link
+    std::vector<EpisodeTracker> m_trackers;                           // per link
     RunDiagnosis m_run;
     double m_next_sample = -1;
     double m_next_backlog = -1;
 };
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

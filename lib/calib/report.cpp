@@ -1,8 +1,8 @@
 #include "calib/report.hpp"
 
 #include "core/errors.hpp"
-#include "core/ranges.hpp"
 #include "core/output.hpp"
+#include "core/ranges.hpp"
 #include "core/scenario.hpp"
 #include "core/text.hpp"
 #include "demand/vehicles.hpp"
@@ -13,13 +13,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 
 namespace crossroads::calib {
 namespace fs = std::filesystem;
@@ -47,8 +47,12 @@ Verdict judge(const Statistics& s, const Acceptance& a) {
 
 namespace {
 
-std::string pct(double share) { return format_percent(share, 1); }
-std::string fixed(double v, int decimals = 2) { return format_fixed(v, decimals); }
+std::string pct(double share) {
+    return format_percent(share, 1);
+}
+std::string fixed(double v, int decimals = 2) {
+    return format_fixed(v, decimals);
+}
 
 nlohmann::json stats_json(const Statistics& s) {
     return {{"movement_intervals", s.movement_intervals},
@@ -69,12 +73,18 @@ nlohmann::json stats_json(const Statistics& s) {
 }
 
 nlohmann::json run_json(const RunStats& r) {
-    return {{"seed", r.seed},           {"loaded", r.loaded},
-            {"inserted", r.inserted},   {"running_at_end", r.running},
-            {"backlog", r.backlog},     {"teleports", r.teleports},
-            {"arrived", r.arrived},     {"mean_route_length_m", r.mean_route_length},
-            {"mean_time_loss_s", r.mean_time_loss}, {"mean_duration_s", r.mean_duration},
-            {"wall_seconds", r.wall_seconds}, {"steps_per_second", r.steps_per_second}};
+    return {{"seed", r.seed},
+            {"loaded", r.loaded},
+            {"inserted", r.inserted},
+            {"running_at_end", r.running},
+            {"backlog", r.backlog},
+            {"teleports", r.teleports},
+            {"arrived", r.arrived},
+            {"mean_route_length_m", r.mean_route_length},
+            {"mean_time_loss_s", r.mean_time_loss},
+            {"mean_duration_s", r.mean_duration},
+            {"wall_seconds", r.wall_seconds},
+            {"steps_per_second", r.steps_per_second}};
 }
 
 struct Spread {
@@ -143,7 +153,8 @@ std::string plausibility_lines(const Report& r, const char* row_start, const cha
     row("vehicles inserted (mean over seeds; the warm-up's included)", fixed(inserted, 1));
     row("sum of the compared counts (a vehicle is counted at every site it passes)", fixed(r.counts_total, 0));
     row("inserted per counted vehicle", r.counts_total > 0 ? fixed(inserted / r.counts_total, 3) : "-");
-    row("insertion backlog (never inserted, " + fixed(r.drain, 0) + " s after the period)", fixed(mean_of(r.runs, &RunStats::backlog), 1));
+    row("insertion backlog (never inserted, " + fixed(r.drain, 0) + " s after the period)",
+        fixed(mean_of(r.runs, &RunStats::backlog), 1));
     row("teleports", fixed(mean_of(r.runs, &RunStats::teleports), 1));
     row("mean route length of completed trips (m)", fixed(mean_of(r.runs, &RunStats::mean_route_length), 1));
     row("mean time loss of completed trips (s)", fixed(mean_of(r.runs, &RunStats::mean_time_loss), 1));
@@ -174,7 +185,7 @@ std::string scatter_of(const Report& r, const std::string& intersection) {
     return report::svg_scatter(points, o);
 }
 
-} // namespace
+}  // namespace
 
 void validate(const GehReportConfig& config) {
     check_range("--seeds", static_cast<long long>(config.seeds), 1, 100);
@@ -256,9 +267,9 @@ Report evaluate(const GehReportConfig& config, const Scenario& scenario) {
     for (const auto& row : report.rows) sites.insert(row.intersection);
     for (const auto& s : sites) report.per_intersection.emplace_back(s, statistics(report.rows, s));
     if (config.seeds > 1)
-        for (const auto& one : per_seed)
-            report.per_seed.push_back(statistics(compare(table, period, {one})));
-    report.route_vehicles = static_cast<double>(routes.vehicles_between(report.begin, report.end)) + routes.flow_vehicles;
+        for (const auto& one : per_seed) report.per_seed.push_back(statistics(compare(table, period, {one})));
+    report.route_vehicles =
+        static_cast<double>(routes.vehicles_between(report.begin, report.end)) + routes.flow_vehicles;
     report.warmup_vehicles = static_cast<double>(routes.vehicles_between(0, report.begin));
     report.counts_total = report.overall.observed_vehicles;
     report.verdict = judge(report.overall, config.acceptance);
@@ -285,14 +296,15 @@ std::string summary_json(const Report& r) {
     j["sumo_version"] = r.sumo_version;
     j["seeds"] = r.seeds;
     j["seed"] = r.seeds.empty() ? 0 : r.seeds.front();
-    j["vehicles"] = {{"route_file", r.route_vehicles},
-                     {"warmup", r.warmup_vehicles},
-                     {"inserted", mean_of(r.runs, &RunStats::inserted)},
-                     {"counts_total", r.counts_total},
-                     {"inserted_per_counted", r.counts_total > 0 ? mean_of(r.runs, &RunStats::inserted) / r.counts_total : 0},
-                     {"backlog", mean_of(r.runs, &RunStats::backlog)},
-                     {"drain_seconds", r.drain},
-                     {"running_at_end", mean_of(r.runs, &RunStats::running)}};
+    j["vehicles"] = {
+        {"route_file", r.route_vehicles},
+        {"warmup", r.warmup_vehicles},
+        {"inserted", mean_of(r.runs, &RunStats::inserted)},
+        {"counts_total", r.counts_total},
+        {"inserted_per_counted", r.counts_total > 0 ? mean_of(r.runs, &RunStats::inserted) / r.counts_total : 0},
+        {"backlog", mean_of(r.runs, &RunStats::backlog)},
+        {"drain_seconds", r.drain},
+        {"running_at_end", mean_of(r.runs, &RunStats::running)}};
     j["teleports"] = mean_of(r.runs, &RunStats::teleports);
     j["mean_route_length_m"] = mean_of(r.runs, &RunStats::mean_route_length);
     j["mean_time_loss_s"] = mean_of(r.runs, &RunStats::mean_time_loss);
@@ -327,22 +339,24 @@ std::string report_markdown(const Report& r) {
     const auto& s = r.overall;
     m << "| movement-intervals | " << s.movement_intervals << " |\n| GEH < 5 | " << pct(s.share_geh5)
       << " |\n| GEH < 3 | " << pct(s.share_geh3) << " |\n| GEH < 10 | " << pct(s.share_geh10) << " |\n| mean GEH | "
-      << fixed(s.mean_geh) << " |\n| max GEH | " << fixed(s.max_geh) << " |\n| GEH of the total | " << fixed(s.total_geh)
-      << " (observed " << fixed(s.total_observed_hourly, 0) << " veh/h, simulated " << fixed(s.total_simulated_hourly, 0)
-      << ") |\n| R squared | " << fixed(s.r_squared, 3) << " |\n| slope | " << fixed(s.slope, 3) << " |\n| RMSE (veh/h) | "
-      << fixed(s.rmse, 1) << " |\n";
+      << fixed(s.mean_geh) << " |\n| max GEH | " << fixed(s.max_geh) << " |\n| GEH of the total | "
+      << fixed(s.total_geh) << " (observed " << fixed(s.total_observed_hourly, 0) << " veh/h, simulated "
+      << fixed(s.total_simulated_hourly, 0) << ") |\n| R squared | " << fixed(s.r_squared, 3) << " |\n| slope | "
+      << fixed(s.slope, 3) << " |\n| RMSE (veh/h) | " << fixed(s.rmse, 1) << " |\n";
     if (!r.per_seed.empty()) {
         Spread sp = spread(r.per_seed, [](const Statistics& x) { return x.share_geh5; });
         m << "| GEH < 5 over seeds | mean " << pct(sp.mean) << ", sd " << pct(sp.sd) << ", " << pct(sp.min) << "-"
           << pct(sp.max) << " |\n";
     }
-    m << "\n## Is the demand plausible?\n\n| figure | value |\n|---|---|\n" << plausibility_lines(r, "| ", " | ", " |\n");
+    m << "\n## Is the demand plausible?\n\n| figure | value |\n|---|---|\n"
+      << plausibility_lines(r, "| ", " | ", " |\n");
     for (const auto& [site, st] : r.per_intersection) {
         m << "\n## Intersection " << site << "\n\nGEH < 5: " << pct(st.share_geh5) << " of " << st.movement_intervals
           << " movement-intervals, mean GEH " << fixed(st.mean_geh) << ", GEH of the total " << fixed(st.total_geh)
-          << ", R squared " << fixed(st.r_squared, 3) << ", slope " << fixed(st.slope, 3) << ", RMSE " << fixed(st.rmse, 1)
-          << " veh/h.\n\n";
-        m << "| approach | movement | from | to | observed (veh/h) | simulated (veh/h) | GEH | intervals GEH < 5 | worst "
+          << ", R squared " << fixed(st.r_squared, 3) << ", slope " << fixed(st.slope, 3) << ", RMSE "
+          << fixed(st.rmse, 1) << " veh/h.\n\n";
+        m << "| approach | movement | from | to | observed (veh/h) | simulated (veh/h) | GEH | intervals GEH < 5 | "
+             "worst "
              "interval GEH |\n|---|---|---|---|---|---|---|---|---|\n";
         for (const auto* row : worst_first(r, site)) {
             auto [passing, worst] = interval_summary(r, *row);
@@ -368,10 +382,14 @@ std::string report_html(const Report& r) {
         h << "</ul>\n";
     }
     if (!r.map.empty()) {
-        h << "<h2>Corridor map</h2>\n<p>Each counted approach is coloured by the worst whole-period GEH of its movements; "
+        h << "<h2>Corridor map</h2>\n<p>Each counted approach is coloured by the worst whole-period GEH of its "
+             "movements; "
           << "hover for the figures.";
-        if (r.diagnosis) h << " Shaded: links where a queue reached back to the upstream junction (seed " << r.diagnosis->seed << ").";
-        h << "</p>\n" << corridor_map_svg(r.map, r.rows, r.diagnosis ? r.diagnosis->spillback_edges : std::vector<std::string>{});
+        if (r.diagnosis)
+            h << " Shaded: links where a queue reached back to the upstream junction (seed " << r.diagnosis->seed
+              << ").";
+        h << "</p>\n"
+          << corridor_map_svg(r.map, r.rows, r.diagnosis ? r.diagnosis->spillback_edges : std::vector<std::string>{});
     }
     if (r.diagnosis) h << diagnosis_summary_html(*r.diagnosis);
     const auto& s = r.overall;
@@ -439,14 +457,16 @@ int run_geh_report(const GehReportConfig& config) {
     // With several seeds the vehicle figures are means per run: one teleport in three runs is
     // 0.3, not 0.
     const bool seeds = report.runs.size() > 1;
-    std::fprintf(stderr, "geh-report: %s: GEH < 5 for %.1f%% of %zu movement-intervals, mean GEH %.2f, total GEH %.2f, "
-                         "%.*f inserted, %.*f never inserted, %.*f teleports%s -> %s\n",
-                 config.scenario.c_str(), 100 * s.share_geh5, s.movement_intervals, s.mean_geh, s.total_geh, seeds ? 1 : 0,
-                 mean_of(report.runs, &RunStats::inserted), seeds ? 1 : 0, mean_of(report.runs, &RunStats::backlog),
-                 seeds ? 1 : 0, mean_of(report.runs, &RunStats::teleports),
+    std::fprintf(stderr,
+                 "geh-report: %s: GEH < 5 for %.1f%% of %zu movement-intervals, mean GEH %.2f, total GEH %.2f, "
+                 "%.*f inserted, %.*f never inserted, %.*f teleports%s -> %s\n",
+                 config.scenario.c_str(), 100 * s.share_geh5, s.movement_intervals, s.mean_geh, s.total_geh,
+                 seeds ? 1 : 0, mean_of(report.runs, &RunStats::inserted), seeds ? 1 : 0,
+                 mean_of(report.runs, &RunStats::backlog), seeds ? 1 : 0, mean_of(report.runs, &RunStats::teleports),
                  seeds ? (" per run (" + std::to_string(report.runs.size()) + " seeds)").c_str() : "", out.c_str());
-    for (const auto& f : report.verdict.failures) std::fprintf(stderr, "geh-report: acceptance failed: %s\n", f.c_str());
+    for (const auto& f : report.verdict.failures)
+        std::fprintf(stderr, "geh-report: acceptance failed: %s\n", f.c_str());
     return static_cast<int>(report.verdict.passed ? ExitCode::ok : ExitCode::acceptance);
 }
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

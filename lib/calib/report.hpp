@@ -4,15 +4,15 @@
 // (formats.md section 4: geh.csv, summary.json, report.md, report.html).
 #include "calib/corridor_map.hpp"
 #include "calib/diagnosis.hpp"
-#include "calib/scenario.hpp"
 #include "calib/geh.hpp"
+#include "calib/scenario.hpp"
 #include "calib/simulate.hpp"
 #include "core/output.hpp"
 
 #include <filesystem>
 #include <optional>
-#include <unordered_set>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace crossroads::calib {
@@ -32,19 +32,19 @@ struct Verdict {
 Verdict judge(const Statistics& overall, const Acceptance& acceptance);
 
 struct GehReportConfig {
-    std::filesystem::path scenario;            // scenario directory (ScenarioPaths)
-    std::filesystem::path out;                 // report directory; default reports/<scenario name>
+    std::filesystem::path scenario;  // scenario directory (ScenarioPaths)
+    std::filesystem::path out;       // report directory; default reports/<scenario name>
     int seeds = 1;
-    long seed = 42;                            // first seed; the others are seed+1, seed+2, ...
-    std::optional<double> begin;               // seconds since midnight; default: the counts' first interval
-    std::optional<double> end;                 // default: the counts' last interval end
-    double time_to_teleport = 300;             // SUMO's default
+    long seed = 42;                 // first seed; the others are seed+1, seed+2, ...
+    std::optional<double> begin;    // seconds since midnight; default: the counts' first interval
+    std::optional<double> end;      // default: the counts' last interval end
+    double time_to_teleport = 300;  // SUMO's default
     // s the simulation runs on after the period, counting nothing, so that vehicles departing
     // in its last minutes can still be inserted (a vehicle due at 17:59:50 waits for a gap like
     // any other); "never inserted" is what is still waiting after it.
     double drain = 300;
     Acceptance acceptance;
-    bool write_scenario_config = true;         // DIR/scenario.sumocfg
+    bool write_scenario_config = true;  // DIR/scenario.sumocfg
     // Diagnose why movements fail (calib/diagnosis.hpp), measured in the first seed's run.
     bool diagnose = true;
     DiagnosisOptions diagnosis_options;
@@ -65,10 +65,10 @@ struct Report {
     std::vector<Statistics> per_seed;
     std::vector<RunStats> runs;
     std::unordered_set<std::string> inserted;  // vehicles the first seed's run inserted
-    double route_vehicles = 0;  // vehicles in the route file departing in [begin, end)
-    double drain = 0;           // s simulated after the period (GehReportConfig::drain)
-    double warmup_vehicles = 0; // vehicles in the route file departing before the period (a warm-up)
-    double counts_total = 0;    // sum of the compared counts (each vehicle counted at every site)
+    double route_vehicles = 0;                 // vehicles in the route file departing in [begin, end)
+    double drain = 0;                          // s simulated after the period (GehReportConfig::drain)
+    double warmup_vehicles = 0;                // vehicles in the route file departing before the period (a warm-up)
+    double counts_total = 0;                   // sum of the compared counts (each vehicle counted at every site)
     Verdict verdict;
     std::optional<Diagnosis> diagnosis;  // from the first seed's run, when asked
     MapGeometry map;                     // the corridor map's geometry, from the net
@@ -94,4 +94,4 @@ std::string summary_json(const Report& report);
 std::string report_markdown(const Report& report);
 std::string report_html(const Report& report);
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

@@ -9,10 +9,11 @@ namespace fs = std::filesystem;
 namespace {
 void require_file(const fs::path& file, const std::string& what) {
     if (!fs::is_regular_file(file))
-        throw InputError(file.string(), "missing " + what + " (a scenario directory needs net.net.xml, movements.csv, "
-                                        "counts.csv and routes.rou.xml; see docs/formats.md section 3)");
+        throw InputError(file.string(), "missing " + what +
+                                            " (a scenario directory needs net.net.xml, movements.csv, "
+                                            "counts.csv and routes.rou.xml; see docs/formats.md section 3)");
 }
-} // namespace
+}  // namespace
 
 Scenario load_scenario(const fs::path& dir) {
     Scenario s;
@@ -38,4 +39,4 @@ Scenario load_scenario(const fs::path& dir) {
     return s;
 }
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

@@ -21,10 +21,10 @@ struct Scenario {
     // DIR/routes.rou.xml as SUMO reads it (departures at the file's 0.01 s, demand::as_written):
     // the calibration loop changes it in memory and writes it before each simulation.
     demand::RouteFile routes;
-    nlohmann::json manifest;             // DIR/manifest.json; null when the directory has none
+    nlohmann::json manifest;  // DIR/manifest.json; null when the directory has none
 };
 
 // Reads the directory. Throws InputError naming the missing or unreadable file.
 Scenario load_scenario(const std::filesystem::path& dir);
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

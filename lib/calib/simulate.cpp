@@ -48,8 +48,8 @@ RunResult simulate(const sumo::SimulationConfig& config, const std::vector<Count
     };
     RunResult result;
     std::optional<DiagnosisProbe> probe;
-    std::vector<std::string> extra{"--statistic-output", statistics_file.string(), "--duration-log.statistics", "true",
-                                   "--no-warnings", "true"};
+    std::vector<std::string> extra{
+        "--statistic-output", statistics_file.string(), "--duration-log.statistics", "true", "--no-warnings", "true"};
     auto log = std::filesystem::path(statistics_file).replace_extension(".warnings.log");
     if (diagnosis) {
         probe.emplace(*diagnosis, diagnosis_options, route_of);
@@ -79,7 +79,8 @@ RunResult simulate(const sumo::SimulationConfig& config, const std::vector<Count
             running += static_cast<long>(libsumo::Simulation::getDepartedNumber()) - static_cast<long>(arrived.size());
             counter.observe_all(
                 [](const std::string& id) {
-                    return MovementCounter::Position{libsumo::Vehicle::getRoadID(id), libsumo::Vehicle::getRouteIndex(id)};
+                    return MovementCounter::Position{libsumo::Vehicle::getRoadID(id),
+                                                     libsumo::Vehicle::getRouteIndex(id)};
                 },
                 t);
             if (probe) probe->step(t);
@@ -105,4 +106,4 @@ RunResult simulate(const sumo::SimulationConfig& config, const std::vector<Count
     return result;
 }
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

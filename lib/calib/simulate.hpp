@@ -15,12 +15,12 @@ namespace crossroads::calib {
 
 struct RunStats {
     long seed = 0;
-    long loaded = 0;      // vehicles SUMO loaded (departing before the end)
+    long loaded = 0;  // vehicles SUMO loaded (departing before the end)
     long inserted = 0;
-    long running = 0;     // still on the network at the end
-    long backlog = 0;     // loaded but never inserted (SUMO's "waiting")
+    long running = 0;  // still on the network at the end
+    long backlog = 0;  // loaded but never inserted (SUMO's "waiting")
     long teleports = 0;
-    long arrived = 0;     // trips completed (the route length and time loss are theirs)
+    long arrived = 0;              // trips completed (the route length and time loss are theirs)
     double mean_route_length = 0;  // m
     double mean_time_loss = 0;     // s
     double mean_duration = 0;      // s
@@ -46,4 +46,4 @@ RunResult simulate(const sumo::SimulationConfig& config, const std::vector<Count
 // Reads SUMO's --statistic-output file into `stats` (vehicles, teleports, trip statistics).
 void read_statistics(const std::filesystem::path& file, RunStats& stats);
 
-} // namespace crossroads::calib
+}  // namespace crossroads::calib

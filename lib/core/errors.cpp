@@ -12,12 +12,18 @@ namespace crossroads {
 
 const char* describe(ExitCode code) {
     switch (code) {
-    case ExitCode::ok: return "success";
-    case ExitCode::failure: return "internal error";
-    case ExitCode::usage: return "bad command line";
-    case ExitCode::input: return "bad input file";
-    case ExitCode::external_tool: return "an external SUMO tool failed";
-    case ExitCode::acceptance: return "acceptance criteria not met";
+        case ExitCode::ok:
+            return "success";
+        case ExitCode::failure:
+            return "internal error";
+        case ExitCode::usage:
+            return "bad command line";
+        case ExitCode::input:
+            return "bad input file";
+        case ExitCode::external_tool:
+            return "an external SUMO tool failed";
+        case ExitCode::acceptance:
+            return "acceptance criteria not met";
     }
     return "unknown";
 }
@@ -39,15 +45,20 @@ std::string tool_message(const std::string& program, int status, const std::vect
     }
     return text;
 }
-} // namespace
+}  // namespace
 
 InputError::InputError(std::string file, long line, std::string field, const std::string& message)
     : Error(located(file, line, field, message), ExitCode::input),
-      m_file(std::move(file)), m_line(line), m_field(std::move(field)), m_detail(message) {}
+      m_file(std::move(file)),
+      m_line(line),
+      m_field(std::move(field)),
+      m_detail(message) {}
 
 ToolError::ToolError(std::string program, int status, std::vector<std::string> last_lines)
     : Error(tool_message(program, status, last_lines), ExitCode::external_tool),
-      m_program(std::move(program)), m_status(status), m_last_lines(std::move(last_lines)) {}
+      m_program(std::move(program)),
+      m_status(status),
+      m_last_lines(std::move(last_lines)) {}
 
 int report_failure(const char* tool, const std::exception& e) {
     if (const auto* error = dynamic_cast<const Error*>(&e)) {
@@ -65,4 +76,4 @@ int report_failure(const char* tool, const std::exception& e) {
     return static_cast<int>(ExitCode::failure);
 }
 
-} // namespace crossroads
+}  // namespace crossroads

@@ -11,11 +11,11 @@ namespace crossroads {
 // plain failure (1), as in OSRM.
 enum class ExitCode : int {
     ok = 0,
-    failure = 1,           // unexpected internal error
-    usage = 2,             // bad command line
-    input = 3,             // bad input file (names file, line, field)
-    external_tool = 4,     // netconvert, duarouter, jtrrouter or sumo failed
-    acceptance = 5,        // the run completed but the acceptance criteria are not met
+    failure = 1,        // unexpected internal error
+    usage = 2,          // bad command line
+    input = 3,          // bad input file (names file, line, field)
+    external_tool = 4,  // netconvert, duarouter, jtrrouter or sumo failed
+    acceptance = 5,     // the run completed but the acceptance criteria are not met
 };
 
 const char* describe(ExitCode code);
@@ -74,4 +74,4 @@ private:
 // paths named as the output the user asked for, and returns the exit code.
 int report_failure(const char* tool, const std::exception& e);
 
-} // namespace crossroads
+}  // namespace crossroads

@@ -11,7 +11,9 @@ namespace {
 
 constexpr size_t kHeadBytes = 4096;
 
-bool starts_with(std::string_view head, std::string_view magic) { return head.substr(0, magic.size()) == magic; }
+bool starts_with(std::string_view head, std::string_view magic) {
+    return head.substr(0, magic.size()) == magic;
+}
 
 // UTF-16 without a BOM: ASCII text gives a NUL in every other byte (the high byte of each unit).
 bool looks_like_bomless_utf16(std::string_view head) {
@@ -40,11 +42,12 @@ bool looks_binary(std::string_view head) {
     return control * 100 > head.size();
 }
 
-} // namespace
+}  // namespace
 
 FileKind file_kind_of(std::string_view head) {
     head = head.substr(0, std::min(head.size(), kHeadBytes));
-    if (starts_with(head, std::string_view("\xFF\xFE\x00\x00", 4)) || starts_with(head, std::string_view("\x00\x00\xFE\xFF", 4)))
+    if (starts_with(head, std::string_view("\xFF\xFE\x00\x00", 4)) ||
+        starts_with(head, std::string_view("\x00\x00\xFE\xFF", 4)))
         return FileKind::utf32_text;
     if (starts_with(head, "\xFF\xFE") || starts_with(head, "\xFE\xFF")) return FileKind::utf16_text;
     if (starts_with(head, "\xD0\xCF\x11\xE0\xA1\xB1\x1A\xE1")) return FileKind::ole2_document;
@@ -65,12 +68,18 @@ FileKind detect_file_kind(const std::filesystem::path& path) {
 
 std::string describe(FileKind kind) {
     switch (kind) {
-    case FileKind::text: return "a text file";
-    case FileKind::utf16_text: return "a UTF-16 text file";
-    case FileKind::utf32_text: return "a UTF-32 text file";
-    case FileKind::ole2_document: return "an Excel 97-2003 workbook (.xls, an OLE2 compound file)";
-    case FileKind::zip_archive: return "a zip archive such as an Excel .xlsx or OpenDocument .ods workbook";
-    case FileKind::binary: return "binary data";
+        case FileKind::text:
+            return "a text file";
+        case FileKind::utf16_text:
+            return "a UTF-16 text file";
+        case FileKind::utf32_text:
+            return "a UTF-32 text file";
+        case FileKind::ole2_document:
+            return "an Excel 97-2003 workbook (.xls, an OLE2 compound file)";
+        case FileKind::zip_archive:
+            return "a zip archive such as an Excel .xlsx or OpenDocument .ods workbook";
+        case FileKind::binary:
+            return "binary data";
     }
     return "an unknown kind of file";
 }
@@ -78,13 +87,12 @@ std::string describe(FileKind kind) {
 void require_text_file(const std::filesystem::path& path) {
     FileKind kind = detect_file_kind(path);
     if (kind == FileKind::text) return;
-    std::string what = kind == FileKind::utf16_text || kind == FileKind::utf32_text
-                           ? "save it as CSV UTF-8 (comma-separated) instead"
-                       : kind == FileKind::binary
-                           ? "expected a comma-separated text file (CSV, UTF-8); is this the right file?"
-                           : "open it in a spreadsheet and save the sheet as CSV UTF-8 (comma-separated)";
-    throw InputError(path.string(), path.filename().string() + " looks like " + describe(kind) +
-                                        ", not a CSV text file; " + what);
+    std::string what =
+        kind == FileKind::utf16_text || kind == FileKind::utf32_text ? "save it as CSV UTF-8 (comma-separated) instead"
+        : kind == FileKind::binary ? "expected a comma-separated text file (CSV, UTF-8); is this the right file?"
+                                   : "open it in a spreadsheet and save the sheet as CSV UTF-8 (comma-separated)";
+    throw InputError(path.string(),
+                     path.filename().string() + " looks like " + describe(kind) + ", not a CSV text file; " + what);
 }
 
-} // namespace crossroads
+}  // namespace crossroads

@@ -10,12 +10,12 @@
 namespace crossroads {
 
 enum class FileKind {
-    text,          // ASCII or UTF-8 (with or without a BOM), or another 8-bit text encoding
-    utf16_text,    // a UTF-16 BOM (FF FE or FE FF), or the NUL every other byte that UTF-16 gives
-    utf32_text,    // a UTF-32 BOM (FF FE 00 00 or 00 00 FE FF)
-    ole2_document, // D0 CF 11 E0 A1 B1 1A E1: an OLE2 compound file, e.g. an Excel 97-2003 .xls
-    zip_archive,   // PK 03 04: a zip archive, e.g. an Excel .xlsx or an OpenDocument .ods
-    binary,        // other NUL or control bytes: not a text file
+    text,           // ASCII or UTF-8 (with or without a BOM), or another 8-bit text encoding
+    utf16_text,     // a UTF-16 BOM (FF FE or FE FF), or the NUL every other byte that UTF-16 gives
+    utf32_text,     // a UTF-32 BOM (FF FE 00 00 or 00 00 FE FF)
+    ole2_document,  // D0 CF 11 E0 A1 B1 1A E1: an OLE2 compound file, e.g. an Excel 97-2003 .xls
+    zip_archive,    // PK 03 04: a zip archive, e.g. an Excel .xlsx or an OpenDocument .ods
+    binary,         // other NUL or control bytes: not a text file
 };
 
 // Looks at the first bytes of a file (`head`: up to the first 4 KB are used). A separate name
@@ -33,4 +33,4 @@ std::string describe(FileKind kind);
 // CSV text file; save it as CSV UTF-8 (comma-separated)".
 void require_text_file(const std::filesystem::path& path);
 
-} // namespace crossroads
+}  // namespace crossroads

@@ -1,18 +1,18 @@
 #include "core/interrupt.hpp"
 
+#include <fcntl.h>
+#include <pthread.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <fcntl.h>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 #include <string>
-#include <mutex>
-#include <pthread.h>
-#include <set>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
 
 extern char* program_invocation_short_name;
 
@@ -86,7 +86,7 @@ void forward_signal(int signal) {
     errno = saved;
 }
 
-} // namespace
+}  // namespace
 
 void handle_interrupts() {
     static std::once_flag once;
@@ -138,4 +138,4 @@ void forget_child(pid_t pid) {
     registry().children.erase(pid);
 }
 
-} // namespace crossroads
+}  // namespace crossroads

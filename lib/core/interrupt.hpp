@@ -4,9 +4,9 @@
 // processes still running, removes the partial outputs registered here and exits with
 // 128 + the signal (130 for SIGINT, 143 for SIGTERM). A run killed by SIGKILL cannot clean up;
 // the next run over the same output removes what it left (OutputClaim in core/output.hpp).
+#include <sys/types.h>
 #include <filesystem>
 #include <functional>
-#include <sys/types.h>
 
 namespace crossroads {
 
@@ -30,4 +30,4 @@ void uninterrupted(const std::function<void()>& step);
 void kill_on_interrupt(pid_t pid);
 void forget_child(pid_t pid);
 
-} // namespace crossroads
+}  // namespace crossroads

@@ -4,17 +4,17 @@
 #include "core/interrupt.hpp"
 #include "core/text.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <fcntl.h>
 #include <mutex>
 #include <sstream>
-#include <sys/file.h>
-#include <sys/stat.h>
 #include <system_error>
-#include <unistd.h>
 #include <utility>
 
 namespace crossroads {
@@ -22,7 +22,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string pid_text() { return std::to_string(::getpid()); }
+std::string pid_text() {
+    return std::to_string(::getpid());
+}
 
 fs::path temporary_beside(const fs::path& target, const std::string& tag) {
     return target.parent_path() / ("." + target.filename().string() + "." + tag + "-" + pid_text());
@@ -36,7 +38,9 @@ fs::path without_trailing_slash(fs::path p) {
 }
 
 // Absolute, symbolic links resolved as far as the path exists, for comparing paths.
-fs::path resolved(const fs::path& p) { return without_trailing_slash(fs::weakly_canonical(fs::absolute(p))); }
+fs::path resolved(const fs::path& p) {
+    return without_trailing_slash(fs::weakly_canonical(fs::absolute(p)));
+}
 
 // Whether `inner` is `outer` or lies below it.
 bool within(const fs::path& inner, const fs::path& outer) {
@@ -46,7 +50,8 @@ bool within(const fs::path& inner, const fs::path& outer) {
 
 // A process that no longer runs (a PID of another user's live process counts as running).
 bool pid_gone(const std::string& digits) {
-    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) return false;
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9)
+        return false;
     pid_t pid = static_cast<pid_t>(std::stol(digits));
     return pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH;
 }
@@ -117,11 +122,13 @@ void check_apart_from_inputs(const fs::path& target, const std::vector<fs::path>
         if (input.empty()) continue;
         const fs::path in = resolved(input);
         if (in == out)
-            throw UsageError(shown + " is the input " + input.string() + ": writing it would delete the input; "
+            throw UsageError(shown + " is the input " + input.string() +
+                             ": writing it would delete the input; "
                              "choose another directory");
         if (within(in, out))
-            throw UsageError(shown + " contains the input " + input.string() +
-                             ": replacing it would delete the input; choose a directory of its own, outside the inputs");
+            throw UsageError(
+                shown + " contains the input " + input.string() +
+                ": replacing it would delete the input; choose a directory of its own, outside the inputs");
         if (within(out, in))
             throw UsageError(shown + " lies inside the input " + input.string() +
                              ": choose a directory outside the inputs");
@@ -153,10 +160,11 @@ int take_lock(const fs::path& lock, const fs::path& target) {
             (void)!::pread(fd, holder, sizeof holder - 1, 0);
             ::close(fd);
             const std::string who = trim(holder).empty() ? "" : "process " + trim(holder) + ", ";
-            throw UsageError("output directory " + target.string() + " is being written by another run (" + who + "lock " +
-                             lock.string() + "): wait until it ends, or choose another directory");
+            throw UsageError("output directory " + target.string() + " is being written by another run (" + who +
+                             "lock " + lock.string() + "): wait until it ends, or choose another directory");
         }
-        struct stat held{}, named{};
+        struct stat held {
+        }, named{};
         if (::fstat(fd, &held) == 0 && ::stat(lock.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
             held.st_dev == named.st_dev) {
             std::string pid = pid_text() + "\n";
@@ -182,7 +190,7 @@ std::vector<std::pair<std::string, std::string>>& aliases() {
     return a;
 }
 
-} // namespace
+}  // namespace
 
 void write_file_atomic(const fs::path& path, const std::string& content) {
     AtomicFile file(path);
@@ -196,7 +204,8 @@ AtomicFile::AtomicFile(fs::path target) : m_target(std::move(target)), m_tempora
     remove_on_interrupt(m_temporary);
     m_stream.open(m_temporary, std::ios::binary | std::ios::trunc);
     if (!m_stream)
-        throw UsageError("cannot write " + m_target.string() + " (" + std::strerror(errno) + "): choose an output you can write");
+        throw UsageError("cannot write " + m_target.string() + " (" + std::strerror(errno) +
+                         "): choose an output you can write");
 }
 
 AtomicFile::~AtomicFile() {
@@ -236,7 +245,9 @@ OutputClaim::OutputClaim(fs::path target, std::string command, const std::vector
     }
 }
 
-OutputClaim::~OutputClaim() { release_lock(m_lock, m_lock_fd); }
+OutputClaim::~OutputClaim() {
+    release_lock(m_lock, m_lock_fd);
+}
 
 StagingDir::StagingDir(const OutputClaim& claim)
     : m_target(claim.target()),
@@ -305,4 +316,4 @@ std::string read_file(const fs::path& path) {
     return text.str();
 }
 
-} // namespace crossroads
+}  // namespace crossroads

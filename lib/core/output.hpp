@@ -46,7 +46,8 @@ private:
 // `inputs` are the files and directories the command reads.
 class OutputClaim {
 public:
-    OutputClaim(std::filesystem::path target, std::string command, const std::vector<std::filesystem::path>& inputs = {});
+    OutputClaim(std::filesystem::path target, std::string command,
+                const std::vector<std::filesystem::path>& inputs = {});
     ~OutputClaim();
     OutputClaim(const OutputClaim&) = delete;
     OutputClaim& operator=(const OutputClaim&) = delete;
@@ -90,4 +91,4 @@ std::string user_paths(std::string text);
 // Reads a whole file; throws InputError naming the file when it cannot be read.
 std::string read_file(const std::filesystem::path& path);
 
-} // namespace crossroads
+}  // namespace crossroads

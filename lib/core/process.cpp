@@ -4,14 +4,14 @@
 #include "core/interrupt.hpp"
 #include "core/text.hpp"
 
-#include <cerrno>
-#include <csignal>
-#include <cstdlib>
-#include <cstring>
 #include <fcntl.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
 
 extern char** environ;
 
@@ -62,21 +62,25 @@ void redirect(const char* file, int fd) {
     ::sigprocmask(SIG_SETMASK, &none, nullptr);
     redirect("/dev/null", STDIN_FILENO);
     redirect(spec.stdout_file.c_str(), STDOUT_FILENO);
-    if (spec.stderr_file == spec.stdout_file) ::dup2(STDOUT_FILENO, STDERR_FILENO);
-    else redirect(spec.stderr_file.c_str(), STDERR_FILENO);
-    if (!spec.working_dir.empty() && ::chdir(spec.working_dir.c_str()) != 0) child_fail("cannot enter the working directory\n");
+    if (spec.stderr_file == spec.stdout_file)
+        ::dup2(STDOUT_FILENO, STDERR_FILENO);
+    else
+        redirect(spec.stderr_file.c_str(), STDERR_FILENO);
+    if (!spec.working_dir.empty() && ::chdir(spec.working_dir.c_str()) != 0)
+        child_fail("cannot enter the working directory\n");
     ::execve(path.c_str(), argv, envp);
     child_fail("cannot execute the program\n");
 }
 
-} // namespace
+}  // namespace
 
 pid_t spawn_process(const ProcessSpec& spec) {
     std::string path = find_program(spec.program);
     std::vector<std::string> argv_s{spec.program};
     argv_s.insert(argv_s.end(), spec.args.begin(), spec.args.end());
     std::vector<std::string> env_s;
-    if (spec.env) env_s = *spec.env;
+    if (spec.env)
+        env_s = *spec.env;
     else
         for (char** e = environ; *e; ++e) env_s.emplace_back(*e);
     auto argv = pointers(argv_s);
@@ -106,4 +110,4 @@ Exit wait_process(pid_t pid) {
     return {done, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)};
 }
 
-} // namespace crossroads
+}  // namespace crossroads

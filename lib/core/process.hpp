@@ -3,11 +3,11 @@
 // each in its own process group, so a terminal's Ctrl-C reaches only this command, which then
 // stops them (core/interrupt.hpp); each killed when this process dies, even by SIGKILL
 // (PR_SET_PDEATHSIG), so no child goes on writing into an output nobody will finish.
+#include <sys/types.h>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
-#include <sys/types.h>
 #include <vector>
 
 namespace crossroads {
@@ -15,8 +15,8 @@ namespace crossroads {
 struct ProcessSpec {
     ProcessSpec(std::string program_, std::vector<std::string> args_)
         : program(std::move(program_)), args(std::move(args_)) {}
-    std::string program;                     // a path, or a name looked up in PATH
-    std::vector<std::string> args;           // without the program
+    std::string program;                          // a path, or a name looked up in PATH
+    std::vector<std::string> args;                // without the program
     std::optional<std::vector<std::string>> env;  // NAME=value; none: this process's environment
     std::filesystem::path stdout_file = "/dev/null";
     std::filesystem::path stderr_file = "/dev/null";  // the same path as stdout_file: one stream
@@ -34,4 +34,4 @@ struct Exit {
 // Waits for `pid` (or for any child, pid -1) and forgets it.
 Exit wait_process(pid_t pid = -1);
 
-} // namespace crossroads
+}  // namespace crossroads

@@ -5,15 +5,20 @@
 
 namespace crossroads {
 
-bool quiet() { return std::getenv("CROSSROADS_QUIET") != nullptr; }
+bool quiet() {
+    return std::getenv("CROSSROADS_QUIET") != nullptr;
+}
 
 void warn(const std::string& tool, const std::string& text) {
     std::fprintf(stderr, "%s: warning: %s\n", tool.c_str(), text.c_str());
 }
 
 Progress::Progress(std::string label, double total, double interval_seconds)
-    : m_label(std::move(label)), m_total(total), m_interval(interval_seconds),
-      m_start(std::chrono::steady_clock::now()), m_last(m_start),
+    : m_label(std::move(label)),
+      m_total(total),
+      m_interval(interval_seconds),
+      m_start(std::chrono::steady_clock::now()),
+      m_last(m_start),
       m_quiet(quiet()) {}
 
 void Progress::update(double done, const std::string& detail) {
@@ -36,4 +41,4 @@ void Progress::finish(const std::string& detail) {
     std::fprintf(stderr, "%s: done %s [%.1f s]\n", m_label.c_str(), detail.c_str(), elapsed);
 }
 
-} // namespace crossroads
+}  // namespace crossroads

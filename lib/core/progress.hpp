@@ -29,4 +29,4 @@ private:
     bool m_quiet;
 };
 
-} // namespace crossroads
+}  // namespace crossroads

@@ -9,4 +9,4 @@ std::string quoted_value(std::string_view text, size_t limit) {
     return "'" + std::string(text.substr(0, cut)) + "...' (" + std::to_string(text.size()) + " bytes)";
 }
 
-} // namespace crossroads
+}  // namespace crossroads

@@ -10,4 +10,4 @@ namespace crossroads {
 // boundary) with "..." and the full length when longer, so a 1 MB field is never echoed whole.
 std::string quoted_value(std::string_view text, size_t limit = 60);
 
-} // namespace crossroads
+}  // namespace crossroads

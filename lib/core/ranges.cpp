@@ -9,8 +9,10 @@
 namespace crossroads {
 
 namespace {
-std::string number(double value) { return format_significant(value, 10); }
-} // namespace
+std::string number(double value) {
+    return format_significant(value, 10);
+}
+}  // namespace
 
 void check_range(std::string_view option, double value, double lowest, double highest) {
     if (std::isfinite(value) && value >= lowest && value <= highest) return;
@@ -24,4 +26,4 @@ void check_range(std::string_view option, long long value, long long lowest, lon
                      std::to_string(highest) + ", got " + std::to_string(value));
 }
 
-} // namespace crossroads
+}  // namespace crossroads

@@ -16,4 +16,4 @@ void check_range(std::string_view option, long long value, long long lowest, lon
 // SUMO's seeds are C ints: every --seed is a whole number in [0, kMaxSeed].
 inline constexpr long long kMaxSeed = 2147483647;
 
-} // namespace crossroads
+}  // namespace crossroads

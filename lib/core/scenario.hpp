@@ -28,4 +28,4 @@ struct ScenarioPaths {
     static const char* config_file() { return "scenario.sumocfg"; }
 };
 
-} // namespace crossroads
+}  // namespace crossroads

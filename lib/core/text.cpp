@@ -110,7 +110,9 @@ std::string format_significant(double value, int digits) {
     return buffer;
 }
 
-std::string format_percent(double share, int decimals) { return format_fixed(100 * share, decimals) + "%"; }
+std::string format_percent(double share, int decimals) {
+    return format_fixed(100 * share, decimals) + "%";
+}
 
 std::string format_time_of_day(double seconds) {
     long total = std::lround(seconds);
@@ -145,4 +147,4 @@ std::string sha256_file(const std::string& path) {
     return out;
 }
 
-} // namespace crossroads
+}  // namespace crossroads

@@ -33,4 +33,4 @@ std::string format_time_of_day(double seconds);
 // Hex SHA-256 of a file's bytes.
 std::string sha256_file(const std::string& path);
 
-} // namespace crossroads
+}  // namespace crossroads

@@ -1,12 +1,12 @@
 #include "counts/counts.hpp"
 
+#include "core/errors.hpp"
+#include "core/quote.hpp"
+#include "core/text.hpp"
 #include "counts/csv_file.hpp"
 #include "counts/grid.hpp"
 #include "counts/limits.hpp"
 #include "counts/readers.hpp"
-#include "core/errors.hpp"
-#include "core/quote.hpp"
-#include "core/text.hpp"
 #include "report/csv.hpp"
 
 #include <algorithm>
@@ -18,7 +18,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-enum Column { c_intersection, c_approach, c_movement, c_begin, c_end, c_count, c_date, c_name, c_class, c_lat, c_lon, c_columns };
+enum Column {
+    c_intersection,
+    c_approach,
+    c_movement,
+    c_begin,
+    c_end,
+    c_count,
+    c_date,
+    c_name,
+    c_class,
+    c_lat,
+    c_lon,
+    c_columns
+};
 
 const std::vector<ColumnSpec>& column_specs() {
     static const std::vector<ColumnSpec> specs{
@@ -49,8 +62,22 @@ const char* movement_help =
     "expected a movement: L, T, R, U, Left, Thru, Through, Straight, Right, U-turn, UTurn or C (= T)";
 
 std::vector<std::string> approach_spellings() {
-    return {"NB", "SB", "EB", "WB", "NE", "NW", "SE", "SW", "Northbound", "Southbound", "Eastbound", "Westbound",
-            "Northeastbound", "Northwestbound", "Southeastbound", "Southwestbound"};
+    return {"NB",
+            "SB",
+            "EB",
+            "WB",
+            "NE",
+            "NW",
+            "SE",
+            "SW",
+            "Northbound",
+            "Southbound",
+            "Eastbound",
+            "Westbound",
+            "Northeastbound",
+            "Northwestbound",
+            "Southeastbound",
+            "Southwestbound"};
 }
 std::vector<std::string> movement_spellings() {
     return {"L", "T", "R", "U", "Left", "Thru", "Through", "Straight", "Right", "U-turn", "UTurn"};
@@ -67,8 +94,9 @@ double check_cap(const std::string& file, long line, const std::string& column, 
                  double hours) {
     if (value > kMaxHourlyFlow * hours)
         throw InputError(file, line, column,
-                         "count " + quoted_value(text) + " is impossible: more than " + report::csv_number(kMaxHourlyFlow, 0) +
-                             " vehicles per hour (" + report::csv_number(kMaxHourlyFlow * hours, 0) +
+                         "count " + quoted_value(text) + " is impossible: more than " +
+                             report::csv_number(kMaxHourlyFlow, 0) + " vehicles per hour (" +
+                             report::csv_number(kMaxHourlyFlow * hours, 0) +
                              " in this interval) on one movement; the cap is documented in docs/formats.md");
     return value;
 }
@@ -79,15 +107,17 @@ double parse_count(const std::string& file, long line, const std::string& column
                    double hours) {
     auto value = parse_double(text);
     if (!value)
-        throw InputError(file, line, column, "expected a non-negative integer number of vehicles, got " + quoted_value(text));
+        throw InputError(file, line, column,
+                         "expected a non-negative integer number of vehicles, got " + quoted_value(text));
     return check_cap(file, line, column, checked_count(file, line, column, *value, text), text, hours);
 }
 
 double parse_time(const std::string& file, long line, const std::string& column, const std::string& text) {
     auto value = parse_time_of_day(text);
     if (!value)
-        throw InputError(file, line, column,
-                         "expected a time of day as HH:MM, HH:MM:SS or seconds (at most 24:00), got " + quoted_value(text));
+        throw InputError(
+            file, line, column,
+            "expected a time of day as HH:MM, HH:MM:SS or seconds (at most 24:00), got " + quoted_value(text));
     return *value;
 }
 
@@ -121,17 +151,21 @@ struct Accumulator {
 
     // A row given twice would be counted twice: refused with both lines (docs/formats.md), not
     // summed, since nothing tells a copied row from a second count of the same vehicles.
-    void check_unique(const std::string& site, const std::string& label, double begin, double end,
-                      const RowTag& tag, long line, const std::string& column) {
-        auto [it, inserted] = first_line.try_emplace(RowId{site, label, begin, end, to_lower(tag.vehicle_class), tag.date}, line);
+    void check_unique(const std::string& site, const std::string& label, double begin, double end, const RowTag& tag,
+                      long line, const std::string& column) {
+        auto [it, inserted] =
+            first_line.try_emplace(RowId{site, label, begin, end, to_lower(tag.vehicle_class), tag.date}, line);
         if (inserted) return;
         std::string what = "intersection " + quoted_value(site) + ": " + label + " " + format_time_of_day(begin) + "-" +
-                           format_time_of_day(end) + (tag.vehicle_class.empty() ? "" : " (class " + quoted_value(tag.vehicle_class) + ")");
-        throw InputError(file, line, column,
-                         what + (it->second == line ? " is counted twice on this row"
-                                                    : " is counted twice, on lines " + std::to_string(it->second) +
-                                                          " and " + std::to_string(line)) +
-                             "; remove the duplicate row (rows that differ by vehicle class need a vehicle_class column)");
+                           format_time_of_day(end) +
+                           (tag.vehicle_class.empty() ? "" : " (class " + quoted_value(tag.vehicle_class) + ")");
+        throw InputError(
+            file, line, column,
+            what +
+                (it->second == line
+                     ? " is counted twice on this row"
+                     : " is counted twice, on lines " + std::to_string(it->second) + " and " + std::to_string(line)) +
+                "; remove the duplicate row (rows that differ by vehicle class need a vehicle_class column)");
     }
 
     void add(const std::string& site, const std::string& approach, char movement, double begin, double end,
@@ -143,8 +177,8 @@ struct Accumulator {
         it->second.count += count;
     }
 
-    void drop(const std::string& site, const std::string& label, const std::string& column, double begin,
-              double end, double count, long line) {
+    void drop(const std::string& site, const std::string& label, const std::string& column, double begin, double end,
+              double count, long line) {
         if (!in_period(begin, end)) return;
         auto [it, inserted] = dropped.try_emplace({site, label});
         if (inserted) it->second = DroppedLabel{site, label, column, 0, line};
@@ -167,15 +201,15 @@ void check_intervals(const Accumulator& acc, const std::string& begin_column, Ta
                     throw InputError(acc.file, second, begin_column,
                                      "intersection '" + site + "': interval " + format_time_of_day(b.begin) + "-" +
                                          format_time_of_day(b.end) + " (line " + std::to_string(entry.second) +
-                                         ") overlaps " + format_time_of_day(a.begin) + "-" +
-                                         format_time_of_day(a.end) + " (line " + std::to_string(previous->second) +
+                                         ") overlaps " + format_time_of_day(a.begin) + "-" + format_time_of_day(a.end) +
+                                         " (line " + std::to_string(previous->second) +
                                          "); intervals of one site must not overlap (lines " + std::to_string(first) +
                                          " and " + std::to_string(second) + ")");
                 }
                 if (b.begin > a.end && acc.in_period(a.end, b.begin))
-                    table.warnings.push_back("intersection '" + site + "': no counts from " + format_time_of_day(a.end) +
-                                             " to " + format_time_of_day(b.begin) + " (gap before line " +
-                                             std::to_string(entry.second) + ")");
+                    table.warnings.push_back("intersection '" + site + "': no counts from " +
+                                             format_time_of_day(a.end) + " to " + format_time_of_day(b.begin) +
+                                             " (gap before line " + std::to_string(entry.second) + ")");
             }
             previous = &entry;
         }
@@ -199,11 +233,12 @@ void warn_implausible(Table& table) {
     }
     for (const auto& [key, w] : worst)
         table.warnings.push_back(
-            "intersection " + quoted_value(w.row->intersection) + ": " + w.row->approach + " " + std::string(1, w.row->movement) +
-            " counts " + report::csv_number(w.row->count, 0) + " vehicles in " + format_time_of_day(w.row->begin) + "-" +
-            format_time_of_day(w.row->end) + " (line " + std::to_string(w.row->line) + "), " +
-            report::csv_number(w.hourly, 0) + " per hour: more than one lane's saturation flow (" +
-            report::csv_number(kLaneSaturationFlow, 0) + " veh/h)" +
+            "intersection " + quoted_value(w.row->intersection) + ": " + w.row->approach + " " +
+            std::string(1, w.row->movement) + " counts " + report::csv_number(w.row->count, 0) + " vehicles in " +
+            format_time_of_day(w.row->begin) + "-" + format_time_of_day(w.row->end) + " (line " +
+            std::to_string(w.row->line) + "), " + report::csv_number(w.hourly, 0) +
+            " per hour: more than one lane's saturation flow (" + report::csv_number(kLaneSaturationFlow, 0) +
+            " veh/h)" +
             (w.intervals > 1 ? ", and so do " + std::to_string(w.intervals - 1) + " more of its intervals" : "") +
             "; plausible only if the movement has several lanes");
 }
@@ -226,8 +261,7 @@ void warn_implausible(Table& table) {
     std::string message = "missing column '" + std::string(spec.canonical) + "' (accepted names: " + accepted + ")";
     if (!hint.empty())
         message += "; the header has '" + hint + "': did you mean '" + closest_name(hint, spec.names) + "'?";
-    else
-        {
+    else {
         std::string header = join(csv.header(), ",");  // cut: a binary "header" can be a whole file
         message += "; the header is: " + (header.size() <= 200 ? header : quoted_value(header, 200));
     }
@@ -240,12 +274,14 @@ const std::string& field(const std::vector<std::string>& fields, const HeaderCol
     return i >= 0 && static_cast<size_t>(i) < fields.size() ? fields[static_cast<size_t>(i)] : empty;
 }
 
-} // namespace
+}  // namespace
 
 double checked_count(const std::string& file, long line, const std::string& column, double value,
                      const std::string& text) {
     if (value < 0)
-        throw InputError(file, line, column, "negative count " + report::csv_number(value, 0) + "; expected a non-negative integer number of vehicles");
+        throw InputError(
+            file, line, column,
+            "negative count " + report::csv_number(value, 0) + "; expected a non-negative integer number of vehicles");
     if (!std::isfinite(value) || std::floor(value) != value)
         throw InputError(file, line, column, "expected a whole number of vehicles, got " + quoted_value(text));
     return value;
@@ -255,10 +291,14 @@ std::optional<std::string> parse_approach(const std::string& text) {
     std::string t = to_lower(trim(text));
     t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return c == ' ' || c == '-' || c == '_'; }), t.end());
     static const std::vector<std::pair<std::string, std::vector<std::string>>> table{
-        {"NB", {"nb", "northbound"}},        {"SB", {"sb", "southbound"}},
-        {"EB", {"eb", "eastbound"}},         {"WB", {"wb", "westbound"}},
-        {"NE", {"ne", "neb", "northeastbound"}}, {"NW", {"nw", "nwb", "northwestbound"}},
-        {"SE", {"se", "seb", "southeastbound"}}, {"SW", {"sw", "swb", "southwestbound"}},
+        {"NB", {"nb", "northbound"}},
+        {"SB", {"sb", "southbound"}},
+        {"EB", {"eb", "eastbound"}},
+        {"WB", {"wb", "westbound"}},
+        {"NE", {"ne", "neb", "northeastbound"}},
+        {"NW", {"nw", "nwb", "northwestbound"}},
+        {"SE", {"se", "seb", "southeastbound"}},
+        {"SW", {"sw", "swb", "southwestbound"}},
     };
     for (const auto& [canonical, spellings] : table)
         for (const auto& s : spellings)
@@ -371,7 +411,8 @@ void finish_table(const Accumulator& acc, const Finish& f, const ReadOptions& op
                              "); select one day (ReadOptions::date)");
     }
     if (options.vehicle_class && !f.class_seen)
-        throw InputError(file, f.header_line, f.class_column, "no row has vehicle_class '" + *options.vehicle_class + "'");
+        throw InputError(file, f.header_line, f.class_column,
+                         "no row has vehicle_class '" + *options.vehicle_class + "'");
     if (acc.intervals.empty()) throw InputError(file, f.header_line, "", "the file has a header but no counts");
 
     check_intervals(acc, f.begin_column, table);
@@ -394,8 +435,8 @@ void finish_table(const Accumulator& acc, const Finish& f, const ReadOptions& op
         table.dropped.push_back(d);
     }
     if (table.rows.empty()) {
-        std::string period = format_time_of_day(options.begin.value_or(0)) + "-" +
-                             format_time_of_day(options.end.value_or(86400));
+        std::string period =
+            format_time_of_day(options.begin.value_or(0)) + "-" + format_time_of_day(options.end.value_or(86400));
         throw InputError(file, 0, "",
                          (options.begin || options.end) ? "no counted movement inside the period " + period
                                                         : "no counted movement (every row was dropped)");
@@ -407,8 +448,9 @@ void finish_table(const Accumulator& acc, const Finish& f, const ReadOptions& op
                 bool inside = acc.in_period(interval.begin, interval.end);
                 bool touches = interval.end > options.begin.value_or(0) && interval.begin < options.end.value_or(86400);
                 if (!inside && touches)
-                    table.warnings.push_back("intersection '" + site + "': interval " + format_time_of_day(interval.begin) +
-                                             "-" + format_time_of_day(interval.end) + " (line " + std::to_string(line) +
+                    table.warnings.push_back("intersection '" + site + "': interval " +
+                                             format_time_of_day(interval.begin) + "-" +
+                                             format_time_of_day(interval.end) + " (line " + std::to_string(line) +
                                              ") straddles the selected period and is left out");
             }
     }
@@ -431,8 +473,10 @@ std::vector<WideColumn> check_header(const CsvFile& csv, const HeaderColumns& ma
     if (table.wide) {
         for (size_t i : map.unknown) {
             const std::string& name = csv.header()[i];
-            if (auto m = parse_wide_label(name)) wide_columns.push_back({i, m});
-            else if (is_non_movement_column(name)) wide_columns.push_back({i, std::nullopt});
+            if (auto m = parse_wide_label(name))
+                wide_columns.push_back({i, m});
+            else if (is_non_movement_column(name))
+                wide_columns.push_back({i, std::nullopt});
         }
         if (std::none_of(wide_columns.begin(), wide_columns.end(), [](const WideColumn& w) { return w.movement; }))
             missing_column(csv, map, c_approach);  // neither long nor wide: say what the long form needs
@@ -443,18 +487,21 @@ std::vector<WideColumn> check_header(const CsvFile& csv, const HeaderColumns& ma
         if (!map.has(c)) missing_column(csv, map, c);
     for (size_t i : map.unknown) {
         const std::string& name = csv.header()[i];
-        bool used = std::any_of(wide_columns.begin(), wide_columns.end(), [&](const WideColumn& w) { return w.index == i; });
+        bool used =
+            std::any_of(wide_columns.begin(), wide_columns.end(), [&](const WideColumn& w) { return w.index == i; });
         if (used) continue;
         if (table.wide)
             throw InputError(file, csv.header_line(), name,
                              with_hint("not a movement column; expected an approach and a turn such as NBL, "
-                                       "EBT, Westbound Right, or a known column (" + join(all_accepted_names(), ", ") + ")",
+                                       "EBT, Westbound Right, or a known column (" +
+                                           join(all_accepted_names(), ", ") + ")",
                                        closest_name(name, all_accepted_names())));
         table.warnings.push_back(file + ": column '" + name + "' is not a counts column; ignored");
     }
     if (options.vehicle_class && !map.has(c_class))
         throw InputError(file, csv.header_line(), "vehicle_class",
-                         "a vehicle class filter ('" + *options.vehicle_class + "') was given but the file has no vehicle_class column");
+                         "a vehicle class filter ('" + *options.vehicle_class +
+                             "') was given but the file has no vehicle_class column");
     return wide_columns;
 }
 
@@ -465,8 +512,9 @@ void check_row_width(const CsvFile& csv, const std::vector<std::string>& fields)
         throw InputError(csv.file(), csv.line(), csv.header()[fields.size()],
                          "the row has " + std::to_string(fields.size()) + " fields, the header " + std::to_string(n));
     if (fields.size() > n)
-        throw InputError(csv.file(), csv.line(), "", "the row has " + std::to_string(fields.size()) + " fields, the header only " +
-                                                         std::to_string(n) + " (an unquoted comma?)");
+        throw InputError(csv.file(), csv.line(), "",
+                         "the row has " + std::to_string(fields.size()) + " fields, the header only " +
+                             std::to_string(n) + " (an unquoted comma?)");
 }
 
 // The row's lat/lon into table.positions: both columns or neither, one place per site.
@@ -476,7 +524,8 @@ void read_position(const CsvFile& csv, const HeaderColumns& map, const std::vect
     const std::string& file = csv.file();
     auto header_name = [&](Column c) { return csv.header()[static_cast<size_t>(map.index[c])]; };
     if (!map.has(c_lat) || !map.has(c_lon))
-        throw InputError(file, csv.header_line(), map.has(c_lat) ? "lon" : "lat", "positions need both a lat and a lon column");
+        throw InputError(file, csv.header_line(), map.has(c_lat) ? "lon" : "lat",
+                         "positions need both a lat and a lon column");
     double lat = parse_degrees(file, csv.line(), header_name(c_lat), field(fields, map, c_lat), 90);
     double lon = parse_degrees(file, csv.line(), header_name(c_lon), field(fields, map, c_lon), 180);
     auto [it, inserted] = table.positions.emplace(site, std::make_pair(lat, lon));
@@ -515,13 +564,14 @@ void add_row_counts(const CsvFile& csv, const HeaderColumns& map, const std::vec
     }
 }
 
-} // namespace
+}  // namespace
 
 Table read_csv_counts(const fs::path& path, const ReadOptions& options) {
     CsvFile csv(path);
     const std::string& file = csv.file();
     if (csv.header().size() == 1 && csv.header()[0].find(';') != std::string::npos)
-        throw InputError(file, csv.header_line(), "", "the fields are separated by ';'; expected a comma-separated file");
+        throw InputError(file, csv.header_line(), "",
+                         "the fields are separated by ';'; expected a comma-separated file");
     HeaderColumns map = match_header(csv, column_specs());
     Table table;
     table.source = file;
@@ -556,21 +606,30 @@ Table read_csv_counts(const fs::path& path, const ReadOptions& options) {
                                  field(fields, map, c_begin) + " (write 24:00 for midnight)");
         acc.add_interval(site, begin, end, line);
         const RowTag tag{field(fields, map, c_class), field(fields, map, c_date)};
-        if (map.has(c_name) && !field(fields, map, c_name).empty()) table.names.emplace(site, field(fields, map, c_name));
+        if (map.has(c_name) && !field(fields, map, c_name).empty())
+            table.names.emplace(site, field(fields, map, c_name));
         read_position(csv, map, fields, site, table);
         const std::string none;
-        const Labelled row{site, table.wide ? none : field(fields, map, c_approach),
-                              table.wide ? none : field(fields, map, c_movement), begin, end, 0, line, tag};
+        const Labelled row{site,
+                           table.wide ? none : field(fields, map, c_approach),
+                           table.wide ? none : field(fields, map, c_movement),
+                           begin,
+                           end,
+                           0,
+                           line,
+                           tag};
         add_row_counts(csv, map, wide_columns, fields, row, (end - begin) / 3600.0, table.wide, acc);
     }
-    finish_table(acc, {dates, map.has(c_date) ? header_name(c_date) : "date", class_seen,
-                       map.has(c_class) ? header_name(c_class) : "vehicle_class", header_name(c_begin), csv.header_line()},
+    finish_table(acc,
+                 {dates, map.has(c_date) ? header_name(c_date) : "date", class_seen,
+                  map.has(c_class) ? header_name(c_class) : "vehicle_class", header_name(c_begin), csv.header_line()},
                  options, table);
     table.files.push_back({file, table.wide ? layout_wide : layout_long});
     return table;
 }
 
-Table tabulate(const std::string& file, const std::string& layout, const VendorTable& vendor, const ReadOptions& options) {
+Table tabulate(const std::string& file, const std::string& layout, const VendorTable& vendor,
+               const ReadOptions& options) {
     const std::vector<SourceRow>& rows = vendor.rows;
     Table table;
     table.warnings = vendor.notes;
@@ -580,10 +639,12 @@ Table tabulate(const std::string& file, const std::string& layout, const VendorT
     acc.file = file;
     acc.options = &options;
     std::set<std::string> dates;
-    bool has_classes = std::any_of(rows.begin(), rows.end(), [](const SourceRow& r) { return !r.vehicle_class.empty(); });
+    bool has_classes =
+        std::any_of(rows.begin(), rows.end(), [](const SourceRow& r) { return !r.vehicle_class.empty(); });
     if (options.vehicle_class && !has_classes)
-        throw InputError(file, 0, "vehicle_class",
-                         "a vehicle class filter ('" + *options.vehicle_class + "') was given but the file has no vehicle classes");
+        throw InputError(
+            file, 0, "vehicle_class",
+            "a vehicle class filter ('" + *options.vehicle_class + "') was given but the file has no vehicle classes");
     bool class_seen = false;
     for (const SourceRow& r : rows) {
         if (options.date && r.date != *options.date) continue;
@@ -649,4 +710,4 @@ double geh(double simulated_hourly, double observed_hourly) {
     return std::sqrt(2.0 * d * d / sum);
 }
 
-} // namespace crossroads::counts
+}  // namespace crossroads::counts

@@ -27,8 +27,8 @@ struct CountRow {
     char movement = 'T';       // L T R U
     double begin = 0;          // seconds since midnight
     double end = 0;
-    double count = 0;          // vehicles in the interval (summed over vehicle classes)
-    long line = 0;             // first source line it came from (for messages)
+    double count = 0;  // vehicles in the interval (summed over vehicle classes)
+    long line = 0;     // first source line it came from (for messages)
     MovementKey key() const { return {intersection, approach, movement}; }
 };
 
@@ -62,9 +62,9 @@ struct ReadOptions {
 // Vehicles of one label that names no movement (e.g. approach "Unassigned"), left out.
 struct DroppedLabel {
     std::string intersection;
-    std::string label;     // as written, e.g. "Unassigned" or the wide column "UnassignedT"
-    std::string column;    // the column it was found in
-    double vehicles = 0;   // in the period read
+    std::string label;    // as written, e.g. "Unassigned" or the wide column "UnassignedT"
+    std::string column;   // the column it was found in
+    double vehicles = 0;  // in the period read
     long first_line = 0;
 };
 
@@ -76,22 +76,22 @@ struct SourceFile {
 };
 
 struct Table {
-    std::string source;                  // the file read (the first one when there are several)
-    std::vector<SourceFile> files;       // every file read, in order, with its layout
-    std::vector<CountRow> rows;          // merged: one row per (intersection, approach, movement, interval)
-    std::vector<std::string> warnings;   // dropped labels with their vehicle totals, gaps, ...
+    std::string source;                        // the file read (the first one when there are several)
+    std::vector<SourceFile> files;             // every file read, in order, with its layout
+    std::vector<CountRow> rows;                // merged: one row per (intersection, approach, movement, interval)
+    std::vector<std::string> warnings;         // dropped labels with their vehicle totals, gaps, ...
     std::map<std::string, std::string> names;  // intersection id -> intersection_name, when given
     // (lat, lon) per intersection when the file has lat/lon columns.
     std::map<std::string, std::pair<double, double>> positions;
-    std::vector<DroppedLabel> dropped;   // the same facts as the "dropped" warnings, as data
-    bool wide = false;                   // the file was in the wide form
+    std::vector<DroppedLabel> dropped;  // the same facts as the "dropped" warnings, as data
+    bool wide = false;                  // the file was in the wide form
 
     // The file an intersection's counts came from (source when it is not known), for messages.
     std::map<std::string, std::string> site_files;
     const std::string& file_of(const std::string& intersection) const;
 
     std::vector<std::string> intersections() const;  // sorted, unique
-    std::vector<Interval> intervals() const;          // sorted, unique
+    std::vector<Interval> intervals() const;         // sorted, unique
     double total(const std::string& intersection) const;
 };
 
@@ -149,4 +149,4 @@ bool is_non_movement_label(const std::string& text);
 // A wide-form column name split into approach and movement ("NBL", "NB_Left", "Northbound Thru").
 std::optional<std::pair<std::string, char>> parse_wide_label(const std::string& text);
 
-} // namespace crossroads::counts
+}  // namespace crossroads::counts

@@ -1,8 +1,8 @@
 #include "counts/csv_file.hpp"
 
 #include "core/errors.hpp"
-#include "core/quote.hpp"
 #include "core/file_kind.hpp"
+#include "core/quote.hpp"
 #include "core/text.hpp"
 #include "report/csv.hpp"
 
@@ -52,7 +52,9 @@ bool CsvFile::read_record(std::vector<std::string>& fields) {
     return false;
 }
 
-bool CsvFile::next(std::vector<std::string>& fields) { return read_record(fields); }
+bool CsvFile::next(std::vector<std::string>& fields) {
+    return read_record(fields);
+}
 
 std::string normal_column_name(const std::string& text) {
     std::string out = to_lower(trim(text));
@@ -128,4 +130,4 @@ std::string closest_name(const std::string& text, const std::vector<std::string>
     return best;
 }
 
-} // namespace crossroads::counts
+}  // namespace crossroads::counts

@@ -51,8 +51,8 @@ struct ColumnSpec {
 
 // Where each accepted column is in a header.
 struct HeaderColumns {
-    std::vector<int> index;        // per spec: header position, or -1 when absent
-    std::vector<size_t> unknown;   // header positions that match no spec
+    std::vector<int> index;       // per spec: header position, or -1 when absent
+    std::vector<size_t> unknown;  // header positions that match no spec
     bool has(size_t spec) const { return index[spec] >= 0; }
 };
 
@@ -71,4 +71,4 @@ size_t edit_distance(const std::string& a, const std::string& b);
 // (distance at most max(2, length / 3)), else empty.
 std::string closest_name(const std::string& text, const std::vector<std::string>& candidates);
 
-} // namespace crossroads::counts
+}  // namespace crossroads::counts

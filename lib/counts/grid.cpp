@@ -13,8 +13,12 @@ namespace {
 
 // Whole milliseconds, so that lengths divide exactly (times may have fractional seconds).
 using Ms = long long;
-Ms ms(double seconds) { return std::llround(seconds * 1000.0); }
-Ms floor_div(Ms a, Ms b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+Ms ms(double seconds) {
+    return std::llround(seconds * 1000.0);
+}
+Ms floor_div(Ms a, Ms b) {
+    return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
 
 std::string length_name(Ms length) {
     if (length % 60000 == 0) return std::to_string(length / 60000) + "-minute";
@@ -26,7 +30,9 @@ std::string duration(Ms length) {
     return name.substr(0, name.find('-')) + " " + name.substr(name.find('-') + 1) + "s";
 }
 
-std::string span(const Interval& i) { return format_time_of_day(i.begin) + "-" + format_time_of_day(i.end); }
+std::string span(const Interval& i) {
+    return format_time_of_day(i.begin) + "-" + format_time_of_day(i.end);
+}
 
 // The longest interval of all sites: the grid every other one must fit.
 struct Reference {
@@ -49,7 +55,8 @@ Reference longest(const SiteIntervals& intervals) {
 }
 
 std::string where(const Reference& ref) {
-    return "intersection " + quoted_value(ref.site) + " (" + span(ref.interval) + ", line " + std::to_string(ref.line) + ")";
+    return "intersection " + quoted_value(ref.site) + " (" + span(ref.interval) + ", line " + std::to_string(ref.line) +
+           ")";
 }
 
 // The step of the grid an interval lies in; throws where it is no whole fraction of the step or
@@ -59,23 +66,25 @@ Ms step_of(const Reference& ref, const std::string& site, const Interval& interv
     Ms length = ms(interval.end - interval.begin);
     if (ref.length % length != 0)
         throw InputError(file, line, column,
-                         "intersection " + quoted_value(site) + " is counted in " + length_name(length) + " intervals (" +
-                             span(interval) + ") and " + where(ref) + " in " + length_name(ref.length) +
+                         "intersection " + quoted_value(site) + " is counted in " + length_name(length) +
+                             " intervals (" + span(interval) + ") and " + where(ref) + " in " +
+                             length_name(ref.length) +
                              " ones: the longer is no whole number of the shorter, so there is no common interval to "
                              "sum them to; export every site with the same interval length");
     Ms step = floor_div(ms(interval.begin) - ref.offset, ref.length);
     if (floor_div(ms(interval.end) - ref.offset - 1, ref.length) != step)
         throw InputError(file, line, column,
-                         "intersection " + quoted_value(site) + ": interval " + span(interval) + " does not line up with the " +
-                             length_name(ref.length) + " intervals of " + where(ref) +
+                         "intersection " + quoted_value(site) + ": interval " + span(interval) +
+                             " does not line up with the " + length_name(ref.length) + " intervals of " + where(ref) +
                              "; the intervals of every site must start on one grid (shifted clocks?)");
     return step;
 }
 
-} // namespace
+}  // namespace
 
-std::vector<CountRow> to_common_grid(std::vector<CountRow> rows, const SiteIntervals& intervals, const std::string& file,
-                                     const std::string& column, std::vector<std::string>& warnings,
+std::vector<CountRow> to_common_grid(std::vector<CountRow> rows, const SiteIntervals& intervals,
+                                     const std::string& file, const std::string& column,
+                                     std::vector<std::string>& warnings,
                                      const std::map<std::string, std::string>& site_files) {
     auto file_of = [&](const std::string& site) -> const std::string& {
         auto it = site_files.find(site);
@@ -104,8 +113,9 @@ std::vector<CountRow> to_common_grid(std::vector<CountRow> rows, const SiteInter
         Ms step = floor_div(ms(r.begin) - ref.offset, ref.length);
         if (covered[r.intersection][step] < ref.length) continue;  // partly counted: left out below
         Interval i = step_interval(step);
-        auto [it, inserted] = summed.try_emplace({r.intersection, step, r.approach, r.movement},
-                                                 CountRow{r.intersection, r.approach, r.movement, i.begin, i.end, 0, r.line});
+        auto [it, inserted] =
+            summed.try_emplace({r.intersection, step, r.approach, r.movement},
+                               CountRow{r.intersection, r.approach, r.movement, i.begin, i.end, 0, r.line});
         it->second.count += r.count;
         it->second.line = std::min(it->second.line, r.line);
     }
@@ -116,9 +126,10 @@ std::vector<CountRow> to_common_grid(std::vector<CountRow> rows, const SiteInter
                 ++steps;
                 continue;
             }
-            warnings.push_back("intersection " + quoted_value(site) + ": the " + length_name(ref.length) + " interval " +
-                               span(step_interval(step)) + " is counted for only " + duration(length) +
-                               " of it; left out (the other sites are summed to " + length_name(ref.length) + " intervals)");
+            warnings.push_back("intersection " + quoted_value(site) + ": the " + length_name(ref.length) +
+                               " interval " + span(step_interval(step)) + " is counted for only " + duration(length) +
+                               " of it; left out (the other sites are summed to " + length_name(ref.length) +
+                               " intervals)");
         }
         warnings.push_back("intersection " + quoted_value(site) + ": its " + std::to_string(n) +
                            " shorter intervals are summed to the " + length_name(ref.length) + " intervals of " +
@@ -130,4 +141,4 @@ std::vector<CountRow> to_common_grid(std::vector<CountRow> rows, const SiteInter
     return out;
 }
 
-} // namespace crossroads::counts
+}  // namespace crossroads::counts

@@ -21,8 +21,9 @@ using SiteIntervals = std::map<std::string, std::map<Interval, long>>;
 // begins (for the error). Rows come back sorted as read_counts sorts them when anything was summed.
 // `site_files`: the file a site came from, for its errors, when the rows are of several files
 // (read_counts calls this once per file, then once over all files); `file` for the others.
-std::vector<CountRow> to_common_grid(std::vector<CountRow> rows, const SiteIntervals& intervals, const std::string& file,
-                                     const std::string& column, std::vector<std::string>& warnings,
+std::vector<CountRow> to_common_grid(std::vector<CountRow> rows, const SiteIntervals& intervals,
+                                     const std::string& file, const std::string& column,
+                                     std::vector<std::string>& warnings,
                                      const std::map<std::string, std::string>& site_files = {});
 
-} // namespace crossroads::counts
+}  // namespace crossroads::counts

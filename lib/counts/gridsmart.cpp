@@ -56,7 +56,8 @@ std::optional<std::string> labelled_value(const Sheet& sheet, const std::string&
 std::optional<double> start_time(const Cell* cell) {
     if (!cell) return std::nullopt;
     // Text with a colon only: a bare number in a text cell is no time.
-    if (cell->is_text) return cell->text.find(':') != std::string::npos ? parse_time_of_day(trim(cell->text)) : std::nullopt;
+    if (cell->is_text)
+        return cell->text.find(':') != std::string::npos ? parse_time_of_day(trim(cell->text)) : std::nullopt;
     if (cell->number >= 0 && cell->number < 1) return std::round(cell->number * 86400);
     return std::nullopt;
 }
@@ -69,10 +70,12 @@ std::optional<Layout> find_layout(const Sheet& sheet) {
     for (const auto& [row, n] : approaches_per_row) {
         if (n < 2) continue;
         int movements = 0;
-        for (auto it = sheet.cells.lower_bound({row + 1, 0}); it != sheet.cells.end() && it->first.first == row + 1; ++it)
+        for (auto it = sheet.cells.lower_bound({row + 1, 0}); it != sheet.cells.end() && it->first.first == row + 1;
+             ++it)
             if (it->second.is_text && parse_movement(it->second.text)) ++movements;
         if (movements < 2) continue;
-        for (auto it = sheet.cells.lower_bound({row + 2, 0}); it != sheet.cells.end() && it->first.first == row + 2; ++it)
+        for (auto it = sheet.cells.lower_bound({row + 2, 0}); it != sheet.cells.end() && it->first.first == row + 2;
+             ++it)
             if (start_time(&it->second)) return Layout{&sheet, row, it->first.second};
     }
     return std::nullopt;
@@ -136,15 +139,19 @@ double count_of(const std::string& file, long line, const std::string& column, c
     if (!cell || (cell->is_text && trim(cell->text).empty())) return 0;
     if (cell->is_text) {
         auto value = parse_double(trim(cell->text));
-        if (!value) throw InputError(file, line, column, "expected a non-negative integer number of vehicles, got '" + cell->text + "'");
+        if (!value)
+            throw InputError(file, line, column,
+                             "expected a non-negative integer number of vehicles, got '" + cell->text + "'");
         return checked_count(file, line, column, *value, trim(cell->text));
     }
     return checked_count(file, line, column, cell->number, report::csv_number(cell->number, 3));
 }
 
-} // namespace
+}  // namespace
 
-bool is_gridsmart(const Workbook& book) { return find_layout(book).has_value(); }
+bool is_gridsmart(const Workbook& book) {
+    return find_layout(book).has_value();
+}
 
 VendorTable gridsmart_rows(const std::string& file, const Workbook& book) {
     auto layout = find_layout(book);
@@ -161,8 +168,9 @@ VendorTable gridsmart_rows(const std::string& file, const Workbook& book) {
         if (!start) break;  // the Total row, or the end of the table
         if (starts.size() == max_intervals)
             throw InputError(file, row + 1, column_letters(layout->time_column),
-                             "more than " + std::to_string(max_intervals) + " intervals (a week of 1-minute intervals); "
-                             "export at most a week per file");
+                             "more than " + std::to_string(max_intervals) +
+                                 " intervals (a week of 1-minute intervals); "
+                                 "export at most a week per file");
         starts.push_back(*start);
         lines.push_back(row + 1);
     }
@@ -175,10 +183,11 @@ VendorTable gridsmart_rows(const std::string& file, const Workbook& book) {
         for (const MovementColumn& m : columns) {
             std::string column = column_letters(m.column) + " (" + m.approach + " " + m.movement + ")";
             double count = count_of(file, lines[i], column, sheet.at(row, m.column));
-            out.rows.push_back({site, name, date, m.approach, m.movement, "", starts[i], starts[i] + step, count, lines[i], column});
+            out.rows.push_back(
+                {site, name, date, m.approach, m.movement, "", starts[i], starts[i] + step, count, lines[i], column});
         }
     }
     return out;
 }
 
-} // namespace crossroads::counts
+}  // namespace crossroads::counts

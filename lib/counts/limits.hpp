@@ -17,4 +17,4 @@ namespace crossroads::counts {
 inline constexpr double kLaneSaturationFlow = 1900;
 inline constexpr double kMaxHourlyFlow = 40000;
 
-} // namespace crossroads::counts
+}  // namespace crossroads::counts

@@ -8,9 +8,9 @@
 // vehicles and are left out with a note. A blank cell is no count, as in the wide form.
 #include "counts/readers.hpp"
 
-#include "counts/csv_file.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
+#include "counts/csv_file.hpp"
 
 #include <map>
 #include <optional>
@@ -33,7 +33,9 @@ std::vector<Line> read_lines(const fs::path& path, size_t limit) {
     return out;
 }
 
-bool is_start_time(const Line& l) { return !l.fields.empty() && iequals(trim(l.fields[0]), "start time"); }
+bool is_start_time(const Line& l) {
+    return !l.fields.empty() && iequals(trim(l.fields[0]), "start time");
+}
 
 // The header: the line whose first field is "Start Time", with an approach row above it.
 std::optional<size_t> header_end(const std::vector<Line>& lines) {
@@ -57,7 +59,9 @@ std::vector<std::string> carried(const std::vector<std::string>& fields, size_t 
     return out;
 }
 
-bool contains(const std::string& text, const std::string& part) { return to_lower(text).find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+    return to_lower(text).find(part) != std::string::npos;
+}
 
 bool not_a_vehicle(const std::string& movement, const std::string& vehicle_class) {
     return iequals(movement, "peds") || iequals(movement, "ped") || contains(movement, "pedestrian") ||
@@ -71,11 +75,16 @@ std::optional<std::pair<double, std::string>> start_of(const std::string& text) 
     bool pm = false, am = false;
     for (const std::string& token : split(trim(text), ' ')) {
         if (token.empty()) continue;
-        if (iequals(token, "pm")) pm = true;
-        else if (iequals(token, "am")) am = true;
-        else if (token.find(':') != std::string::npos) time = token;
-        else if (token.find('/') != std::string::npos || token.find('-') != std::string::npos) date = token;
-        else return std::nullopt;
+        if (iequals(token, "pm"))
+            pm = true;
+        else if (iequals(token, "am"))
+            am = true;
+        else if (token.find(':') != std::string::npos)
+            time = token;
+        else if (token.find('/') != std::string::npos || token.find('-') != std::string::npos)
+            date = token;
+        else
+            return std::nullopt;
     }
     if (time.empty()) return std::nullopt;
     auto seconds = parse_time_of_day(time);
@@ -108,9 +117,12 @@ std::vector<Column> columns_of(const std::string& file, const std::vector<Line>&
         Column col{c, approaches[c], trim(movements[c]), classes ? trim(lines[header].fields[c]) : "", ""};
         col.label = join({col.approach, col.movement, col.vehicle_class}, " ");
         if (col.approach.empty() && col.movement.empty()) continue;
-        if (contains(col.label, "total")) totals = true;
-        else if (not_a_vehicle(col.movement, col.vehicle_class)) others = true;
-        else out.push_back(col);
+        if (contains(col.label, "total"))
+            totals = true;
+        else if (not_a_vehicle(col.movement, col.vehicle_class))
+            others = true;
+        else
+            out.push_back(col);
     }
     if (totals) notes.push_back(file + ": total columns are sums of the others and not read");
     if (others) notes.push_back(file + ": pedestrian and bicycle columns are not vehicles and are left out");
@@ -125,9 +137,11 @@ std::map<std::string, std::string> study_fields(const std::vector<Line>& lines, 
     return out;
 }
 
-} // namespace
+}  // namespace
 
-bool is_miovision_tmc(const fs::path& path) { return header_end(read_lines(path, 60)).has_value(); }
+bool is_miovision_tmc(const fs::path& path) {
+    return header_end(read_lines(path, 60)).has_value();
+}
 
 VendorTable miovision_rows(const fs::path& path) {
     const std::string file = path.string();
@@ -163,14 +177,16 @@ VendorTable miovision_rows(const fs::path& path) {
             if (c.index >= l.fields.size() || trim(l.fields[c.index]).empty()) continue;
             const std::string text = trim(l.fields[c.index]);
             auto value = parse_double(text);
-            if (!value) throw InputError(file, l.number, c.label, "expected a non-negative integer number of vehicles, got '" + text + "'");
+            if (!value)
+                throw InputError(file, l.number, c.label,
+                                 "expected a non-negative integer number of vehicles, got '" + text + "'");
             double count = checked_count(file, l.number, c.label, *value, text);
             double begin = starts[i - first];
-            out.rows.push_back({site, name, dates[i - first], c.approach, c.movement, c.vehicle_class, begin, begin + step,
-                                count, l.number, c.label});
+            out.rows.push_back({site, name, dates[i - first], c.approach, c.movement, c.vehicle_class, begin,
+                                begin + step, count, l.number, c.label});
         }
     }
     return out;
 }
 
-} // namespace crossroads::counts
+}  // namespace crossroads::counts

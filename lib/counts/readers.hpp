@@ -28,8 +28,8 @@ struct SourceRow {
     double begin = 0;
     double end = 0;
     double count = 0;
-    long line = 0;              // the text line, or the sheet row as a spreadsheet numbers it
-    std::string column;         // the column as the user sees it ("B (Northbound R)")
+    long line = 0;       // the text line, or the sheet row as a spreadsheet numbers it
+    std::string column;  // the column as the user sees it ("B (Northbound R)")
 };
 
 // What a vendor reader found: the counts, and notes on what it left out on purpose (totals are
@@ -40,7 +40,8 @@ struct VendorTable {
 };
 
 // Checks and merges one file's rows (see read_counts for what is refused and what warned).
-Table tabulate(const std::string& file, const std::string& layout, const VendorTable& vendor, const ReadOptions& options);
+Table tabulate(const std::string& file, const std::string& layout, const VendorTable& vendor,
+               const ReadOptions& options);
 
 // A count's value: a non-negative whole number of vehicles, else InputError at file:line, column
 // showing `text` (the value as the user wrote or sees it).
@@ -64,4 +65,4 @@ VendorTable miovision_rows(const std::filesystem::path& path);
 double interval_from_starts(const std::string& file, const std::string& column, const std::vector<double>& starts,
                             const std::vector<long>& lines);
 
-} // namespace crossroads::counts
+}  // namespace crossroads::counts

@@ -17,8 +17,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* export_hint = "export the counts as CSV (UTF-8, comma-separated) in the long or wide form of docs/formats.md, "
-                          "or give the vendor's own export (GRIDSMART .xls, Miovision TMC CSV)";
+const char* export_hint =
+    "export the counts as CSV (UTF-8, comma-separated) in the long or wide form of docs/formats.md, "
+    "or give the vendor's own export (GRIDSMART .xls, Miovision TMC CSV)";
 
 std::string sheet_names(const Workbook& book) {
     std::vector<std::string> names;
@@ -49,7 +50,8 @@ Table read_file(const fs::path& path, const ReadOptions& options) {
 void merge_into(Table& all, Table&& next) {
     for (const std::string& site : next.intersections()) {
         if (std::any_of(all.rows.begin(), all.rows.end(), [&](const CountRow& r) { return r.intersection == site; })) {
-            auto first = std::find_if(next.rows.begin(), next.rows.end(), [&](const CountRow& r) { return r.intersection == site; });
+            auto first = std::find_if(next.rows.begin(), next.rows.end(),
+                                      [&](const CountRow& r) { return r.intersection == site; });
             throw InputError(next.source, first->line, "intersection",
                              "intersection '" + site + "' is also in an earlier counts file (" + all.source +
                                  " ...); give each site's counts in one file");
@@ -65,7 +67,7 @@ void merge_into(Table& all, Table&& next) {
     all.wide = all.wide && next.wide;
 }
 
-} // namespace
+}  // namespace
 
 std::vector<fs::path> source_files(const Sources& sources) {
     std::vector<fs::path> out;
@@ -78,7 +80,8 @@ std::vector<fs::path> source_files(const Sources& sources) {
         }
         std::vector<fs::path> files;
         for (const auto& entry : fs::directory_iterator(p))
-            if (entry.is_regular_file() && entry.path().filename().string().front() != '.') files.push_back(entry.path());
+            if (entry.is_regular_file() && entry.path().filename().string().front() != '.')
+                files.push_back(entry.path());
         if (files.empty()) throw InputError(p.string(), "the directory holds no counts files");
         std::sort(files.begin(), files.end());
         out.insert(out.end(), files.begin(), files.end());
@@ -124,4 +127,4 @@ double interval_from_starts(const std::string& file, const std::string& column, 
     return step;
 }
 
-} // namespace crossroads::counts
+}  // namespace crossroads::counts

@@ -37,14 +37,24 @@ namespace {
 
 // BIFF8 record types ([MS-XLS] 2.3) that carry what a counts table needs.
 enum : uint16_t {
-    r_formula = 0x0006, r_eof = 0x000A, r_filepass = 0x002F, r_continue = 0x003C, r_boundsheet = 0x0085,
-    r_mulrk = 0x00BD, r_sst = 0x00FC, r_labelsst = 0x00FD, r_number = 0x0203, r_label = 0x0204,
-    r_string = 0x0207, r_rk = 0x027E, r_bof = 0x0809,
+    r_formula = 0x0006,
+    r_eof = 0x000A,
+    r_filepass = 0x002F,
+    r_continue = 0x003C,
+    r_boundsheet = 0x0085,
+    r_mulrk = 0x00BD,
+    r_sst = 0x00FC,
+    r_labelsst = 0x00FD,
+    r_number = 0x0203,
+    r_label = 0x0204,
+    r_string = 0x0207,
+    r_rk = 0x027E,
+    r_bof = 0x0809,
 };
 
 struct Record {
     uint16_t type = 0;
-    size_t offset = 0;           // of its header in the stream
+    size_t offset = 0;  // of its header in the stream
     std::string_view data;
     std::vector<std::string_view> continues;  // the CONTINUE records that follow it
 };
@@ -52,7 +62,9 @@ struct Record {
 uint16_t u16(std::string_view d, size_t at) {
     return static_cast<uint16_t>(static_cast<unsigned char>(d[at]) | static_cast<unsigned char>(d[at + 1]) << 8);
 }
-uint32_t u32(std::string_view d, size_t at) { return u16(d, at) | static_cast<uint32_t>(u16(d, at + 2)) << 16; }
+uint32_t u32(std::string_view d, size_t at) {
+    return u16(d, at) | static_cast<uint32_t>(u16(d, at + 2)) << 16;
+}
 double f64(std::string_view d, size_t at) {
     double v;
     std::memcpy(&v, d.data() + at, 8);  // little-endian IEEE 754, as on every Debian target we build for
@@ -156,8 +168,10 @@ std::vector<Record> split_records(std::string_view stream) {
         uint16_t type = u16(stream, at), size = u16(stream, at + 2);
         if (at + 4 + size > stream.size()) throw BadRecord();
         std::string_view data = stream.substr(at + 4, size);
-        if (type == r_continue && !out.empty()) out.back().continues.push_back(data);
-        else out.push_back({type, at, data, {}});
+        if (type == r_continue && !out.empty())
+            out.back().continues.push_back(data);
+        else
+            out.push_back({type, at, data, {}});
         at += 4 + size;
     }
     return out;
@@ -181,11 +195,20 @@ Cell number_cell(double v) {
 }
 
 // One cell record into the sheet; the string of a text formula comes in the STRING record after it.
-void add_cell(Sheet& sheet, const Record& r, const std::vector<std::string>& sst, std::pair<int, int>& pending_formula) {
-    auto put = [&](size_t row, size_t col, Cell c) { sheet.cells[{static_cast<int>(row), static_cast<int>(col)}] = std::move(c); };
+void add_cell(Sheet& sheet, const Record& r, const std::vector<std::string>& sst,
+              std::pair<int, int>& pending_formula) {
+    auto put = [&](size_t row, size_t col, Cell c) {
+        sheet.cells[{static_cast<int>(row), static_cast<int>(col)}] = std::move(c);
+    };
     switch (r.type) {
-        case r_number: need(r, 14); put(u16(r.data, 0), u16(r.data, 2), number_cell(f64(r.data, 6))); break;
-        case r_rk: need(r, 10); put(u16(r.data, 0), u16(r.data, 2), number_cell(rk_value(u32(r.data, 6)))); break;
+        case r_number:
+            need(r, 14);
+            put(u16(r.data, 0), u16(r.data, 2), number_cell(f64(r.data, 6)));
+            break;
+        case r_rk:
+            need(r, 10);
+            put(u16(r.data, 0), u16(r.data, 2), number_cell(rk_value(u32(r.data, 6))));
+            break;
         case r_mulrk: {
             need(r, 6);
             size_t row = u16(r.data, 0), first = u16(r.data, 2);
@@ -213,8 +236,10 @@ void add_cell(Sheet& sheet, const Record& r, const std::vector<std::string>& sst
             need(r, 20);
             size_t row = u16(r.data, 0), col = u16(r.data, 2);
             // A cached result whose last two bytes are 0xFFFF is not a number; type 0 is a string.
-            if (u16(r.data, 12) != 0xFFFF) put(row, col, number_cell(f64(r.data, 6)));
-            else if (static_cast<unsigned char>(r.data[6]) == 0) pending_formula = {static_cast<int>(row), static_cast<int>(col)};
+            if (u16(r.data, 12) != 0xFFFF)
+                put(row, col, number_cell(f64(r.data, 6)));
+            else if (static_cast<unsigned char>(r.data[6]) == 0)
+                pending_formula = {static_cast<int>(row), static_cast<int>(col)};
             break;
         }
         case r_string: {
@@ -225,7 +250,8 @@ void add_cell(Sheet& sheet, const Record& r, const std::vector<std::string>& sst
             pending_formula = {-1, -1};
             break;
         }
-        default: break;
+        default:
+            break;
     }
 }
 
@@ -253,7 +279,8 @@ std::string stream_of(const fs::path& path, const std::string& file) {
     if (!raw) {
         std::string why = error ? error->message : "not a compound file";
         if (error) g_error_free(error);
-        throw InputError(file, "a damaged OLE2 compound file (" + why + "); open it in a spreadsheet and save it again as CSV");
+        throw InputError(
+            file, "a damaged OLE2 compound file (" + why + "); open it in a spreadsheet and save it again as CSV");
     }
     std::unique_ptr<GsfInfile, void (*)(void*)> ole(raw, g_object_unref);
     GsfInput* child = gsf_infile_child_by_name(ole.get(), "Workbook");
@@ -262,8 +289,9 @@ std::string stream_of(const fs::path& path, const std::string& file) {
             g_object_unref(old);
             throw InputError(file, "an Excel 5.0/95 workbook (BIFF5); save it as Excel 97-2003 (.xls) or as CSV");
         }
-        throw InputError(file, "an OLE2 compound file without a workbook (a Word or other Office document?); "
-                               "export the counts as CSV or as the vendor's .xls");
+        throw InputError(file,
+                         "an OLE2 compound file without a workbook (a Word or other Office document?); "
+                         "export the counts as CSV or as the vendor's .xls");
     }
     std::unique_ptr<GsfInput, void (*)(void*)> book(child, g_object_unref);
     // A damaged directory may claim any size: never more than the file holds.
@@ -280,12 +308,15 @@ std::string stream_of(const fs::path& path, const std::string& file) {
 Workbook parse_stream(std::string_view stream, const std::string& file) {
     std::vector<Record> records = split_records(stream);
     if (records.empty() || records[0].type != r_bof || records[0].data.size() < 4 || u16(records[0].data, 0) != 0x0600)
-        throw InputError(file, "an Excel workbook older than Excel 97 (not BIFF8); save it as Excel 97-2003 (.xls) or as CSV");
+        throw InputError(
+            file, "an Excel workbook older than Excel 97 (not BIFF8); save it as Excel 97-2003 (.xls) or as CSV");
     std::vector<std::pair<uint32_t, std::string>> sheets;  // offset of its BOF, name
     std::vector<std::string> sst;
     for (const Record& r : records) {
         if (r.type == r_eof) break;
-        if (r.type == r_filepass) throw InputError(file, "the workbook is encrypted (password protected); save it without a password, or as CSV");
+        if (r.type == r_filepass)
+            throw InputError(file,
+                             "the workbook is encrypted (password protected); save it without a password, or as CSV");
         if (r.type == r_sst) sst = shared_strings(r);
         if (r.type == r_boundsheet) {
             need(r, 8);
@@ -312,7 +343,7 @@ Workbook parse_stream(std::string_view stream, const std::string& file) {
     return book;
 }
 
-} // namespace
+}  // namespace
 
 Workbook read_workbook(const fs::path& path) {
     const std::string file = path.string();
@@ -320,8 +351,10 @@ Workbook read_workbook(const fs::path& path) {
     try {
         return parse_stream(stream, file);
     } catch (const BadRecord&) {
-        throw InputError(file, "a damaged Excel workbook (a record runs past its end); open it in a spreadsheet and save it again as CSV");
+        throw InputError(
+            file,
+            "a damaged Excel workbook (a record runs past its end); open it in a spreadsheet and save it again as CSV");
     }
 }
 
-} // namespace crossroads::counts
+}  // namespace crossroads::counts

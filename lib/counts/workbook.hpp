@@ -20,7 +20,7 @@ namespace crossroads::counts {
 
 struct Cell {
     bool is_text = false;
-    std::string text;   // UTF-8
+    std::string text;  // UTF-8
     double number = 0;
 };
 
@@ -45,4 +45,4 @@ Workbook read_workbook(const std::filesystem::path& path);
 // Column letters as a spreadsheet shows them (0 -> "A", 27 -> "AB"), for messages.
 std::string column_letters(int column);
 
-} // namespace crossroads::counts
+}  // namespace crossroads::counts

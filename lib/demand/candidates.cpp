@@ -24,9 +24,12 @@ namespace fs = std::filesystem;
 
 const char* endpoint_kind_name(EndpointKind kind) {
     switch (kind) {
-    case EndpointKind::main_road: return "main_road";
-    case EndpointKind::side_street: return "side_street";
-    case EndpointKind::uncounted: return "uncounted";
+        case EndpointKind::main_road:
+            return "main_road";
+        case EndpointKind::side_street:
+            return "side_street";
+        case EndpointKind::uncounted:
+            return "uncounted";
     }
     return "?";
 }
@@ -76,8 +79,12 @@ public:
     RouteWalker(const net::Network& net, const movements::MovementTable& table,
                 const std::vector<movements::SiteJunction>& sites, const Corridor& corridor,
                 const CandidateOptions& options)
-        : m_graph(net), m_index(m_graph, table, sites), m_options(options), m_allowed(m_graph.size(), 0),
-          m_exit(m_graph.size(), 0), m_on_path(m_graph.size(), 0) {
+        : m_graph(net),
+          m_index(m_graph, table, sites),
+          m_options(options),
+          m_allowed(m_graph.size(), 0),
+          m_exit(m_graph.size(), 0),
+          m_on_path(m_graph.size(), 0) {
         for (const auto& p : movement_paths(net, table, sites)) {
             if (p.edges.empty()) continue;
             Move m;
@@ -192,11 +199,11 @@ private:
     std::vector<Route> m_routes;
 };
 
-} // namespace
+}  // namespace
 
 std::vector<Route> enumerate_routes(const net::Network& net, const movements::MovementTable& table,
-                                    const std::vector<movements::SiteJunction>& sites,
-                                    const Corridor& corridor, const CandidateOptions& options) {
+                                    const std::vector<movements::SiteJunction>& sites, const Corridor& corridor,
+                                    const CandidateOptions& options) {
     return RouteWalker(net, table, sites, corridor, options).walk_from(corridor.endpoints);
 }
 
@@ -266,7 +273,8 @@ std::optional<std::vector<std::string>> extend_to_fringe(const EdgeGraph& g, con
 
 // Items [from, to) of v, space-separated (a route's via edges).
 std::string join(const std::vector<std::string>& v, size_t from, size_t to) {
-    return crossroads::join({v.begin() + static_cast<std::ptrdiff_t>(from), v.begin() + static_cast<std::ptrdiff_t>(to)}, " ");
+    return crossroads::join(
+        {v.begin() + static_cast<std::ptrdiff_t>(from), v.begin() + static_cast<std::ptrdiff_t>(to)}, " ");
 }
 
 // One duarouter call for all candidates: each route becomes a trip from its first to its last
@@ -287,10 +295,10 @@ std::vector<Route> confirm_with_duarouter(const net::Network& net, const std::ve
     }
     xml << "</routes>\n";
     write_file_atomic(trips, xml.str());
-    auto run = sumo::run_tool("duarouter", {"-n", net.path().string(), "--route-files", trips.string(), "-o",
-                                            out.string(), "--write-trips", "false", "--ignore-errors", "true",
-                                            "--no-step-log", "true", "--alternatives-output",
-                                            (work_dir / "candidates.alt.xml").string()});
+    auto run =
+        sumo::run_tool("duarouter", {"-n", net.path().string(), "--route-files", trips.string(), "-o", out.string(),
+                                     "--write-trips", "false", "--ignore-errors", "true", "--no-step-log", "true",
+                                     "--alternatives-output", (work_dir / "candidates.alt.xml").string()});
     pugi::xml_document doc;
     if (!doc.load_file(out.c_str())) throw Error("duarouter wrote no readable route file: " + out.string());
     std::unordered_map<std::string, std::vector<std::string>> confirmed;
@@ -305,20 +313,21 @@ std::vector<Route> confirm_with_duarouter(const net::Network& net, const std::ve
         if (it == confirmed.end())
             rejected.push_back(r.id + ": duarouter could not route " + join(r.edges, 0, r.edges.size()));
         else if (it->second != r.edges)
-            rejected.push_back(r.id + ": duarouter drives it differently (" + join(it->second, 0, it->second.size()) + ")");
+            rejected.push_back(r.id + ": duarouter drives it differently (" + join(it->second, 0, it->second.size()) +
+                               ")");
         else
             kept.push_back(r);
     }
     return kept;
 }
 
-} // namespace
+}  // namespace
 
 namespace {
 
 // --endpoints boundary: every route extended to the network's fringe.
-std::vector<Route> extend_all_to_fringe(const EdgeGraph& graph, const SiteIndex& index, const std::vector<Route>& routes,
-                                        std::vector<std::string>& rejected) {
+std::vector<Route> extend_all_to_fringe(const EdgeGraph& graph, const SiteIndex& index,
+                                        const std::vector<Route>& routes, std::vector<std::string>& rejected) {
     std::unordered_set<std::string> blocked;
     for (const auto& g : index.groups) blocked.insert(g.begin(), g.end());
     FringePaths fringe(graph, blocked);
@@ -345,8 +354,12 @@ std::vector<Route> extend_all_to_fringe(const EdgeGraph& graph, const SiteIndex&
 class MovementFallbacks {
 public:
     MovementFallbacks(const EdgeGraph& graph, const SiteIndex& index, const CandidateSet& set, bool paper)
-        : m_graph(graph), m_index(index), m_targets_entry(graph.size(), 0), m_targets_exit(graph.size(), 0),
-          m_fringe_entry(graph.size(), 0), m_fringe_exit(graph.size(), 0) {
+        : m_graph(graph),
+          m_index(index),
+          m_targets_entry(graph.size(), 0),
+          m_targets_exit(graph.size(), 0),
+          m_fringe_entry(graph.size(), 0),
+          m_fringe_exit(graph.size(), 0) {
         for (const auto& p : set.movement_paths)
             for (size_t k = 0; k + 1 < p.edges.size(); ++k)
                 m_counted.insert({*graph.index(p.edges[k]), *graph.index(p.edges[k + 1])});
@@ -374,8 +387,13 @@ public:
             if (seen.size() != edges.size()) continue;  // it would drive a loop
             Route r{id, {}};
             for (size_t e : edges) r.edges.push_back(m_graph.id(e));
-            MovementFallback f{path.row, id, r.edges.front(), r.edges.back(), tier > 0 && !m_targets_entry[edges.front()],
-                               tier > 0 && !m_targets_exit[edges.back()], !counted_only};
+            MovementFallback f{path.row,
+                               id,
+                               r.edges.front(),
+                               r.edges.back(),
+                               tier > 0 && !m_targets_entry[edges.front()],
+                               tier > 0 && !m_targets_exit[edges.back()],
+                               !counted_only};
             return std::pair(std::move(r), f);
         }
         return std::nullopt;
@@ -432,11 +450,11 @@ void add_fallbacks(const EdgeGraph& graph, const SiteIndex& index, CandidateSet&
     }
 }
 
-} // namespace
+}  // namespace
 
 CandidateSet build_candidates(const net::Network& net, const movements::MovementTable& table,
-                              const std::vector<movements::SiteJunction>& sites,
-                              const CandidateOptions& options, const fs::path& work_dir) {
+                              const std::vector<movements::SiteJunction>& sites, const CandidateOptions& options,
+                              const fs::path& work_dir) {
     CandidateSet set;
     EdgeGraph graph(net);
     SiteIndex index(graph, table, sites);
@@ -465,4 +483,4 @@ CandidateSet build_candidates(const net::Network& net, const movements::Movement
     return set;
 }
 
-} // namespace crossroads::demand
+}  // namespace crossroads::demand

@@ -65,7 +65,7 @@ const char* endpoint_kind_name(EndpointKind kind);
 
 // Where routes may start (entry) or end (exit).
 struct Endpoint {
-    std::string edge;          // first edge of a route (entry) or last edge (exit)
+    std::string edge;  // first edge of a route (entry) or last edge (exit)
     bool entry = true;
     EndpointKind kind = EndpointKind::side_street;
     std::string junction;      // the junction it attaches to (site or uncounted junction)
@@ -76,18 +76,18 @@ struct Endpoint {
 };
 
 struct Corridor {
-    std::string main_road_name;                  // the name that identified the main road
-    std::vector<std::string> chain;              // counted intersections on the main road
-    std::unordered_set<std::string> main_road;   // edges of the main road (links and extensions)
+    std::string main_road_name;                 // the name that identified the main road
+    std::vector<std::string> chain;             // counted intersections on the main road
+    std::unordered_set<std::string> main_road;  // edges of the main road (links and extensions)
     std::vector<Link> links;
     std::vector<Endpoint> endpoints;
-    std::unordered_set<std::string> edges;       // every edge a candidate may use
+    std::unordered_set<std::string> edges;  // every edge a candidate may use
 };
 
 // Edges of a movement: from_edge, the short internal path of a multi-junction site, to_edge.
 struct MovementPath {
-    size_t row = 0;                     // index in MovementTable::rows
-    std::vector<std::string> edges;     // empty when the network cannot drive it inside the site
+    size_t row = 0;                  // index in MovementTable::rows
+    std::vector<std::string> edges;  // empty when the network cannot drive it inside the site
     // Edges inside the site (both ends in its junction group): a route may use any of them
     // between from_edge and to_edge and still make the movement.
     std::unordered_set<std::string> internal;
@@ -102,8 +102,8 @@ struct UnservedRow {
 // the nearest corridor entry (or the network's fringe) to the nearest exit (or the fringe).
 struct MovementFallback {
     size_t row = 0;
-    std::string route;           // id of the route made for it
-    std::string entry, exit;     // its first and last edge
+    std::string route;        // id of the route made for it
+    std::string entry, exit;  // its first and last edge
     bool entry_at_fringe = false, exit_at_fringe = false;
     bool through_uncounted = false;  // it crosses a counted site by a movement nobody counted
 };
@@ -132,18 +132,18 @@ Corridor find_corridor(const net::Network& net, const movements::MovementTable& 
 // Every path through the corridor from an entry to an exit that passes each counted site by a
 // counted movement and carries at least one of them (no duarouter; ids r0, r1, ...).
 std::vector<Route> enumerate_routes(const net::Network& net, const movements::MovementTable& table,
-                                    const std::vector<movements::SiteJunction>& sites,
-                                    const Corridor& corridor, const CandidateOptions& options);
+                                    const std::vector<movements::SiteJunction>& sites, const Corridor& corridor,
+                                    const CandidateOptions& options);
 
 // The whole step: corridor, enumeration, boundary extension if asked, one duarouter call that
 // confirms every route (files in work_dir), and the rows that no route carries.
 CandidateSet build_candidates(const net::Network& net, const movements::MovementTable& table,
-                              const std::vector<movements::SiteJunction>& sites,
-                              const CandidateOptions& options, const std::filesystem::path& work_dir);
+                              const std::vector<movements::SiteJunction>& sites, const CandidateOptions& options,
+                              const std::filesystem::path& work_dir);
 
 // For each route, the movement rows it carries: its edges contain from_edge and then to_edge,
 // with only edges inside the site between them.
 std::vector<std::vector<size_t>> route_movements(const std::vector<Route>& routes,
                                                  const std::vector<MovementPath>& paths);
 
-} // namespace crossroads::demand
+}  // namespace crossroads::demand

@@ -38,7 +38,8 @@ struct RoadKey {
 };
 
 int passenger_lanes(const net::Edge& e) {
-    return static_cast<int>(std::count_if(e.lanes.begin(), e.lanes.end(), [](const net::Lane& l) { return l.allows_passenger(); }));
+    return static_cast<int>(
+        std::count_if(e.lanes.begin(), e.lanes.end(), [](const net::Lane& l) { return l.allows_passenger(); }));
 }
 
 int turn_weight(char dir) {
@@ -103,7 +104,9 @@ class LinkChooser {
 public:
     LinkChooser(const EdgeGraph& graph, const SiteIndex& index, const movements::MovementTable& table,
                 const std::vector<SitePath>& paths)
-        : m_graph(graph), m_through(through_movements(graph, table)), m_neighbours(index.groups.size()),
+        : m_graph(graph),
+          m_through(through_movements(graph, table)),
+          m_neighbours(index.groups.size()),
           m_root(index.groups.size()) {
         for (const auto& p : paths) {
             auto it = m_best.find({p.from, p.to});
@@ -132,7 +135,8 @@ public:
             key.continuations = continuations(p);
             pairs.push_back({std::min(a, b), std::max(a, b), key});
         }
-        std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.key.better_than(y.key); });
+        std::stable_sort(pairs.begin(), pairs.end(),
+                         [](const Pair& x, const Pair& y) { return x.key.better_than(y.key); });
         std::vector<SitePath> links;
         for (const auto& p : pairs) {
             if (!joinable(p.a, p.b)) continue;
@@ -143,8 +147,9 @@ public:
                 if (auto it = m_best.find(ab); it != m_best.end()) links.push_back(it->second);
         }
         // In site order, as reports list them.
-        std::sort(links.begin(), links.end(),
-                  [](const SitePath& x, const SitePath& y) { return std::pair(x.from, x.to) < std::pair(y.from, y.to); });
+        std::sort(links.begin(), links.end(), [](const SitePath& x, const SitePath& y) {
+            return std::pair(x.from, x.to) < std::pair(y.from, y.to);
+        });
         return links;
     }
 
@@ -205,7 +210,8 @@ std::vector<SitePath> named_paths(const EdgeGraph& graph, std::vector<SitePath> 
             if (on(e)) named += graph.edge(e).length();
         return on(p.edges.front()) && on(p.edges.back()) && named >= 0.9 * p.length;
     };
-    paths.erase(std::remove_if(paths.begin(), paths.end(), [&](const SitePath& p) { return !carries(p); }), paths.end());
+    paths.erase(std::remove_if(paths.begin(), paths.end(), [&](const SitePath& p) { return !carries(p); }),
+                paths.end());
     return paths;
 }
 
@@ -339,7 +345,8 @@ private:
         double length = m_graph.edge(e).length();
         m_main.insert(e);
         auto stops_at = [&](const std::string& junction) {
-            return m_index.of_junction(junction).has_value() || is_signal(m_net, junction) || length >= m_options.max_extension;
+            return m_index.of_junction(junction).has_value() || is_signal(m_net, junction) ||
+                   length >= m_options.max_extension;
         };
         while (!stops_at(forward ? m_graph.edge(last).to : m_graph.edge(last).from)) {
             auto next = continuation(last, forward);
@@ -409,12 +416,14 @@ private:
                 for (const auto& in : j->incoming_edges) {
                     auto x = m_graph.index(in);
                     if (x && !m_main.count(*x) && touches(m_graph.successors(*x)))
-                        add_endpoint({m_graph.id(follow_side(*x, true)), true, EndpointKind::uncounted, junction_id, "", in});
+                        add_endpoint(
+                            {m_graph.id(follow_side(*x, true)), true, EndpointKind::uncounted, junction_id, "", in});
                 }
                 for (const auto& out : j->outgoing_edges) {
                     auto y = m_graph.index(out);
                     if (y && !m_main.count(*y) && touches(m_graph.predecessors(*y)))
-                        add_endpoint({m_graph.id(follow_side(*y, false)), false, EndpointKind::uncounted, junction_id, "", out});
+                        add_endpoint(
+                            {m_graph.id(follow_side(*y, false)), false, EndpointKind::uncounted, junction_id, "", out});
                 }
             }
     }
@@ -449,7 +458,7 @@ private:
     std::set<std::pair<std::string, bool>> m_seen_endpoints;
 };
 
-} // namespace
+}  // namespace
 
 Corridor find_corridor(const net::Network& net, const movements::MovementTable& table,
                        const std::vector<movements::SiteJunction>& sites, const CandidateOptions& options) {
@@ -461,4 +470,4 @@ Corridor find_corridor(const net::Network& net, const movements::MovementTable& 
     return CorridorBuilder(net, table, index, graph, options).build(links);
 }
 
-} // namespace crossroads::demand
+}  // namespace crossroads::demand

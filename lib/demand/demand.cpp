@@ -22,8 +22,12 @@ namespace crossroads::demand {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const char* router_name(Router r) { return r == Router::fit ? "fit" : "jtr"; }
-const char* endpoints_name(Endpoints e) { return e == Endpoints::paper ? "paper" : "boundary"; }
+const char* router_name(Router r) {
+    return r == Router::fit ? "fit" : "jtr";
+}
+const char* endpoints_name(Endpoints e) {
+    return e == Endpoints::paper ? "paper" : "boundary";
+}
 
 double geh(double simulated, double observed, double interval_seconds) {
     double scale = interval_seconds > 0 ? 3600.0 / interval_seconds : 1.0;
@@ -56,9 +60,10 @@ double value(const Eigen::MatrixXd& m, size_t i, Eigen::Index k) {
     double v = m(static_cast<Eigen::Index>(i), k);
     return std::isnan(v) ? 0.0 : v;
 }
-} // namespace
+}  // namespace
 
-MinimumVehicles minimum_vehicles(const Corridor& corridor, const movements::MovementTable& table, const Targets& targets) {
+MinimumVehicles minimum_vehicles(const Corridor& corridor, const movements::MovementTable& table,
+                                 const Targets& targets) {
     MinimumVehicles out;
     std::set<std::string> link_ends;
     for (const auto& l : corridor.links) link_ends.insert(l.edges.back());
@@ -76,8 +81,10 @@ MinimumVehicles minimum_vehicles(const Corridor& corridor, const movements::Move
             double sent = 0, arrived = 0;
             for (size_t i = 0; i < table.rows.size(); ++i) {
                 const auto& row = table.rows[i];
-                if (row.intersection == l.from_site && row.to_edge == l.edges.front()) sent += value(targets.counts, i, k);
-                if (row.intersection == l.to_site && row.from_edge == l.edges.back()) arrived += value(targets.counts, i, k);
+                if (row.intersection == l.from_site && row.to_edge == l.edges.front())
+                    sent += value(targets.counts, i, k);
+                if (row.intersection == l.to_site && row.from_edge == l.edges.back())
+                    arrived += value(targets.counts, i, k);
             }
             b.sent += sent;
             b.arrived += arrived;
@@ -92,7 +99,9 @@ MinimumVehicles minimum_vehicles(const Corridor& corridor, const movements::Move
 
 namespace {
 
-std::string fmt(double v) { return format_significant(v, 6); }
+std::string fmt(double v) {
+    return format_significant(v, 6);
+}
 
 // jtrrouter's turn ratios (edgeRelations), per interval: from the counts at every counted site,
 // straight on along the main road and the side-street chains elsewhere.
@@ -161,7 +170,8 @@ std::string jtr_flows_xml(const movements::MovementTable& table, const Corridor&
             if (!ep.entry || ep.kind == EndpointKind::uncounted) continue;
             double volume = 0;
             for (size_t i = 0; i < table.rows.size(); ++i)
-                if (table.rows[i].from_edge == ep.attach_edge) volume += value(targets.counts, i, static_cast<Eigen::Index>(k));
+                if (table.rows[i].from_edge == ep.attach_edge)
+                    volume += value(targets.counts, i, static_cast<Eigen::Index>(k));
             long n = std::lround(volume);
             if (n <= 0) continue;
             flows << "    <flow id=\"f" << flow_count++ << "\" from=\"" << report::xml_escape(ep.edge) << "\" begin=\""
@@ -187,7 +197,9 @@ std::pair<std::vector<Route>, Eigen::MatrixXi> read_jtr_routes(const fs::path& f
         double depart = v.attribute("depart").as_double();
         Eigen::Index k = -1;
         for (Eigen::Index j = 0; j < n_iv; ++j)
-            if (depart >= targets.intervals[static_cast<size_t>(j)].begin && depart < targets.intervals[static_cast<size_t>(j)].end) k = j;
+            if (depart >= targets.intervals[static_cast<size_t>(j)].begin &&
+                depart < targets.intervals[static_cast<size_t>(j)].end)
+                k = j;
         if (k < 0) continue;
         auto [it, fresh] = route_of.emplace(edges, routes.size());
         if (fresh) {
@@ -198,7 +210,8 @@ std::pair<std::vector<Route>, Eigen::MatrixXi> read_jtr_routes(const fs::path& f
     }
     Eigen::MatrixXi counts = Eigen::MatrixXi::Zero(static_cast<Eigen::Index>(routes.size()), n_iv);
     for (size_t r = 0; r < routes.size(); ++r)
-        for (Eigen::Index k = 0; k < n_iv; ++k) counts(static_cast<Eigen::Index>(r), k) = per_route[r][static_cast<size_t>(k)];
+        for (Eigen::Index k = 0; k < n_iv; ++k)
+            counts(static_cast<Eigen::Index>(r), k) = per_route[r][static_cast<size_t>(k)];
     return {routes, counts};
 }
 
@@ -220,10 +233,22 @@ std::pair<std::vector<Route>, Eigen::MatrixXi> run_jtr(const net::Network& net, 
     write_file_atomic(work_dir / "jtr.flows.xml", flows);
     fs::path out = work_dir / "jtr.rou.xml";
     if (flow_count == 0) return {{}, Eigen::MatrixXi::Zero(0, static_cast<Eigen::Index>(targets.intervals.size()))};
-    std::vector<std::string> args{"-n", net.path().string(), "--route-files", (work_dir / "jtr.flows.xml").string(),
-                                  "--turn-ratio-files", (work_dir / "jtr.turns.xml").string(), "-o", out.string(),
-                                  "--seed", std::to_string(options.seed), "--ignore-errors", "true",
-                                  "--no-step-log", "true", "--accept-all-destinations", "false"};
+    std::vector<std::string> args{"-n",
+                                  net.path().string(),
+                                  "--route-files",
+                                  (work_dir / "jtr.flows.xml").string(),
+                                  "--turn-ratio-files",
+                                  (work_dir / "jtr.turns.xml").string(),
+                                  "-o",
+                                  out.string(),
+                                  "--seed",
+                                  std::to_string(options.seed),
+                                  "--ignore-errors",
+                                  "true",
+                                  "--no-step-log",
+                                  "true",
+                                  "--accept-all-destinations",
+                                  "false"};
     if (!sinks.empty()) {
         args.push_back("--sink-edges");
         args.push_back(join(sinks, ","));
@@ -232,7 +257,7 @@ std::pair<std::vector<Route>, Eigen::MatrixXi> run_jtr(const net::Network& net, 
     return read_jtr_routes(out, targets);
 }
 
-} // namespace
+}  // namespace
 
 json options_json(const DemandOptions& o) {
     json j;
@@ -262,7 +287,8 @@ PreparedFit prepare_fit(const DemandInputs& in, const DemandOptions& options, co
 RouteFile route_file(const FitProblem& problem, const Eigen::MatrixXd& flows, const DemandOptions& options) {
     RouteFile file;
     file.routes = problem.routes;
-    file.vehicles = make_vehicles(problem.routes, round_flows(flows), problem.intervals, options.departures, options.seed);
+    file.vehicles =
+        make_vehicles(problem.routes, round_flows(flows), problem.intervals, options.departures, options.seed);
     return file;
 }
 
@@ -299,9 +325,16 @@ void movement_fit_json(const movements::MovementTable& table, const Targets& tar
             geh_sum += g;
             f.geh_max = std::max(f.geh_max, g);
             if (g < 5) ++below5;
-            json e{{"intersection", row.intersection}, {"approach", row.approach}, {"movement", std::string(1, row.movement)},
-                   {"from_edge", row.from_edge}, {"to_edge", row.to_edge}, {"begin", format_time_of_day(iv.begin)},
-                   {"end", format_time_of_day(iv.end)}, {"observed", c}, {"fitted", m}, {"geh", g}};
+            json e{{"intersection", row.intersection},
+                   {"approach", row.approach},
+                   {"movement", std::string(1, row.movement)},
+                   {"from_edge", row.from_edge},
+                   {"to_edge", row.to_edge},
+                   {"begin", format_time_of_day(iv.begin)},
+                   {"end", format_time_of_day(iv.end)},
+                   {"observed", c},
+                   {"fitted", m},
+                   {"geh", g}};
             movements.push_back(e);
             if (g >= 5) {
                 e["residual"] = m - c;
@@ -334,8 +367,12 @@ json endpoints_json(const Corridor& corridor, const std::vector<Route>& routes, 
     for (const auto& ep : corridor.endpoints) {
         long n = ep.entry ? start_at[ep.edge] : end_at[ep.edge];
         if (ep.kind == EndpointKind::uncounted) uncounted_vehicles += n;
-        endpoints.push_back({{"edge", ep.edge}, {"entry", ep.entry}, {"kind", endpoint_kind_name(ep.kind)},
-                             {"junction", ep.junction}, {"intersection", ep.intersection}, {"vehicles", n}});
+        endpoints.push_back({{"edge", ep.edge},
+                             {"entry", ep.entry},
+                             {"kind", endpoint_kind_name(ep.kind)},
+                             {"junction", ep.junction},
+                             {"intersection", ep.intersection},
+                             {"vehicles", n}});
     }
     return endpoints;
 }
@@ -345,11 +382,16 @@ json links_json(const Corridor& corridor, const MinimumVehicles& minimum) {
     json links = json::array();
     for (size_t i = 0; i < minimum.links.size(); ++i) {
         const auto& b = minimum.links[i];
-        links.push_back({{"from", b.from_site}, {"to", b.to_site}, {"length_m", b.length},
+        links.push_back({{"from", b.from_site},
+                         {"to", b.to_site},
+                         {"length_m", b.length},
                          {"edges", corridor.links[i].edges},
                          {"uncounted_junction_ids", corridor.links[i].uncounted_junctions},
-                         {"uncounted_junctions", b.uncounted_junctions}, {"sent", b.sent}, {"arrived", b.arrived},
-                         {"excess_arriving", b.excess_arriving}, {"excess_leaving", b.excess_leaving}});
+                         {"uncounted_junctions", b.uncounted_junctions},
+                         {"sent", b.sent},
+                         {"arrived", b.arrived},
+                         {"excess_arriving", b.excess_arriving},
+                         {"excess_leaving", b.excess_leaving}});
     }
     return links;
 }
@@ -362,10 +404,16 @@ void candidate_notes_json(const movements::MovementTable& table, const Candidate
     json fallbacks = json::array();
     for (const auto& fb : cand.fallbacks) {
         const auto& row = table.rows[fb.row];
-        fallbacks.push_back({{"row", fb.row}, {"intersection", row.intersection}, {"approach", row.approach},
-                             {"movement", std::string(1, row.movement)}, {"route", fb.route}, {"entry", fb.entry},
-                             {"exit", fb.exit}, {"entry_at_fringe", fb.entry_at_fringe},
-                             {"exit_at_fringe", fb.exit_at_fringe}, {"through_uncounted_movement", fb.through_uncounted}});
+        fallbacks.push_back({{"row", fb.row},
+                             {"intersection", row.intersection},
+                             {"approach", row.approach},
+                             {"movement", std::string(1, row.movement)},
+                             {"route", fb.route},
+                             {"entry", fb.entry},
+                             {"exit", fb.exit},
+                             {"entry_at_fringe", fb.entry_at_fringe},
+                             {"exit_at_fringe", fb.exit_at_fringe},
+                             {"through_uncounted_movement", fb.through_uncounted}});
     }
     summary["errors"] = errors;
     summary["fallbacks"] = fallbacks;
@@ -394,10 +442,13 @@ void headline_json(const DemandResult& result, const DemandOptions& options, con
     s["vehicles_per_count"] = ratio(static_cast<double>(f.vehicles), f.sum_counts);
     s["vehicles_per_entry_count"] = ratio(static_cast<double>(f.vehicles), f.sum_entry_counts);
     s["vehicles_per_minimum"] = ratio(static_cast<double>(f.vehicles), f.minimum_vehicles);
-    s["geh"] = {{"movement_intervals", f.movement_intervals}, {"share_below_5", f.geh_share_below_5},
-                {"mean", f.geh_mean}, {"max", f.geh_max}};
+    s["geh"] = {{"movement_intervals", f.movement_intervals},
+                {"share_below_5", f.geh_share_below_5},
+                {"mean", f.geh_mean},
+                {"max", f.geh_max}};
     if (options.router == Router::fit)
-        s["solver"] = {{"method", "Lawson-Hanson NNLS with L1 penalty"}, {"iterations", result.solution.iterations},
+        s["solver"] = {{"method", "Lawson-Hanson NNLS with L1 penalty"},
+                       {"iterations", result.solution.iterations},
                        {"converged", result.solution.converged}};
 }
 
@@ -410,16 +461,17 @@ void report_fit(const movements::MovementTable& table, const DemandResult& resul
     for (const auto& fb : cand.fallbacks) {
         const auto& row = table.rows[fb.row];
         std::cerr << "demand: " << row.intersection << " " << row.approach << " " << row.movement
-                  << ": no route of the endpoint rule makes this movement; it gets a route of its own from "
-                  << fb.entry << (fb.entry_at_fringe ? " (the network's fringe)" : " (the nearest corridor entry)") << " to "
+                  << ": no route of the endpoint rule makes this movement; it gets a route of its own from " << fb.entry
+                  << (fb.entry_at_fringe ? " (the network's fringe)" : " (the nearest corridor entry)") << " to "
                   << fb.exit << (fb.exit_at_fringe ? " (the network's fringe)" : " (the nearest corridor exit)")
-                  << (fb.through_uncounted ? ", across a counted intersection by a movement nobody counted" : "") << "\n";
+                  << (fb.through_uncounted ? ", across a counted intersection by a movement nobody counted" : "")
+                  << "\n";
     }
     for (const auto& b : minimum.links)
         if (b.excess_leaving > 0.05 * std::max(b.sent, 1.0) || b.excess_arriving > 0.05 * std::max(b.arrived, 1.0))
-            std::cerr << "demand: counts disagree on " << b.from_site << " -> " << b.to_site << " (" << std::lround(b.length)
-                      << " m, " << b.uncounted_junctions << " uncounted junctions): sent " << std::lround(b.sent)
-                      << ", arrived " << std::lround(b.arrived) << "\n";
+            std::cerr << "demand: counts disagree on " << b.from_site << " -> " << b.to_site << " ("
+                      << std::lround(b.length) << " m, " << b.uncounted_junctions << " uncounted junctions): sent "
+                      << std::lround(b.sent) << ", arrived " << std::lround(b.arrived) << "\n";
     if (!unmet.empty()) {
         std::cerr << "demand: " << unmet.size() << " of " << f.movement_intervals
                   << " movement-intervals have GEH >= 5 (best possible fit; residuals in fit.json):\n";
@@ -439,7 +491,7 @@ void report_fit(const movements::MovementTable& table, const DemandResult& resul
               << " movement-intervals\n";
 }
 
-} // namespace
+}  // namespace
 
 DemandResult run_demand(const DemandInputs& in, const DemandOptions& options, const fs::path& out_dir,
                         const fs::path& work_dir) {
@@ -493,7 +545,8 @@ DemandResult run_demand(const DemandInputs& in, const DemandOptions& options, co
 
     fs::create_directories(out_dir);
     ScenarioPaths paths{out_dir};
-    result.routes.other_elements.insert(result.routes.other_elements.begin(), options.vtypes.begin(), options.vtypes.end());
+    result.routes.other_elements.insert(result.routes.other_elements.begin(), options.vtypes.begin(),
+                                        options.vtypes.end());
     write_routes(paths.routes(), result.routes,
                  std::string("crossroads demand: router ") + router_name(options.router) + ", endpoints " +
                      endpoints_name(options.candidates.endpoints) + ", seed " + std::to_string(options.seed));
@@ -502,4 +555,4 @@ DemandResult run_demand(const DemandInputs& in, const DemandOptions& options, co
     return result;
 }
 
-} // namespace crossroads::demand
+}  // namespace crossroads::demand

@@ -86,13 +86,14 @@ struct MinimumVehicles {
         std::string from_site, to_site;
         double length = 0;
         size_t uncounted_junctions = 0;
-        double sent = 0, arrived = 0;      // period totals
-        double excess_arriving = 0;        // sum over intervals of max(0, arrived - sent)
-        double excess_leaving = 0;         // sum over intervals of max(0, sent - arrived)
+        double sent = 0, arrived = 0;  // period totals
+        double excess_arriving = 0;    // sum over intervals of max(0, arrived - sent)
+        double excess_leaving = 0;     // sum over intervals of max(0, sent - arrived)
     };
     std::vector<LinkBalance> links;
 };
-MinimumVehicles minimum_vehicles(const Corridor& corridor, const movements::MovementTable& table, const Targets& targets);
+MinimumVehicles minimum_vehicles(const Corridor& corridor, const movements::MovementTable& table,
+                                 const Targets& targets);
 
 // GEH on hourly-equivalent flows (docs/formats.md section 4).
 double geh(double simulated, double observed, double interval_seconds);
@@ -106,7 +107,8 @@ struct PreparedFit {
     Targets targets;
     FitProblem problem;
 };
-PreparedFit prepare_fit(const DemandInputs& inputs, const DemandOptions& options, const std::filesystem::path& work_dir);
+PreparedFit prepare_fit(const DemandInputs& inputs, const DemandOptions& options,
+                        const std::filesystem::path& work_dir);
 
 // Whole vehicles from flows (routes x intervals of the problem): rounded keeping every
 // interval's total, departures spread by options.departures and options.seed.
@@ -121,4 +123,4 @@ DemandResult run_demand(const DemandInputs& inputs, const DemandOptions& options
 // The options as recorded in manifest.json.
 nlohmann::json options_json(const DemandOptions& options);
 
-} // namespace crossroads::demand
+}  // namespace crossroads::demand

@@ -61,7 +61,7 @@ bool inner_loop(Eigen::VectorXd& x, std::vector<char>& passive, SolvePassive&& s
     return moved;
 }
 
-} // namespace
+}  // namespace
 
 NnlsResult nnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& w, double penalty,
                 const NnlsOptions& options) {
@@ -94,7 +94,8 @@ NnlsResult nnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen:
         const auto np = static_cast<Eigen::Index>(p.size());
         Eigen::MatrixXd gram(np, np);
         for (Eigen::Index c = 0; c < np; ++c)
-            for (Eigen::Index r = 0; r < np; ++r) gram(r, c) = gram_all(p[static_cast<size_t>(r)], p[static_cast<size_t>(c)]);
+            for (Eigen::Index r = 0; r < np; ++r)
+                gram(r, c) = gram_all(p[static_cast<size_t>(r)], p[static_cast<size_t>(c)]);
         double scale = gram.rows() > 0 ? std::max(gram.diagonal().mean(), 1e-300) : 1.0;
         gram.diagonal().array() += options.ridge * scale;
         Eigen::VectorXd rhs(static_cast<Eigen::Index>(p.size()));
@@ -142,7 +143,7 @@ double delay_of(const FitProblem& p, Eigen::Index row, Eigen::Index route) {
     return p.delay.size() == 0 ? 0.0 : p.delay(row, route);
 }
 
-} // namespace
+}  // namespace
 
 FitProblem make_problem(const net::Network& net, const CandidateSet& candidates,
                         const std::vector<counts::Interval>& intervals, bool travel_time_shift) {
@@ -212,8 +213,8 @@ FitSolution solve(const FitProblem& p, const Eigen::MatrixXd& targets, const Eig
         for (size_t c = 0; c < used.size(); ++c)
             for (Eigen::Index i = 0; i < n_rows; ++i)
                 a(i, static_cast<Eigen::Index>(c)) =
-                    p.incidence(i, used[c]) * overlap_share(p.intervals, static_cast<size_t>(k), static_cast<size_t>(k),
-                                                            delay_of(p, i, used[c]));
+                    p.incidence(i, used[c]) *
+                    overlap_share(p.intervals, static_cast<size_t>(k), static_cast<size_t>(k), delay_of(p, i, used[c]));
         Eigen::VectorXd b(n_rows), w(n_rows);
         for (Eigen::Index i = 0; i < n_rows; ++i) {
             bool counted = !std::isnan(targets(i, k));
@@ -240,4 +241,4 @@ FitSolution solve(const FitProblem& p, const Eigen::MatrixXd& targets, const Eig
     return s;
 }
 
-} // namespace crossroads::demand
+}  // namespace crossroads::demand

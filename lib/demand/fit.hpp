@@ -80,4 +80,4 @@ Eigen::MatrixXd geh_weights(const Eigen::MatrixXd& targets);
 // Movement totals per interval that given route flows produce (with the problem's delays).
 Eigen::MatrixXd movement_flows(const FitProblem& problem, const Eigen::MatrixXd& flows);
 
-} // namespace crossroads::demand
+}  // namespace crossroads::demand

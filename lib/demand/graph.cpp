@@ -61,7 +61,8 @@ std::vector<size_t> EdgeGraph::backward(size_t i) const {
 std::vector<size_t> ShortestPaths::path(size_t e) const {
     std::vector<size_t> out;
     if (!reached(e)) return out;
-    for (long x = static_cast<long>(e); x >= 0; x = parent[static_cast<size_t>(x)]) out.push_back(static_cast<size_t>(x));
+    for (long x = static_cast<long>(e); x >= 0; x = parent[static_cast<size_t>(x)])
+        out.push_back(static_cast<size_t>(x));
     if (!backward) std::reverse(out.begin(), out.end());
     return out;
 }
@@ -97,4 +98,4 @@ ShortestPaths shortest_paths(const EdgeGraph& g, const std::vector<size_t>& star
     return sp;
 }
 
-} // namespace crossroads::demand
+}  // namespace crossroads::demand

@@ -27,9 +27,7 @@ public:
     // The connection's dir from a to b ('s', 'l', 'r', 't', ...), or 0 when they are not linked.
     char dir(size_t a, size_t b) const;
     // b leads straight back to where a came from (a turnaround on the same road).
-    bool is_reverse(size_t a, size_t b) const {
-        return edge(a).to == edge(b).from && edge(a).from == edge(b).to;
-    }
+    bool is_reverse(size_t a, size_t b) const { return edge(a).to == edge(b).from && edge(a).from == edge(b).to; }
     // Successors and predecessors without the turnaround.
     std::vector<size_t> onward(size_t i) const;
     std::vector<size_t> backward(size_t i) const;
@@ -45,7 +43,7 @@ private:
 // Shortest paths by length (Dijkstra on edges). A path's length is the sum of its edges, its
 // first edge included, so paths from several start edges compare fairly.
 struct SearchOptions {
-    bool backward = false;  // follow predecessors: the paths found lead *to* the start edges
+    bool backward = false;     // follow predecessors: the paths found lead *to* the start edges
     bool turnarounds = false;  // also use the turnaround onto the same road's other direction
     double limit = std::numeric_limits<double>::infinity();  // no path longer than this is extended
     // Whether the search goes on from an edge it has reached (default: always). An edge that
@@ -65,6 +63,7 @@ struct ShortestPaths {
     bool backward = false;
 };
 
-ShortestPaths shortest_paths(const EdgeGraph& graph, const std::vector<size_t>& starts, const SearchOptions& options = {});
+ShortestPaths shortest_paths(const EdgeGraph& graph, const std::vector<size_t>& starts,
+                             const SearchOptions& options = {});
 
-} // namespace crossroads::demand
+}  // namespace crossroads::demand

@@ -42,7 +42,7 @@ std::vector<size_t> find_path(const EdgeGraph& graph, const movements::MappedMov
     return {};
 }
 
-} // namespace
+}  // namespace
 
 SiteIndex::SiteIndex(const EdgeGraph& graph, const movements::MovementTable& table,
                      const std::vector<movements::SiteJunction>& sites) {
@@ -73,4 +73,4 @@ bool is_signal(const net::Network& net, const std::string& junction) {
     return j && j->type.rfind("traffic_light", 0) == 0;
 }
 
-} // namespace crossroads::demand
+}  // namespace crossroads::demand

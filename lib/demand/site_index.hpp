@@ -41,4 +41,4 @@ struct SiteIndex {
 // A junction with traffic lights.
 bool is_signal(const net::Network& net, const std::string& junction);
 
-} // namespace crossroads::demand
+}  // namespace crossroads::demand

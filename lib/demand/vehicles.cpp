@@ -33,7 +33,8 @@ std::vector<long> largest_remainder(const std::vector<double>& quotas) {
     }
     long total = std::lround(sum);
     // Largest remainders first; ties by position so the result does not depend on sort details.
-    std::stable_sort(remainders.begin(), remainders.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::stable_sort(remainders.begin(), remainders.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
     for (size_t i = 0; assigned < total && i < remainders.size(); ++i, ++assigned) out[remainders[i].second] += 1;
     return out;
 }
@@ -48,7 +49,9 @@ Eigen::MatrixXi round_flows(const Eigen::MatrixXd& flows) {
     return out;
 }
 
-const char* departures_name(Departures d) { return d == Departures::uniform ? "uniform" : "poisson"; }
+const char* departures_name(Departures d) {
+    return d == Departures::uniform ? "uniform" : "poisson";
+}
 
 std::string vehicle_id(const std::string& route, double interval_begin, long index) {
     return route + "_" + std::to_string(std::lround(interval_begin)) + "_" + std::to_string(index);
@@ -102,9 +105,11 @@ long RouteFile::vehicles_between(double begin, double end) const {
 
 namespace {
 
-std::string format_depart(double t) { return format_fixed(t, 2); }
+std::string format_depart(double t) {
+    return format_fixed(t, 2);
+}
 
-} // namespace
+}  // namespace
 
 void round_departures(RouteFile& file) {
     for (auto& v : file.vehicles) v.depart = parse_double(format_depart(v.depart)).value_or(v.depart);
@@ -117,7 +122,8 @@ void write_routes(const std::filesystem::path& path, const RouteFile& file, cons
     std::unordered_set<std::string> ids;
     for (const auto& v : file.vehicles)
         if (!ids.insert(v.id).second)
-            throw Error(path.string() + ": vehicle id '" + v.id + "' would be written twice; refusing to write a route file with duplicate vehicle ids");
+            throw Error(path.string() + ": vehicle id '" + v.id +
+                        "' would be written twice; refusing to write a route file with duplicate vehicle ids");
     std::unordered_map<std::string, size_t> used;
     for (const auto& v : file.vehicles) ++used[v.route];
     for (const auto& r : file.referenced_routes) ++used[r];
@@ -149,7 +155,9 @@ RouteFile read_routes(const std::filesystem::path& path) {
     pugi::xml_document doc;
     auto parsed = doc.load_buffer(text.data(), text.size());
     auto line_of = [&](ptrdiff_t offset) { return line_at(text, offset); };
-    if (!parsed) throw InputError(path.string(), line_of(parsed.offset), "", std::string("not readable XML: ") + parsed.description());
+    if (!parsed)
+        throw InputError(path.string(), line_of(parsed.offset), "",
+                         std::string("not readable XML: ") + parsed.description());
     auto root = doc.child("routes");
     if (!root) throw InputError(path.string(), 1, "", "no <routes> element: not a SUMO route file");
     RouteFile file;
@@ -187,7 +195,8 @@ RouteFile read_routes(const std::filesystem::path& path) {
             veh.route = "r_" + veh.id;
             Route route{veh.route, split(inner.attribute("edges").as_string(), ' ')};
             route.edges.erase(std::remove(route.edges.begin(), route.edges.end(), std::string()), route.edges.end());
-            if (route.edges.empty()) throw InputError(path.string(), line, "edges", "vehicle '" + veh.id + "' has a route without edges");
+            if (route.edges.empty())
+                throw InputError(path.string(), line, "edges", "vehicle '" + veh.id + "' has a route without edges");
             if (!index.emplace(veh.route, file.routes.size()).second)
                 throw InputError(path.string(), line, "id", "route '" + veh.route + "' defined twice");
             file.routes.push_back(std::move(route));
@@ -195,11 +204,13 @@ RouteFile read_routes(const std::filesystem::path& path) {
             veh.route = v.attribute("route").as_string();
         }
         if (!index.count(veh.route))
-            throw InputError(path.string(), line, "route", "vehicle '" + veh.id + "' names unknown route '" + veh.route + "'");
+            throw InputError(path.string(), line, "route",
+                             "vehicle '" + veh.id + "' names unknown route '" + veh.route + "'");
         auto depart = parse_double(v.attribute("depart").as_string());
         if (!depart || *depart < 0)
-            throw InputError(path.string(), line, "depart", "expected a time in seconds, got '" +
-                                                                std::string(v.attribute("depart").as_string()) + "'");
+            throw InputError(
+                path.string(), line, "depart",
+                "expected a time in seconds, got '" + std::string(v.attribute("depart").as_string()) + "'");
         veh.depart = *depart;
         veh.attributes.clear();
         for (auto a : v.attributes()) {
@@ -211,4 +222,4 @@ RouteFile read_routes(const std::filesystem::path& path) {
     return file;
 }
 
-} // namespace crossroads::demand
+}  // namespace crossroads::demand

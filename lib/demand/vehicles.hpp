@@ -29,7 +29,7 @@ enum class Departures {
 const char* departures_name(Departures d);
 
 struct Vehicle {
-    std::string id;     // "<route>_<interval begin in s>_<n>" (see vehicle_id): a name, never parsed
+    std::string id;  // "<route>_<interval begin in s>_<n>" (see vehicle_id): a name, never parsed
     std::string route;
     // Inside the count interval the vehicle was fitted for (make_vehicles keeps every departure
     // inside its interval, the calibration loop too), so the interval is the one holding it.
@@ -73,4 +73,4 @@ void round_departures(RouteFile& file);
 // a known route or a bad depart.
 RouteFile read_routes(const std::filesystem::path& path);
 
-} // namespace crossroads::demand
+}  // namespace crossroads::demand

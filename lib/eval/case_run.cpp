@@ -27,7 +27,7 @@ void add_estimation_error(const std::vector<policy::JunctionController>& control
     if (e.waiting_count > 0) row.waiting_error = 100.0 * e.waiting_sum / static_cast<double>(e.waiting_count);
 }
 
-} // namespace
+}  // namespace
 
 // The collision events of each step, classified. With --collision.action warn the vehicles of a
 // collision drive on, and SUMO reports the pair again every step they still overlap: a pair that
@@ -85,9 +85,9 @@ struct CaseRun::VehicleState {
     int cached_junction = -1;  // where `stream` was worked out
     int cached_lane = -1;
     int stream = -1;
-    long commanded_step = -1;  // last step a speed was commanded (released with setSpeed(-1))
-    long zone_step = -1;       // last step seen in a zone
-    long inside_step = -1;     // last step found inside a controlled junction
+    long commanded_step = -1;       // last step a speed was commanded (released with setSpeed(-1))
+    long zone_step = -1;            // last step seen in a zone
+    long inside_step = -1;          // last step found inside a controlled junction
     bool right_of_way_off = false;  // speed mode kGoSpeedMode set (a Go, until it has crossed)
     bool stopped_at_line = false;   // stood at the line of its current lane (--notl allway)
 };
@@ -100,7 +100,7 @@ struct CaseRun::LaneInfo {
 
 struct CaseRun::JunctionRuntime {
     policy::ControlledJunction junction;
-    std::vector<LaneInfo> lanes;     // same order as junction.lanes()
+    std::vector<LaneInfo> lanes;  // same order as junction.lanes()
     policy::JunctionSnapshot snapshot;
     std::vector<policy::Action> actions;
     std::vector<uint8_t> controlled;
@@ -116,10 +116,15 @@ struct CaseRun::JunctionRuntime {
 };
 
 CaseRun::CaseRun(const EvalConfig& c, const CaseSpec& spec, const PolicyFactory& factory)
-    : m_config(c), m_spec(spec), m_wall_start(std::chrono::steady_clock::now()),
-      m_net(net::Network::load(ScenarioPaths{c.scenario}.net())), m_ids(controlled_ids(m_net, c.junctions)),
-      m_rv_control(is_rv_control(spec.policy)), m_tracker(static_cast<int>(m_ids.size()), policy::kStreams, m_dt),
-      m_rng(static_cast<uint64_t>(spec.seed) * 0x9E3779B97F4A7C15ull + 1), m_control_on(m_rv_control && !c.blackout_at),
+    : m_config(c),
+      m_spec(spec),
+      m_wall_start(std::chrono::steady_clock::now()),
+      m_net(net::Network::load(ScenarioPaths{c.scenario}.net())),
+      m_ids(controlled_ids(m_net, c.junctions)),
+      m_rv_control(is_rv_control(spec.policy)),
+      m_tracker(static_cast<int>(m_ids.size()), policy::kStreams, m_dt),
+      m_rng(static_cast<uint64_t>(spec.seed) * 0x9E3779B97F4A7C15ull + 1),
+      m_control_on(m_rv_control && !c.blackout_at),
       m_progress("eval " + spec.label(), c.warmup + c.steps) {
     fs::path config = rate_config(c.scenario, spec.rv_rate);
     build_junctions(factory);
@@ -135,9 +140,13 @@ CaseRun::CaseRun(const EvalConfig& c, const CaseSpec& spec, const PolicyFactory&
 
 CaseRun::~CaseRun() = default;
 
-size_t CaseRun::junction_count() const { return m_junctions.size(); }
+size_t CaseRun::junction_count() const {
+    return m_junctions.size();
+}
 
-const policy::ControlledJunction& CaseRun::junction(size_t index) const { return m_junctions.at(index).junction; }
+const policy::ControlledJunction& CaseRun::junction(size_t index) const {
+    return m_junctions.at(index).junction;
+}
 
 const policy::JunctionController* CaseRun::controller(size_t index) const {
     return index < m_controllers.size() ? &m_controllers[index] : nullptr;
@@ -145,7 +154,18 @@ const policy::JunctionController* CaseRun::controller(size_t index) const {
 
 void CaseRun::build_junctions(const PolicyFactory& factory) {
     for (const auto& id : m_ids) {
-        JunctionRuntime rt{policy::ControlledJunction::build(m_net, id, stream_options(m_config)), {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
+        JunctionRuntime rt{policy::ControlledJunction::build(m_net, id, stream_options(m_config)),
+                           {},
+                           {},
+                           {},
+                           {},
+                           {},
+                           {},
+                           {},
+                           {},
+                           {},
+                           {},
+                           {}};
         if (m_config.notl == LightsOff::allway)
             rt.allway = policy::ControlledJunction::build(m_net, id, {true, policy::ConflictSource::net});
         for (const auto& lane : rt.junction.lanes()) {
@@ -360,7 +380,7 @@ void CaseRun::look_inside(size_t j) {
         VehicleState& v = m_vehicles[slot];
         if (!v.alive || v.inside_step == m_k) return;  // gone, or already placed this step
         int internal = rt.junction.internal_index(libsumo::Vehicle::getLaneID(v.id));
-        if (internal < 0) return;                       // still before the line, or past the junction
+        if (internal < 0) return;  // still before the line, or past the junction
         v.inside_step = m_k;
         rt.junction.occupy(rt.snapshot, internal, libsumo::Vehicle::getLanePosition(v.id));
         rt.inside_now.push_back(slot);
@@ -382,7 +402,8 @@ void CaseRun::command_policy(size_t j) {
         const auto& zv = snap.zone[i];
         VehicleState& v = m_vehicles[zv.slot];
         const bool go = rt.actions[i] == policy::Action::go;
-        double target = go ? go_speed(zv.speed, rt.lanes[zv.lane].speed_limit, m_dt) : stop_speed(zv.speed, zv.distance, m_dt);
+        double target =
+            go ? go_speed(zv.speed, rt.lanes[zv.lane].speed_limit, m_dt) : stop_speed(zv.speed, zv.distance, m_dt);
         set_right_of_way(v, go);
         libsumo::Vehicle::setSpeed(v.id, target);
         v.commanded_step = m_k;
@@ -446,8 +467,7 @@ void CaseRun::record_step() {
     }
     m_out.series.push_back({m_spec.policy, m_spec.rv_rate, m_spec.seed, m_k, m_tracker.zone_vehicles(),
                             m_tracker.zone_waiting_mean(), m_tracker.zone_speed_mean(),
-                            m_alive > 0 ? static_cast<double>(m_alive_rv) / m_alive : 0.0, std::nullopt,
-                            std::nullopt});
+                            m_alive > 0 ? static_cast<double>(m_alive_rv) / m_alive : 0.0, std::nullopt, std::nullopt});
     if (m_control_on && m_config.obs == "v2v") add_estimation_error(m_controllers, m_out.series.back());
     if (m_k % 50 == 49) m_progress.update(m_k + 1, std::to_string(m_alive) + " vehicles");
 }
@@ -515,8 +535,8 @@ void CaseRun::add_result_rows(double seconds) {
     }
     for (int s = 0; s < policy::kStreams; ++s)
         if (stream_present[s]) m_out.rows.push_back(row("all", policy::stream_name(s), per_stream[s], std::nullopt));
-    m_out.rows.push_back(row("all", "all", everything,
-                             m_rv_control ? std::optional<double>(all_counts.conflict_rate()) : std::nullopt));
+    m_out.rows.push_back(
+        row("all", "all", everything, m_rv_control ? std::optional<double>(all_counts.conflict_rate()) : std::nullopt));
 }
 
 RunInfo CaseRun::run_info() const {
@@ -541,4 +561,4 @@ RunInfo CaseRun::run_info() const {
     return info;
 }
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

@@ -4,11 +4,11 @@
 // steps it to the end (runner.cpp run_case); a training rollout (lib/learn) steps the same object
 // with its own policy and reads the decisions through DecisionHook, so both observe, decide and
 // command the RVs with one piece of code.
+#include "core/progress.hpp"
 #include "eval/collisions.hpp"
 #include "eval/metrics.hpp"
 #include "eval/options.hpp"
 #include "eval/results.hpp"
-#include "core/progress.hpp"
 #include "net/network.hpp"
 #include "policy/controller.hpp"
 #include "policy/policies.hpp"
@@ -29,14 +29,14 @@ namespace crossroads::eval {
 
 // Called every step after a junction's snapshot is filled and before the policy decides (the
 // simulation is live: a test can compare the snapshot with libsumo's own getters).
-using StepHook = std::function<void(int step, const policy::ControlledJunction& junction,
-                                    const policy::JunctionSnapshot& snapshot)>;
+using StepHook =
+    std::function<void(int step, const policy::ControlledJunction& junction, const policy::JunctionSnapshot& snapshot)>;
 // Called after the controller of junction `index` decided and its commands were sent: actions[i]
 // is the final action (after the mechanism) of snapshot.zone[i], controlled[i] whether it was a
 // controlled RV.
-using DecisionHook = std::function<void(int step, size_t index, const policy::JunctionSnapshot& snapshot,
-                                        const std::vector<uint8_t>& controlled,
-                                        const std::vector<policy::Action>& actions)>;
+using DecisionHook =
+    std::function<void(int step, size_t index, const policy::JunctionSnapshot& snapshot,
+                       const std::vector<uint8_t>& controlled, const std::vector<policy::Action>& actions)>;
 // Makes the policy of controlled junction `index` instead of the one CaseSpec::policy names
 // (a learner's exploring policy); CaseSpec::policy then only labels the rows.
 using PolicyFactory = std::function<std::unique_ptr<policy::Policy>(size_t index, const policy::ControlledJunction&)>;
@@ -137,4 +137,4 @@ private:
     double m_loop_seconds = 0;
 };
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

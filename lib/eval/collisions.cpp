@@ -1,6 +1,5 @@
 #include "eval/collisions.hpp"
 
-
 namespace crossroads::eval {
 
 std::optional<CollisionClass> parse_collision_class(const std::string& text) {
@@ -11,9 +10,12 @@ std::optional<CollisionClass> parse_collision_class(const std::string& text) {
 
 const char* collision_class_name(CollisionClass c) {
     switch (c) {
-    case CollisionClass::foe_links: return "foe-links";
-    case CollisionClass::junction_other: return "junction-other";
-    case CollisionClass::lane: return "lane";
+        case CollisionClass::foe_links:
+            return "foe-links";
+        case CollisionClass::junction_other:
+            return "junction-other";
+        case CollisionClass::lane:
+            return "lane";
     }
     return "?";
 }
@@ -44,4 +46,4 @@ void CollisionClassifier::classify(CollisionRow& row) const {
     row.cls = row.foes ? CollisionClass::foe_links : junction ? CollisionClass::junction_other : CollisionClass::lane;
 }
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

@@ -38,7 +38,7 @@ struct CollisionRow {
     std::string victim_lane;
     double collider_speed = 0;  // m/s: two standing vehicles overlap where they wait, they do not crash
     double victim_speed = 0;
-    int collider_link = -1;     // request index of each vehicle's link in `junction`, -1 if not on one
+    int collider_link = -1;  // request index of each vehicle's link in `junction`, -1 if not on one
     int victim_link = -1;
     bool foes = false;
     CollisionClass cls = CollisionClass::lane;
@@ -59,4 +59,4 @@ private:
     std::unordered_map<std::string, LinkOf> m_links;  // internal lane -> its link
 };
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

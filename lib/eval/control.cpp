@@ -19,4 +19,4 @@ double stop_speed(double speed, double distance, double dt) {
     return std::min(next, d / dt);
 }
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

@@ -32,4 +32,4 @@ double go_speed(double speed, double lane_speed_limit, double dt = 1.0);
 // leave) 0.56/0.65/0.53.
 double stop_speed(double speed, double distance, double dt = 1.0);
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

@@ -49,7 +49,9 @@ std::string meta_json(const EvalConfig& c) {
     return j.dump();
 }
 
-std::string title_of(const EvalConfig& c) { return "Policy runner: " + c.scenario.filename().string(); }
+std::string title_of(const EvalConfig& c) {
+    return "Policy runner: " + c.scenario.filename().string();
+}
 
 // Shell quoting for --emit-jobs lines (single quotes unless the word is plain).
 std::string shell_word(const std::string& w) {
@@ -101,8 +103,10 @@ pid_t spawn_case(const fs::path& self, const std::vector<std::string>& args, con
 std::vector<fs::path> input_paths(const EvalConfig& c) {
     std::vector<fs::path> inputs{c.scenario};
     for (const auto& p : c.policies)
-        if (p.rfind("mlp:", 0) == 0) inputs.emplace_back(p.substr(4));
-        else if (p.rfind("torch:", 0) == 0) inputs.emplace_back(p.substr(6));
+        if (p.rfind("mlp:", 0) == 0)
+            inputs.emplace_back(p.substr(4));
+        else if (p.rfind("torch:", 0) == 0)
+            inputs.emplace_back(p.substr(6));
     inputs.insert(inputs.end(), c.merge.begin(), c.merge.end());
     return inputs;
 }
@@ -153,12 +157,12 @@ std::vector<fs::path> run_sweep(const EvalConfig& c, const std::vector<CaseSpec>
     // (128 + N: out of memory, killed by hand) is reported as an external failure.
     if (!failure.empty())
         throw Error(failure, failure_code >= 2 && failure_code <= 5 ? static_cast<ExitCode>(failure_code)
-                                                                     : failure_code > 128 ? ExitCode::external_tool
-                                                                                          : ExitCode::failure);
+                             : failure_code > 128                   ? ExitCode::external_tool
+                                                                    : ExitCode::failure);
     return outputs;
 }
 
-} // namespace
+}  // namespace
 
 std::string describe_run(const RunInfo& r) {
     char buffer[512];
@@ -219,9 +223,9 @@ void run(const EvalConfig& c) {
             lines += line + "\n";
         }
         write_file_atomic(c.emit_jobs, lines);
-        std::fprintf(stderr, "eval: %zu runs written to %s; after they ran: %s --merge %s/cases/* --out %s\n", cases.size(),
-                     c.emit_jobs.c_str(), shell_word(self.string()).c_str(), shell_word(c.out.string()).c_str(),
-                     shell_word(c.out.string()).c_str());
+        std::fprintf(stderr, "eval: %zu runs written to %s; after they ran: %s --merge %s/cases/* --out %s\n",
+                     cases.size(), c.emit_jobs.c_str(), shell_word(self.string()).c_str(),
+                     shell_word(c.out.string()).c_str(), shell_word(c.out.string()).c_str());
         return;
     }
 
@@ -249,4 +253,4 @@ void run(const EvalConfig& c) {
     write_outputs(staging, all, meta_json(c), title_of(c));
 }
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

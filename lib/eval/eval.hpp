@@ -11,4 +11,4 @@ void run(const EvalConfig& config);
 // The summary line of a finished run, as printed on stderr ("run 3/12 done: ...").
 std::string describe_run(const struct RunInfo& info);
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

@@ -15,18 +15,24 @@ LightsOff parse_lights_off(const std::string& text) {
 
 const char* lights_off_name(LightsOff mode) {
     switch (mode) {
-    case LightsOff::allway: return "allway";
-    case LightsOff::priority: return "priority";
-    case LightsOff::all_green: return "all-green";
+        case LightsOff::allway:
+            return "allway";
+        case LightsOff::priority:
+            return "priority";
+        case LightsOff::all_green:
+            return "all-green";
     }
     return "?";
 }
 
 std::string lights_off_state(LightsOff mode, size_t links) {
     switch (mode) {
-    case LightsOff::allway: return std::string(links, 's');
-    case LightsOff::all_green: return std::string(links, 'G');
-    case LightsOff::priority: break;
+        case LightsOff::allway:
+            return std::string(links, 's');
+        case LightsOff::all_green:
+            return std::string(links, 'G');
+        case LightsOff::priority:
+            break;
     }
     return {};
 }
@@ -42,4 +48,4 @@ void switch_lights_off(LightsOff mode) {
     }
 }
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

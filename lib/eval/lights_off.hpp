@@ -29,4 +29,4 @@ std::string lights_off_state(LightsOff mode, size_t links);
 // set with setRedYellowGreenState holds until the program is changed again.
 void switch_lights_off(LightsOff mode);
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

@@ -12,7 +12,8 @@ StreamTotals& StreamTotals::operator+=(const StreamTotals& o) {
 }
 
 PassageTracker::PassageTracker(int junctions, int streams_per_junction, double step_length)
-    : m_streams(streams_per_junction), m_dt(step_length),
+    : m_streams(streams_per_junction),
+      m_dt(step_length),
       m_totals(junctions, std::vector<StreamTotals>(streams_per_junction)) {}
 
 void PassageTracker::begin_step(long step, bool measuring) {
@@ -90,4 +91,4 @@ void PassageTracker::finish() {
     m_active.clear();
 }
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

@@ -11,11 +11,11 @@
 namespace crossroads::eval {
 
 struct StreamTotals {
-    long passages = 0;          // passages counted (ended in the measured period or open at its end)
-    double waiting = 0;         // their summed waiting time, s
-    long entered = 0;           // passages that ended by entering the junction in the measured period
-    long samples = 0;           // vehicle-steps in the zone during the measured period
-    double speed_sum = 0;       // summed speed of those samples, m/s
+    long passages = 0;     // passages counted (ended in the measured period or open at its end)
+    double waiting = 0;    // their summed waiting time, s
+    long entered = 0;      // passages that ended by entering the junction in the measured period
+    long samples = 0;      // vehicle-steps in the zone during the measured period
+    double speed_sum = 0;  // summed speed of those samples, m/s
     StreamTotals& operator+=(const StreamTotals& o);
     double avg_waiting() const { return passages > 0 ? waiting / passages : 0.0; }
     double mean_speed() const { return samples > 0 ? speed_sum / samples : 0.0; }
@@ -59,13 +59,13 @@ private:
     double m_dt;
     long m_step = -1;
     bool m_measuring = false;
-    std::vector<Passage> m_passages;  // by slot
-    policy::PassageWaiting m_waiting; // standing time of the open passage, by slot (the policy's definition)
-    std::vector<int> m_active;        // slots with an open passage
+    std::vector<Passage> m_passages;   // by slot
+    policy::PassageWaiting m_waiting;  // standing time of the open passage, by slot (the policy's definition)
+    std::vector<int> m_active;         // slots with an open passage
     std::vector<std::vector<StreamTotals>> m_totals;
     int m_step_vehicles = 0;
     double m_step_waiting = 0;
     double m_step_speed = 0;
 };
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

@@ -9,7 +9,9 @@
 
 namespace crossroads::eval {
 
-int rate_percent(double rate) { return static_cast<int>(std::lround(rate * 100)); }
+int rate_percent(double rate) {
+    return static_cast<int>(std::lround(rate * 100));
+}
 
 std::string CaseSpec::label() const {
     std::string name;
@@ -49,7 +51,7 @@ void refuse_repeats(const EvalConfig& c) {
                                  report::csv_number(c.rv_rates[j], 4) + " too)");
 }
 
-} // namespace
+}  // namespace
 
 std::vector<double> parse_rates(const std::string& text, const std::string& option) {
     std::vector<double> rates;
@@ -82,7 +84,8 @@ RvDrop parse_rv_drop(const std::string& text) {
     drop.from = parse_share(text.substr(0, colon), "--rv-drop");
     drop.to = parse_share(text.substr(colon + 1, at - colon - 1), "--rv-drop");
     auto step = parse_integer(text.substr(at + 1));
-    if (!step || *step < 0) throw UsageError("--rv-drop: the step after '@' must be a whole number, got '" + text + "'");
+    if (!step || *step < 0)
+        throw UsageError("--rv-drop: the step after '@' must be a whole number, got '" + text + "'");
     drop.at_step = static_cast<int>(*step);
     if (drop.to > drop.from) throw UsageError("--rv-drop: the share can only drop (A >= B), got '" + text + "'");
     return drop;
@@ -114,7 +117,8 @@ void validate(const EvalConfig& c) {
         bool known = p == "tl" || p == "notl" || p == "go" || p == "queue" || p.rfind("mlp:", 0) == 0 ||
                      p.rfind("torch:", 0) == 0;
         if (!known)
-            throw UsageError("--policy: unknown policy '" + p + "' (expected tl, notl, go, queue, mlp:FILE or torch:FILE)");
+            throw UsageError("--policy: unknown policy '" + p +
+                             "' (expected tl, notl, go, queue, mlp:FILE or torch:FILE)");
         if (p == "mlp:") throw UsageError("--policy: mlp needs a weights file, as mlp:FILE");
     }
     if (c.blackout_at)
@@ -138,12 +142,22 @@ void validate(const EvalConfig& c) {
 
 std::vector<std::string> case_arguments(const EvalConfig& c, const CaseSpec& spec, const std::filesystem::path& out) {
     auto num = [](double v) { return report::csv_number(v, 6); };
-    std::vector<std::string> a{"--scenario", c.scenario.string(), "--policy", spec.policy, "--rv-rate", num(spec.rv_rate),
-                               "--seed", std::to_string(spec.seed), "--seeds", "1", "--steps", std::to_string(c.steps),
-                               "--warmup", std::to_string(c.warmup), "--obs", c.obs, "--v2v", c.v2v, "--per", num(c.per),
-                               "--mechanism", c.mechanism ? "on" : "off", "--conflicts", c.conflicts, "--zone", num(c.zone),
-                               "--demand-scale", num(c.demand_scale), "--junctions", c.junctions,
-                               "--notl", lights_off_name(c.notl)};
+    std::vector<std::string> a{"--scenario",     c.scenario.string(),
+                               "--policy",       spec.policy,
+                               "--rv-rate",      num(spec.rv_rate),
+                               "--seed",         std::to_string(spec.seed),
+                               "--seeds",        "1",
+                               "--steps",        std::to_string(c.steps),
+                               "--warmup",       std::to_string(c.warmup),
+                               "--obs",          c.obs,
+                               "--v2v",          c.v2v,
+                               "--per",          num(c.per),
+                               "--mechanism",    c.mechanism ? "on" : "off",
+                               "--conflicts",    c.conflicts,
+                               "--zone",         num(c.zone),
+                               "--demand-scale", num(c.demand_scale),
+                               "--junctions",    c.junctions,
+                               "--notl",         lights_off_name(c.notl)};
     if (c.control_right) a.push_back("--control-right");
     if (c.blackout_at) {
         a.push_back("--blackout-at");
@@ -158,4 +172,4 @@ std::vector<std::string> case_arguments(const EvalConfig& c, const CaseSpec& spe
     return a;
 }
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

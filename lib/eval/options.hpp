@@ -18,31 +18,31 @@ struct RvDrop {
 };
 
 struct EvalConfig {
-    std::filesystem::path scenario;              // the pack (networks/<name>)
-    std::vector<std::string> policies;           // tl, notl, go, queue, mlp:FILE
-    std::vector<double> rv_rates;                // each picks the pack's rv-XXX folder
-    int steps = 1000;                            // measured steps (1 s each) after the warm-up
-    int warmup = 0;                              // steps before measuring
-    int seeds = 1;                               // SUMO seeds seed, seed+1, ...
-    long seed = 42;                              // the first seed
-    std::string obs = "truth";                   // truth | v2v
-    std::string v2v = "long";                    // long | short (with --obs v2v)
-    double per = 0;                              // packet error rate of the V2V model
-    LightsOff notl = LightsOff::allway;          // how the lights are off (notl, RV runs, blackouts)
-    std::optional<int> blackout_at;              // tl until this step, then off + RV control
+    std::filesystem::path scenario;      // the pack (networks/<name>)
+    std::vector<std::string> policies;   // tl, notl, go, queue, mlp:FILE
+    std::vector<double> rv_rates;        // each picks the pack's rv-XXX folder
+    int steps = 1000;                    // measured steps (1 s each) after the warm-up
+    int warmup = 0;                      // steps before measuring
+    int seeds = 1;                       // SUMO seeds seed, seed+1, ...
+    long seed = 42;                      // the first seed
+    std::string obs = "truth";           // truth | v2v
+    std::string v2v = "long";            // long | short (with --obs v2v)
+    double per = 0;                      // packet error rate of the V2V model
+    LightsOff notl = LightsOff::allway;  // how the lights are off (notl, RV runs, blackouts)
+    std::optional<int> blackout_at;      // tl until this step, then off + RV control
     std::optional<RvDrop> rv_drop;
-    bool mechanism = true;                       // conflict-resolution mechanism (paper 3.3)
-    bool control_right = false;                  // control all 12 streams
-    std::string conflicts = "paper";             // paper | net
-    double zone = 30;                            // control zone length, m
-    std::string junctions = "signals";           // signals | all | id,id,...: which junctions are controlled
-    double demand_scale = 1;                     // SUMO --scale
-    int jobs = 1;                                // parallel processes for a sweep
-    std::filesystem::path out;                   // output directory
-    std::filesystem::path emit_jobs;             // write the sweep as command lines instead
-    std::vector<std::filesystem::path> merge;    // join these output directories into `out`
-    std::filesystem::path self;                  // this program (for the child processes)
-    std::string bench;                           // plain | runner: one timed run, no outputs (bench/eval.sh)
+    bool mechanism = true;                     // conflict-resolution mechanism (paper 3.3)
+    bool control_right = false;                // control all 12 streams
+    std::string conflicts = "paper";           // paper | net
+    double zone = 30;                          // control zone length, m
+    std::string junctions = "signals";         // signals | all | id,id,...: which junctions are controlled
+    double demand_scale = 1;                   // SUMO --scale
+    int jobs = 1;                              // parallel processes for a sweep
+    std::filesystem::path out;                 // output directory
+    std::filesystem::path emit_jobs;           // write the sweep as command lines instead
+    std::vector<std::filesystem::path> merge;  // join these output directories into `out`
+    std::filesystem::path self;                // this program (for the child processes)
+    std::string bench;                         // plain | runner: one timed run, no outputs (bench/eval.sh)
 };
 
 // One run: a policy at an RV rate with a seed.
@@ -73,4 +73,4 @@ std::vector<std::string> case_arguments(const EvalConfig& config, const CaseSpec
 // Percent of a rate as the pack folders spell it (0.5 -> 50).
 int rate_percent(double rate);
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

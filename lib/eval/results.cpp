@@ -3,9 +3,9 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/text.hpp"
+#include "eval/options.hpp"
 #include "report/csv.hpp"
 #include "report/svg.hpp"
-#include "eval/options.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -41,19 +41,32 @@ void Results::append(const Results& o) {
 
 namespace {
 
-const std::vector<std::string> kResultColumns{"policy",     "rv_rate",       "seed",          "intersection",
-                                              "stream",     "vehicles",      "avg_waiting_time", "throughput_vph",
-                                              "mean_speed", "conflict_rate", "collisions",    "teleports",
-                                              "collisions_foe_links", "collisions_junction_other", "collisions_lane"};
-const std::vector<std::string> kCollisionColumns{"policy",        "rv_rate",     "seed",          "step",
-                                                 "collider",      "victim",      "type",          "lane",
-                                                 "junction",      "collider_lane", "victim_lane", "collider_speed", "victim_speed", "collider_link",
-                                                 "victim_link",   "foes",        "class"};
-const std::vector<std::string> kSeriesColumns{"policy",   "rv_rate",          "seed",            "step",
-                                              "vehicles", "avg_waiting_time", "mean_speed_zone", "rv_share",
-                                              "queue_error", "waiting_error"};
+const std::vector<std::string> kResultColumns{"policy",
+                                              "rv_rate",
+                                              "seed",
+                                              "intersection",
+                                              "stream",
+                                              "vehicles",
+                                              "avg_waiting_time",
+                                              "throughput_vph",
+                                              "mean_speed",
+                                              "conflict_rate",
+                                              "collisions",
+                                              "teleports",
+                                              "collisions_foe_links",
+                                              "collisions_junction_other",
+                                              "collisions_lane"};
+const std::vector<std::string> kCollisionColumns{
+    "policy",       "rv_rate",       "seed",        "step",          "collider",    "victim",
+    "type",         "lane",          "junction",    "collider_lane", "victim_lane", "collider_speed",
+    "victim_speed", "collider_link", "victim_link", "foes",          "class"};
+const std::vector<std::string> kSeriesColumns{
+    "policy",           "rv_rate",         "seed",     "step",        "vehicles",
+    "avg_waiting_time", "mean_speed_zone", "rv_share", "queue_error", "waiting_error"};
 
-std::string num(double v, int decimals = 3) { return report::csv_number(v, decimals); }
+std::string num(double v, int decimals = 3) {
+    return report::csv_number(v, decimals);
+}
 
 // Reads a CSV with exactly `columns` as header and calls `row` with a field getter per line.
 template <typename F>
@@ -62,19 +75,21 @@ void read_csv(const fs::path& path, const std::vector<std::string>& columns, F&&
     if (!in) throw InputError(path.string(), "cannot be read");
     std::string line;
     if (!std::getline(in, line) || report::split_csv_line(line, path.string(), 1) != columns)
-        throw InputError(path.string(), 1, "", "expected the header '" + [&] {
-            std::string h;
-            for (const auto& c : columns) h += (h.empty() ? "" : ",") + c;
-            return h;
-        }() + "'");
+        throw InputError(
+            path.string(), 1, "", "expected the header '" + [&] {
+                std::string h;
+                for (const auto& c : columns) h += (h.empty() ? "" : ",") + c;
+                return h;
+            }() + "'");
     long number = 1;
     while (std::getline(in, line)) {
         ++number;
         if (trim(line).empty()) continue;
         auto fields = report::split_csv_line(line, path.string(), number);
         if (fields.size() != columns.size())
-            throw InputError(path.string(), number, "", "expected " + std::to_string(columns.size()) + " fields, found " +
-                                                            std::to_string(fields.size()));
+            throw InputError(
+                path.string(), number, "",
+                "expected " + std::to_string(columns.size()) + " fields, found " + std::to_string(fields.size()));
         auto get = [&](size_t k) -> const std::string& { return fields[k]; };
         auto real = [&](size_t k) {
             auto v = parse_double(fields[k]);
@@ -118,14 +133,15 @@ const ResultRow* overall_row(const std::vector<ResultRow>& rows, const std::stri
     return nullptr;
 }
 
-} // namespace
+}  // namespace
 
 std::string results_csv(const std::vector<ResultRow>& rows) {
     report::CsvWriter w(kResultColumns);
     for (const auto& r : rows)
-        w.row({r.policy, num(r.rv_rate, 4), std::to_string(r.seed), r.intersection, r.stream, std::to_string(r.vehicles),
-               num(r.avg_waiting_time), num(r.throughput_vph, 1), num(r.mean_speed), r.conflict_rate ? num(*r.conflict_rate, 5) : "",
-               std::to_string(r.collisions), std::to_string(r.teleports), std::to_string(r.collisions_foe_links),
+        w.row({r.policy, num(r.rv_rate, 4), std::to_string(r.seed), r.intersection, r.stream,
+               std::to_string(r.vehicles), num(r.avg_waiting_time), num(r.throughput_vph, 1), num(r.mean_speed),
+               r.conflict_rate ? num(*r.conflict_rate, 5) : "", std::to_string(r.collisions),
+               std::to_string(r.teleports), std::to_string(r.collisions_foe_links),
                std::to_string(r.collisions_junction_other), std::to_string(r.collisions_lane)});
     return w.str();
 }
@@ -166,10 +182,10 @@ std::vector<ResultRow> read_results_csv(const fs::path& path) {
 std::string collisions_csv(const std::vector<CollisionRow>& rows) {
     report::CsvWriter w(kCollisionColumns);
     for (const auto& r : rows)
-        w.row({r.policy, num(r.rv_rate, 4), std::to_string(r.seed), std::to_string(r.step), r.collider, r.victim, r.type,
-               r.lane, r.junction, r.collider_lane, r.victim_lane, num(r.collider_speed, 2), num(r.victim_speed, 2),
-               std::to_string(r.collider_link),
-               std::to_string(r.victim_link), r.foes ? "1" : "0", collision_class_name(r.cls)});
+        w.row({r.policy, num(r.rv_rate, 4), std::to_string(r.seed), std::to_string(r.step), r.collider, r.victim,
+               r.type, r.lane, r.junction, r.collider_lane, r.victim_lane, num(r.collider_speed, 2),
+               num(r.victim_speed, 2), std::to_string(r.collider_link), std::to_string(r.victim_link),
+               r.foes ? "1" : "0", collision_class_name(r.cls)});
     return w.str();
 }
 
@@ -262,7 +278,8 @@ std::string summary_json(const Results& results, const std::string& meta_json) {
                {"collisions", collisions},
                {"collisions_foe_links", foe_links},
                {"teleports", teleports}};
-        g["conflict_rate"] = conflict.empty() ? json(nullptr) : json{{"mean", mean(conflict)}, {"spread", spread(conflict)}};
+        g["conflict_rate"] =
+            conflict.empty() ? json(nullptr) : json{{"mean", mean(conflict)}, {"spread", spread(conflict)}};
         agg.push_back(g);
     }
     out["aggregates"] = agg;
@@ -290,7 +307,8 @@ std::vector<RunInfo> read_runs(const fs::path& path) {
             info.event = r.at("event").get<std::string>();
             if (!r.at("event_step").is_null()) info.event_step = r.at("event_step").get<int>();
             info.mean_speed_zone = r.at("mean_speed_zone").get<double>();
-            if (!r.at("mean_speed_zone_after").is_null()) info.mean_speed_zone_after = r.at("mean_speed_zone_after").get<double>();
+            if (!r.at("mean_speed_zone_after").is_null())
+                info.mean_speed_zone_after = r.at("mean_speed_zone_after").get<double>();
             info.congested = r.at("congested").get<bool>();
             info.avg_waiting_time = r.at("avg_waiting_time").get<double>();
             info.vehicles_inserted = r.at("vehicles_inserted").get<long>();
@@ -333,7 +351,8 @@ Plots plots(const Results& results) {
     for (const auto& run : results.runs) {
         if (run.event.empty()) continue;
         if (out.event.empty() && run.event_step) out.event = run.event + " at step " + std::to_string(*run.event_step);
-        std::string name = run.policy + " " + std::to_string(rate_percent(run.rv_rate)) + "% RV s" + std::to_string(run.seed);
+        std::string name =
+            run.policy + " " + std::to_string(rate_percent(run.rv_rate)) + "% RV s" + std::to_string(run.seed);
         report::Series w{name, {}, {}}, v{name, {}, {}};
         for (const auto& s : results.series)
             if (s.policy == run.policy && s.rv_rate == run.rv_rate && s.seed == run.seed) {
@@ -346,9 +365,9 @@ Plots plots(const Results& results) {
         speed.push_back(std::move(v));
     }
     if (!waiting.empty()) {
-        out.waiting_over_time = report::svg_lines(waiting, {"Mean waiting time of the vehicles in the control zones (" +
-                                                                out.event + ")",
-                                                            "step (s)", "waiting time (s)", false, 640, 420});
+        out.waiting_over_time =
+            report::svg_lines(waiting, {"Mean waiting time of the vehicles in the control zones (" + out.event + ")",
+                                        "step (s)", "waiting time (s)", false, 640, 420});
         out.speed_over_time = report::svg_lines(speed, {"Mean speed in the control zones (congested below 1 m/s)",
                                                         "step (s)", "speed (m/s)", false, 640, 420});
     }
@@ -370,18 +389,21 @@ std::string report_html(const Results& results, const std::string& title) {
         const ResultRow* row = overall_row(results.rows, run.policy, run.rv_rate, run.seed);
         if (!row) continue;
         double zone = run.mean_speed_zone_after ? *run.mean_speed_zone_after : run.mean_speed_zone;
-        body << "<tr><td>" << report::xml_escape(run.policy) << "</td><td>" << num(run.rv_rate, 2) << "</td><td>" << run.seed
-             << "</td><td>" << report::xml_escape(run.event.empty() ? "-" : run.event + "@" + std::to_string(*run.event_step))
+        body << "<tr><td>" << report::xml_escape(run.policy) << "</td><td>" << num(run.rv_rate, 2) << "</td><td>"
+             << run.seed << "</td><td>"
+             << report::xml_escape(run.event.empty() ? "-" : run.event + "@" + std::to_string(*run.event_step))
              << "</td><td>" << row->vehicles << "</td><td>" << num(row->avg_waiting_time, 2) << "</td><td>"
              << num(row->throughput_vph, 0) << "</td><td>" << num(zone, 2) << "</td><td>"
-             << (row->conflict_rate ? num(*row->conflict_rate, 4) : "-") << "</td><td>" << row->collisions << "</td><td>"
-             << row->teleports << "</td><td class=\"" << (run.congested ? "fail\">yes" : "pass\">no") << "</td></tr>\n";
+             << (row->conflict_rate ? num(*row->conflict_rate, 4) : "-") << "</td><td>" << row->collisions
+             << "</td><td>" << row->teleports << "</td><td class=\"" << (run.congested ? "fail\">yes" : "pass\">no")
+             << "</td></tr>\n";
     }
     body << "</table>\n";
     return report::html_page(title, body.str());
 }
 
-void write_outputs(StagingDir& staging, const Results& results, const std::string& meta_json, const std::string& title) {
+void write_outputs(StagingDir& staging, const Results& results, const std::string& meta_json,
+                   const std::string& title) {
     write_file_atomic(staging / "results.csv", results_csv(results.rows));
     write_file_atomic(staging / "series.csv", series_csv(results.series));
     write_file_atomic(staging / "collisions.csv", collisions_csv(results.collisions));
@@ -399,7 +421,8 @@ Results read_outputs(const fs::path& dir) {
     Results r;
     for (const char* name : {"results.csv", "series.csv", "summary.json"})
         if (!fs::exists(dir / name))
-            throw InputError((dir / name).string(), "missing: not an eval output directory (results.csv, series.csv, summary.json)");
+            throw InputError((dir / name).string(),
+                             "missing: not an eval output directory (results.csv, series.csv, summary.json)");
     r.rows = read_results_csv(dir / "results.csv");
     r.series = read_series_csv(dir / "series.csv");
     r.runs = read_runs(dir / "summary.json");
@@ -407,4 +430,4 @@ Results read_outputs(const fs::path& dir) {
     return r;
 }
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

@@ -23,8 +23,8 @@ struct ResultRow {
     double throughput_vph = 0;
     double mean_speed = 0;
     std::optional<double> conflict_rate;  // per intersection and overall; empty on stream rows
-    long collisions = 0;       // whole scenario: collision events (a pair of vehicles counted once)
-    long teleports = 0;        // whole scenario
+    long collisions = 0;                  // whole scenario: collision events (a pair of vehicles counted once)
+    long teleports = 0;                   // whole scenario
     // The collisions by class (collisions.hpp); they add up to `collisions`.
     long collisions_foe_links = 0;
     long collisions_junction_other = 0;
@@ -54,17 +54,17 @@ struct RunInfo {
     long seed = 0;
     int steps = 0;
     int warmup = 0;
-    std::optional<int> event_step;   // blackout or RV drop
-    std::string event;               // "blackout", "rv-drop" or empty
-    double mean_speed_zone = 0;      // over the measured steps
+    std::optional<int> event_step;                // blackout or RV drop
+    std::string event;                            // "blackout", "rv-drop" or empty
+    double mean_speed_zone = 0;                   // over the measured steps
     std::optional<double> mean_speed_zone_after;  // over measured steps after the event
-    bool congested = false;          // mean speed in the zones < 1 m/s (after the event if any)
-    double avg_waiting_time = 0;     // whole scenario
+    bool congested = false;                       // mean speed in the zones < 1 m/s (after the event if any)
+    double avg_waiting_time = 0;                  // whole scenario
     long vehicles_inserted = 0;
-    double wall_seconds = 0;         // the whole run, loading included
-    double loop_seconds = 0;         // the step loop only (what bench/eval.sh compares)
-    double sumo_seconds = 0;         // of which inside SUMO's own step (the rest is the runner's)
-    double vehicle_steps = 0;        // sum over steps of the vehicles in the network
+    double wall_seconds = 0;   // the whole run, loading included
+    double loop_seconds = 0;   // the step loop only (what bench/eval.sh compares)
+    double sumo_seconds = 0;   // of which inside SUMO's own step (the rest is the runner's)
+    double vehicle_steps = 0;  // sum over steps of the vehicles in the network
 };
 
 struct Results {
@@ -115,4 +115,4 @@ void write_outputs(StagingDir& staging, const Results& results, const std::strin
 // Reads an output directory back (results.csv, series.csv, summary.json).
 Results read_outputs(const std::filesystem::path& dir);
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

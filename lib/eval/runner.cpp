@@ -46,10 +46,11 @@ fs::path rate_config(const fs::path& pack, double rate) {
     auto rates = pack_rates(pack);
     std::string have;
     for (double r : rates) have += (have.empty() ? "" : ", ") + report::csv_number(r, 2);
-    std::string why = whole_percent ? "no rate folder for --rv-rate " + report::csv_number(rate, 4) + " (" +
-                                          dir.filename().string() + "/" + ScenarioPaths::config_file() + ")"
-                                    : "--rv-rate " + report::csv_number(rate, 6) +
-                                          " is not a whole percent, so not a rate of the pack (its folders are rv-000 ... rv-100)";
+    std::string why =
+        whole_percent ? "no rate folder for --rv-rate " + report::csv_number(rate, 4) + " (" + dir.filename().string() +
+                            "/" + ScenarioPaths::config_file() + ")"
+                      : "--rv-rate " + report::csv_number(rate, 6) +
+                            " is not a whole percent, so not a rate of the pack (its folders are rv-000 ... rv-100)";
     throw InputError(whole_percent ? dir.string() : pack.string(),
                      why + "; the pack has " + (have.empty() ? std::string("no rv-XXX folders") : "the rates " + have));
 }
@@ -72,7 +73,9 @@ policy::ControlOptions control_options(const EvalConfig& c, long seed) {
     return o;
 }
 
-bool is_rv_control(const std::string& policy) { return policy != "tl" && policy != "notl"; }
+bool is_rv_control(const std::string& policy) {
+    return policy != "tl" && policy != "notl";
+}
 
 bool signals_off_at(const EvalConfig& c, const CaseSpec& spec, int step) {
     if (c.blackout_at) return step == *c.blackout_at;
@@ -89,8 +92,10 @@ std::vector<std::string> controlled_ids(const net::Network& net, const std::stri
             reasons += "; " + verdict.junction + ": " + verdict.reason;
     }
     if (controllable.empty())
-        throw InputError(net.path().string(), "no controllable junction in the pack's network (a junction with 3 or 4 legs "
-                                              "where roads cross)" + reasons);
+        throw InputError(net.path().string(),
+                         "no controllable junction in the pack's network (a junction with 3 or 4 legs "
+                         "where roads cross)" +
+                             reasons);
     if (which == "all") return controllable;
     if (which == "signals") {
         // The intersections whose signals tl runs and notl/blackout switch off; a net without
@@ -106,7 +111,8 @@ std::vector<std::string> controlled_ids(const net::Network& net, const std::stri
         std::string id = trim(part);
         auto verdict = policy::controllability(net, id);
         if (!verdict.controllable)
-            throw InputError(net.path().string(), 0, "junction", "--junctions: '" + id + "' cannot be controlled: " + verdict.reason);
+            throw InputError(net.path().string(), 0, "junction",
+                             "--junctions: '" + id + "' cannot be controlled: " + verdict.reason);
         ids.push_back(id);
     }
     return ids;
@@ -143,8 +149,9 @@ std::vector<std::string> sumo_options(const EvalConfig& c, const CaseSpec& spec)
     // Junction collisions are only detected with the check on; the collision metric needs them.
     // They are counted, not acted on ("warn"): SUMO's default teleports colliding vehicles away,
     // which would clear a jam by removing its cause and flatter exactly the runs that collide.
-    std::vector<std::string> args{"--seed", std::to_string(spec.seed), "--no-warnings", "true",
-                                  "--collision.check-junctions", "true", "--collision.action", "warn"};
+    std::vector<std::string> args{
+        "--seed", std::to_string(spec.seed), "--no-warnings", "true", "--collision.check-junctions",
+        "true",   "--collision.action",      "warn"};
     if (c.demand_scale != 1) {
         args.push_back("--scale");
         args.push_back(report::csv_number(c.demand_scale, 6));
@@ -176,7 +183,7 @@ Results run_case_in_sumo(const EvalConfig& c, const CaseSpec& spec, const StepHo
     return run.finish();
 }
 
-} // namespace
+}  // namespace
 
 Results run_case(const EvalConfig& c, const CaseSpec& spec, const StepHook& hook) {
     try {
@@ -188,4 +195,4 @@ Results run_case(const EvalConfig& c, const CaseSpec& spec, const StepHook& hook
     }
 }
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

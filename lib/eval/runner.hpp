@@ -42,4 +42,4 @@ struct PlainRun {
 };
 PlainRun run_plain(const EvalConfig& config, const CaseSpec& spec);
 
-} // namespace crossroads::eval
+}  // namespace crossroads::eval

@@ -69,4 +69,4 @@ PackInfo read_pack(const fs::path& dir, const std::string& junctions, double win
     return pack;
 }
 
-} // namespace crossroads::experiments
+}  // namespace crossroads::experiments

@@ -10,14 +10,14 @@
 namespace crossroads::experiments {
 
 struct PackJunction {
-    std::string id;                   // SUMO junction id (results.csv "intersection")
-    std::string label;                // the count site's name (movements.csv), else the id
-    std::optional<double> demand_vph; // vehicles counted entering it per hour, when the pack has counts
+    std::string id;                    // SUMO junction id (results.csv "intersection")
+    std::string label;                 // the count site's name (movements.csv), else the id
+    std::optional<double> demand_vph;  // vehicles counted entering it per hour, when the pack has counts
 };
 
 struct PackInfo {
     std::filesystem::path dir;
-    std::string name;                 // the folder name
+    std::string name;                     // the folder name
     std::vector<PackJunction> junctions;  // the controlled ones, in eval's order
     // The junction the congestion map is drawn for: the one with the largest counted demand
     // (the first controlled one without counts).
@@ -37,4 +37,4 @@ PackInfo read_pack(const std::filesystem::path& dir, const std::string& junction
 // first interval of the table, veh/h; intervals that overlap the window in part count in part.
 std::map<std::string, double> counted_flow_vph(const std::filesystem::path& counts_csv, double window_seconds);
 
-} // namespace crossroads::experiments
+}  // namespace crossroads::experiments

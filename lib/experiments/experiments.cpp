@@ -20,7 +20,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path jobs_dir(const Cell& cell) { return cell.config.out.string() + ".jobs"; }
+fs::path jobs_dir(const Cell& cell) {
+    return cell.config.out.string() + ".jobs";
+}
 
 // A finished cell: its summary.json exists and was written for the same runs (a merged one
 // from --emit-jobs is taken as it is: its runs were checked when it was merged).
@@ -78,7 +80,8 @@ bool ensure_cell(const Cell& cell, bool emit, std::string& lines) {
 bool ensure_cells(const std::vector<Cell>& cells, bool emit, std::string& lines) {
     bool all = true;
     for (size_t i = 0; i < cells.size(); ++i) {
-        if (!quiet() && !emit) std::fprintf(stderr, "paper: cell %zu/%zu %s\n", i + 1, cells.size(), cells[i].name.c_str());
+        if (!quiet() && !emit)
+            std::fprintf(stderr, "paper: cell %zu/%zu %s\n", i + 1, cells.size(), cells[i].name.c_str());
         all = ensure_cell(cells[i], emit, lines) && all;
     }
     return all;
@@ -100,14 +103,14 @@ std::vector<fs::path> inputs_of(const PaperConfig& config) {
 void write_emitted(const PaperConfig& config, const std::string& lines, bool stage_two_left) {
     write_file_atomic(config.emit_jobs, lines);
     size_t n = static_cast<size_t>(std::count(lines.begin(), lines.end(), '\n'));
-    std::fprintf(stderr,
-                 "paper: %zu runs written to %s; run them (one line each), then run this command again%s\n", n,
+    std::fprintf(stderr, "paper: %zu runs written to %s; run them (one line each), then run this command again%s\n", n,
                  config.emit_jobs.c_str(),
                  stage_two_left ? ": it merges them and writes the runs that need the congested demand (Table 3, "
-                                  "blackout, drop)" : ": it merges them and writes the report");
+                                  "blackout, drop)"
+                                : ": it merges them and writes the report");
 }
 
-} // namespace
+}  // namespace
 
 void run(const PaperConfig& config) {
     if (config.packs.empty()) throw UsageError("--pack DIR is required (one or more)");
@@ -116,7 +119,8 @@ void run(const PaperConfig& config) {
     OutputClaim claim(config.out, "paper", inputs_of(config));
     PlanInput in;
     in.settings = config.quick ? quick_settings() : full_settings();
-    for (const auto& p : config.packs) in.packs.push_back(read_pack(p, "signals", in.settings.warmup + in.settings.steps));
+    for (const auto& p : config.packs)
+        in.packs.push_back(read_pack(p, "signals", in.settings.warmup + in.settings.steps));
     in.rv_policies = rv_policies(config.policies_dir);
     in.runs = config.runs;
     in.eval_program = config.eval_program;
@@ -151,11 +155,13 @@ void run(const PaperConfig& config) {
     for (const auto& pack : in.packs) {
         const auto& cd = input.congested.at(pack.name);
         auto vph = pack.demand_at(cd.scale);
-        std::fprintf(stdout, "paper: %s: congested demand x%s%s%s\n", pack.name.c_str(), report::csv_number(cd.scale, 4).c_str(),
-                     vph ? (" (" + report::csv_number(*vph, 0) + " veh/h at " + pack.reference_junction().label + ")").c_str() : "",
-                     cd.found ? "" : " (notl allway does not congest on the grid: its largest demand)");
+        std::fprintf(
+            stdout, "paper: %s: congested demand x%s%s%s\n", pack.name.c_str(), report::csv_number(cd.scale, 4).c_str(),
+            vph ? (" (" + report::csv_number(*vph, 0) + " veh/h at " + pack.reference_junction().label + ")").c_str()
+                : "",
+            cd.found ? "" : " (notl allway does not congest on the grid: its largest demand)");
     }
     std::fprintf(stdout, "paper: %s/report.html, table3.md, congestion_map.csv, free_rates.csv\n", config.out.c_str());
 }
 
-} // namespace crossroads::experiments
+}  // namespace crossroads::experiments

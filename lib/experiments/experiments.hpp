@@ -14,11 +14,11 @@ struct PaperConfig {
     std::filesystem::path policies_dir;        // every file in it joins as mlp:FILE
     bool quick = false;                        // Settings: quick_settings() (make test)
     int jobs = 1;
-    std::filesystem::path emit_jobs;           // write the runs not yet done as command lines instead
-    std::filesystem::path eval_program;        // the eval binary the sweeps start
+    std::filesystem::path emit_jobs;     // write the runs not yet done as command lines instead
+    std::filesystem::path eval_program;  // the eval binary the sweeps start
 };
 
 // Throws crossroads::Error with the exit code to use.
 void run(const PaperConfig& config);
 
-} // namespace crossroads::experiments
+}  // namespace crossroads::experiments

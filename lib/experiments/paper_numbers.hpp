@@ -49,4 +49,4 @@ inline constexpr const char* kV2V =
     "Figure 21: the estimation error grows with the hops and the PER; with three hops at 20% PER the queue-length "
     "error exceeds 20%.";
 
-} // namespace crossroads::experiments::paper
+}  // namespace crossroads::experiments::paper

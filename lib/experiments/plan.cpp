@@ -10,14 +10,22 @@ namespace fs = std::filesystem;
 
 const char* experiment_name(Experiment e) {
     switch (e) {
-    case Experiment::map_notl: return "map-notl";
-    case Experiment::map_rv: return "map-rv";
-    case Experiment::table3: return "table3";
-    case Experiment::table3_notl: return "table3-notl";
-    case Experiment::blackout: return "blackout";
-    case Experiment::drop: return "drop";
-    case Experiment::drop_notl: return "drop-notl";
-    case Experiment::v2v: return "v2v";
+        case Experiment::map_notl:
+            return "map-notl";
+        case Experiment::map_rv:
+            return "map-rv";
+        case Experiment::table3:
+            return "table3";
+        case Experiment::table3_notl:
+            return "table3-notl";
+        case Experiment::blackout:
+            return "blackout";
+        case Experiment::drop:
+            return "drop";
+        case Experiment::drop_notl:
+            return "drop-notl";
+        case Experiment::v2v:
+            return "v2v";
     }
     return "?";
 }
@@ -52,7 +60,9 @@ std::vector<std::string> rv_policies(const fs::path& dir) {
 
 namespace {
 
-std::string scale_tag(double scale) { return "x" + report::csv_number(scale, 4); }
+std::string scale_tag(double scale) {
+    return "x" + report::csv_number(scale, 4);
+}
 
 // One cell's eval configuration: the settings' run length and seeds, lights-off mode, scale.
 Cell make_cell(const PlanInput& in, Experiment e, const PackInfo& pack, const std::string& detail,
@@ -89,20 +99,22 @@ void add_event_cells(const PlanInput& in, const PackInfo& pack, double scale, st
         c.config.steps = s.event_steps;
         return c;
     };
-    Cell blackout = lengthen(make_cell(in, Experiment::blackout, pack, scale_tag(scale), in.rv_policies, s.blackout_rates,
-                                       s.seeds, scale));
+    Cell blackout = lengthen(
+        make_cell(in, Experiment::blackout, pack, scale_tag(scale), in.rv_policies, s.blackout_rates, s.seeds, scale));
     blackout.config.blackout_at = s.event_at;
     out.push_back(blackout);
     std::vector<double> drop_rates;
     for (const auto& d : s.drops) {
-        Cell drop = lengthen(make_cell(in, Experiment::drop, pack,
-                                       report::csv_number(d.from, 2) + "to" + report::csv_number(d.to, 2) + "-" + scale_tag(scale),
-                                       in.rv_policies, {d.from}, s.seeds, scale));
+        Cell drop = lengthen(
+            make_cell(in, Experiment::drop, pack,
+                      report::csv_number(d.from, 2) + "to" + report::csv_number(d.to, 2) + "-" + scale_tag(scale),
+                      in.rv_policies, {d.from}, s.seeds, scale));
         drop.config.rv_drop = d;
         out.push_back(drop);
         if (std::find(drop_rates.begin(), drop_rates.end(), d.from) == drop_rates.end()) drop_rates.push_back(d.from);
     }
-    out.push_back(lengthen(make_cell(in, Experiment::drop_notl, pack, scale_tag(scale), {"notl"}, drop_rates, s.seeds, scale)));
+    out.push_back(
+        lengthen(make_cell(in, Experiment::drop_notl, pack, scale_tag(scale), {"notl"}, drop_rates, s.seeds, scale)));
 }
 
 void add_v2v_cells(const PlanInput& in, const PackInfo& pack, std::vector<Cell>& out) {
@@ -117,15 +129,16 @@ void add_v2v_cells(const PlanInput& in, const PackInfo& pack, std::vector<Cell>&
         }
 }
 
-} // namespace
+}  // namespace
 
 std::vector<Cell> probe_cells(const PlanInput& in) {
     std::vector<Cell> out;
     for (const auto& pack : in.packs)
         for (auto mode : in.settings.modes)
             for (double scale : map_scales(in.settings, pack))
-                out.push_back(make_cell(in, Experiment::map_notl, pack, std::string(eval::lights_off_name(mode)) + "-" + scale_tag(scale),
-                                        {"notl"}, {0}, in.settings.seeds, scale, mode));
+                out.push_back(make_cell(in, Experiment::map_notl, pack,
+                                        std::string(eval::lights_off_name(mode)) + "-" + scale_tag(scale), {"notl"},
+                                        {0}, in.settings.seeds, scale, mode));
     return out;
 }
 
@@ -139,8 +152,8 @@ std::vector<Cell> main_cells(const PlanInput& in) {
         auto it = in.congested_scale.find(pack.name);
         if (it == in.congested_scale.end()) continue;
         double scale = it->second;
-        out.push_back(make_cell(in, Experiment::table3, pack, scale_tag(scale), with(in.rv_policies, "tl"), s.table_rates,
-                                s.seeds, scale));
+        out.push_back(make_cell(in, Experiment::table3, pack, scale_tag(scale), with(in.rv_policies, "tl"),
+                                s.table_rates, s.seeds, scale));
         out.push_back(make_cell(in, Experiment::table3_notl, pack, scale_tag(scale), {"notl"}, {1}, s.seeds, scale));
         if (p == 0) add_event_cells(in, pack, scale, out);
     }
@@ -148,9 +161,10 @@ std::vector<Cell> main_cells(const PlanInput& in) {
     for (const auto& pack : in.packs)
         for (auto mode : s.modes)
             for (double scale : map_scales(s, pack))
-                out.push_back(make_cell(in, Experiment::map_rv, pack, std::string(eval::lights_off_name(mode)) + "-" + scale_tag(scale),
+                out.push_back(make_cell(in, Experiment::map_rv, pack,
+                                        std::string(eval::lights_off_name(mode)) + "-" + scale_tag(scale),
                                         in.rv_policies, s.map_rates, s.map_seeds, scale, mode));
     return out;
 }
 
-} // namespace crossroads::experiments
+}  // namespace crossroads::experiments

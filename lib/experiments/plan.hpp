@@ -21,9 +21,9 @@ const char* experiment_name(Experiment e);
 
 struct Cell {
     Experiment experiment = Experiment::map_rv;
-    std::string pack;           // PackInfo::name
-    std::string name;           // its folder under the runs directory: PACK/EXPERIMENT-...
-    eval::EvalConfig config;    // out is the cell's folder
+    std::string pack;         // PackInfo::name
+    std::string name;         // its folder under the runs directory: PACK/EXPERIMENT-...
+    eval::EvalConfig config;  // out is the cell's folder
 };
 
 // What the plan needs besides the settings.
@@ -53,4 +53,4 @@ std::vector<std::string> rv_policies(const std::filesystem::path& policies_dir);
 std::vector<Cell> probe_cells(const PlanInput& in);
 std::vector<Cell> main_cells(const PlanInput& in);
 
-} // namespace crossroads::experiments
+}  // namespace crossroads::experiments

@@ -15,8 +15,12 @@ namespace {
 using nlohmann::json;
 using report::csv_number;
 
-std::string percent(double rate) { return std::to_string(eval::rate_percent(rate)) + "%"; }
-std::string opt(const std::optional<double>& v, int decimals = 1) { return v ? csv_number(*v, decimals) : ""; }
+std::string percent(double rate) {
+    return std::to_string(eval::rate_percent(rate)) + "%";
+}
+std::string opt(const std::optional<double>& v, int decimals = 1) {
+    return v ? csv_number(*v, decimals) : "";
+}
 
 // A file-name-safe short name of a policy: mlp:data/policies/x.json -> mlp-x,
 // torch:data/policies/x.pt -> torch-x, torch:data/policies/NAME/policy.pt -> torch-NAME.
@@ -24,7 +28,8 @@ std::string policy_tag(const std::string& policy) {
     for (const std::string kind : {"mlp", "torch"}) {
         if (policy.rfind(kind + ":", 0) != 0) continue;
         std::filesystem::path file(policy.substr(kind.size() + 1));
-        std::string name = file.filename() == "policy.pt" ? file.parent_path().filename().string() : file.stem().string();
+        std::string name =
+            file.filename() == "policy.pt" ? file.parent_path().filename().string() : file.stem().string();
         return kind + "-" + name;
     }
     return policy;
@@ -37,12 +42,13 @@ const PackInfo* pack_named(const std::vector<PackInfo>& packs, const std::string
 }
 
 std::string table3_csv(const std::vector<Table3Entry>& entries) {
-    report::CsvWriter w({"pack", "intersection", "junction", "policy", "baseline", "rv_rate", "reduction_percent", "spread",
-                         "seeds", "avg_waiting_time", "baseline_avg_waiting_time", "paper_reduction_percent"});
+    report::CsvWriter w({"pack", "intersection", "junction", "policy", "baseline", "rv_rate", "reduction_percent",
+                         "spread", "seeds", "avg_waiting_time", "baseline_avg_waiting_time",
+                         "paper_reduction_percent"});
     for (const auto& e : entries)
         w.row({e.pack, e.label, e.junction, e.policy, e.baseline, csv_number(e.rate, 2), csv_number(e.reduction, 2),
-               csv_number(e.spread, 2), std::to_string(e.seeds), csv_number(e.waiting, 2), csv_number(e.baseline_waiting, 2),
-               opt(paper::table3_value(e.label, e.baseline, e.rate), 2)});
+               csv_number(e.spread, 2), std::to_string(e.seeds), csv_number(e.waiting, 2),
+               csv_number(e.baseline_waiting, 2), opt(paper::table3_value(e.label, e.baseline, e.rate), 2)});
     return w.str();
 }
 
@@ -62,7 +68,9 @@ std::string map_csv(const std::vector<MapPoint>& points, const std::vector<PackI
 }
 
 // x of a map point: veh/h at the reference junction where the pack has counts, else the scale.
-double demand_axis(const PackInfo& pack, double scale) { return pack.demand_at(scale).value_or(scale); }
+double demand_axis(const PackInfo& pack, double scale) {
+    return pack.demand_at(scale).value_or(scale);
+}
 std::string demand_label(const PackInfo& pack) {
     return pack.reference_junction().demand_vph ? "demand at " + pack.reference_junction().label + " (veh/h)"
                                                 : "demand (x the pack's)";
@@ -99,15 +107,18 @@ std::vector<std::pair<std::string, std::string>> map_svgs(const std::vector<MapP
         }
         if (series.empty()) continue;
         series.push_back({"congested below 1 m/s", {xmin, xmax}, {eval::kCongestedSpeed, eval::kCongestedSpeed}});
-        std::string title = "Congestion map, " + pack.name + " " + pack.reference_junction().label + ": " + policy + ", --notl " + mode;
-        out.push_back({"map_" + pack.name + "_" + mode + "_" + policy_tag(policy) + ".svg",
-                       report::svg_lines(series, {title, demand_label(pack), "mean zone speed (m/s)", true, 640, 420})});
+        std::string title =
+            "Congestion map, " + pack.name + " " + pack.reference_junction().label + ": " + policy + ", --notl " + mode;
+        out.push_back(
+            {"map_" + pack.name + "_" + mode + "_" + policy_tag(policy) + ".svg",
+             report::svg_lines(series, {title, demand_label(pack), "mean zone speed (m/s)", true, 640, 420})});
     }
     return out;
 }
 
 std::string free_rates_csv(const std::vector<FreeRate>& rates, const std::vector<PackInfo>& packs) {
-    report::CsvWriter w({"pack", "intersection", "mode", "policy", "demand_scale", "demand_vph", "lowest_free_rv_rate"});
+    report::CsvWriter w(
+        {"pack", "intersection", "mode", "policy", "demand_scale", "demand_vph", "lowest_free_rv_rate"});
     for (const auto& f : rates) {
         const PackInfo* pack = pack_named(packs, f.pack);
         w.row({f.pack, pack ? pack->reference_junction().label : "", f.mode, f.policy, csv_number(f.scale, 4),
@@ -116,7 +127,8 @@ std::string free_rates_csv(const std::vector<FreeRate>& rates, const std::vector
     return w.str();
 }
 
-std::string event_svg(const std::vector<TimeLine>& lines, const std::string& pack, bool drops, const std::string& title) {
+std::string event_svg(const std::vector<TimeLine>& lines, const std::string& pack, bool drops,
+                      const std::string& title) {
     std::vector<report::Series> series;
     for (const auto& t : lines) {
         bool is_drop = t.label.find("->") != std::string::npos || t.label.rfind("notl", 0) == 0;
@@ -135,8 +147,8 @@ std::string events_csv(const std::vector<CellResults>& cells) {
         if (e != Experiment::blackout && e != Experiment::drop && e != Experiment::drop_notl) continue;
         for (const auto& r : c.results.runs)
             w.row({c.cell.pack, experiment_name(e), r.policy, csv_number(r.rv_rate, 2),
-                   c.cell.config.rv_drop ? csv_number(c.cell.config.rv_drop->to, 2) : "", std::to_string(r.seed), r.event,
-                   r.event_step ? std::to_string(*r.event_step) : "",
+                   c.cell.config.rv_drop ? csv_number(c.cell.config.rv_drop->to, 2) : "", std::to_string(r.seed),
+                   r.event, r.event_step ? std::to_string(*r.event_step) : "",
                    csv_number(r.mean_speed_zone_after.value_or(r.mean_speed_zone), 3), r.congested ? "1" : "0",
                    csv_number(r.avg_waiting_time, 2)});
     }
@@ -144,7 +156,8 @@ std::string events_csv(const std::vector<CellResults>& cells) {
 }
 
 std::string v2v_csv(const std::vector<V2VPoint>& points) {
-    report::CsvWriter w({"pack", "range", "max_hops", "per", "queue_error_percent", "waiting_error_percent", "avg_waiting_time"});
+    report::CsvWriter w(
+        {"pack", "range", "max_hops", "per", "queue_error_percent", "waiting_error_percent", "avg_waiting_time"});
     for (const auto& p : points)
         w.row({p.pack, p.range, p.range == "short" ? "3" : "1", csv_number(p.per, 3), opt(p.queue_error, 2),
                opt(p.waiting_error, 2), csv_number(p.avg_waiting, 2)});
@@ -182,7 +195,8 @@ std::string html_table(const std::string& csv) {
         if (end == std::string::npos) end = csv.size();
         auto fields = report::split_csv_line(csv.substr(start, end - start), "table", 0);
         out += "<tr>";
-        for (const auto& f : fields) out += (header ? "<th>" : "<td>") + report::xml_escape(f) + (header ? "</th>" : "</td>");
+        for (const auto& f : fields)
+            out += (header ? "<th>" : "<td>") + report::xml_escape(f) + (header ? "</th>" : "</td>");
         out += "</tr>";
         header = false;
         start = end + 1;
@@ -190,7 +204,7 @@ std::string html_table(const std::string& csv) {
     return out + "</table>";
 }
 
-} // namespace
+}  // namespace
 
 std::string table3_markdown(const std::vector<Table3Entry>& entries, const std::vector<PackInfo>& packs,
                             const std::vector<double>& rates) {
@@ -200,7 +214,8 @@ std::string table3_markdown(const std::vector<Table3Entry>& entries, const std::
         for (const auto& e : entries)
             if (e.pack == pack.name) policies.insert(e.policy);
         if (policies.empty()) continue;
-        out += "\n" + pack.name + ": reduced average waiting time (%), ours (mean ± spread over seeds) and the paper's in brackets\n\n";
+        out += "\n" + pack.name +
+               ": reduced average waiting time (%), ours (mean ± spread over seeds) and the paper's in brackets\n\n";
         out += "| intersection | policy |";
         for (double r : rates) out += " vs tl " + percent(r) + " |";
         out += " vs notl 100% |\n|---|---|";
@@ -211,9 +226,11 @@ std::string table3_markdown(const std::vector<Table3Entry>& entries, const std::
                 out += "| " + j.label + " | " + policy_tag(policy) + " |";
                 auto cell = [&](const std::string& baseline, double rate) {
                     for (const auto& e : entries)
-                        if (e.pack == pack.name && e.junction == j.id && e.policy == policy && e.baseline == baseline && e.rate == rate) {
+                        if (e.pack == pack.name && e.junction == j.id && e.policy == policy && e.baseline == baseline &&
+                            e.rate == rate) {
                             std::string s = " " + csv_number(e.reduction, 1) + " ± " + csv_number(e.spread, 1);
-                            if (auto p = paper::table3_value(j.label, baseline, rate)) s += " (" + csv_number(*p, 1) + ")";
+                            if (auto p = paper::table3_value(j.label, baseline, rate))
+                                s += " (" + csv_number(*p, 1) + ")";
                             return s + " |";
                         }
                     return std::string(" |");
@@ -232,24 +249,27 @@ void write_report(StagingDir& staging, const ReportInput& in) {
     auto v2v = v2v_points(in.cells);
     std::vector<FreeRate> rates;
     json summary{{"format", "crossroads-paper-summary"}, {"quick", in.quick}, {"packs", json::array()}};
-    report::CsvWriter congested({"pack", "intersection", "mode", "notl_onset_scale", "notl_onset_vph", "congested_demand_scale",
-                                 "congested_demand_vph", "paper_onset_vph"});
+    report::CsvWriter congested({"pack", "intersection", "mode", "notl_onset_scale", "notl_onset_vph",
+                                 "congested_demand_scale", "congested_demand_vph", "paper_onset_vph"});
     std::string body = "<h1>The paper's experiments (Wang et al. 2024)</h1><p>docs/paper.md explains each part.</p>";
     std::string plots_html;
     for (const auto& pack : in.packs) {
         auto free = free_rates(points, pack);
         rates.insert(rates.end(), free.begin(), free.end());
         const CongestedDemand& cd = in.congested.at(pack.name);
-        json pj{{"pack", pack.name}, {"reference", pack.reference_junction().label}, {"congested_demand_scale", cd.scale},
-                {"congested_demand_found", cd.found}, {"congested_demand_vph", pack.demand_at(cd.scale) ? json(*pack.demand_at(cd.scale)) : json(nullptr)},
+        json pj{{"pack", pack.name},
+                {"reference", pack.reference_junction().label},
+                {"congested_demand_scale", cd.scale},
+                {"congested_demand_found", cd.found},
+                {"congested_demand_vph", pack.demand_at(cd.scale) ? json(*pack.demand_at(cd.scale)) : json(nullptr)},
                 {"notl_onset", json::object()}};
         for (auto mode : in.settings.modes) {
             std::string m = eval::lights_off_name(mode);
             auto onset = congestion_onset(points, pack, m);
             pj["notl_onset"][m] = onset ? json(*onset) : json(nullptr);
             congested.row({pack.name, pack.reference_junction().label, m, opt(onset, 4),
-                           onset ? opt(pack.demand_at(*onset), 0) : "", csv_number(cd.scale, 4), opt(pack.demand_at(cd.scale), 0),
-                           csv_number(paper::kNotlOnsetVph, 0)});
+                           onset ? opt(pack.demand_at(*onset), 0) : "", csv_number(cd.scale, 4),
+                           opt(pack.demand_at(cd.scale), 0), csv_number(paper::kNotlOnsetVph, 0)});
         }
         summary["packs"].push_back(pj);
         for (const auto& [file, svg] : map_svgs(points, pack)) {
@@ -285,4 +305,4 @@ void write_report(StagingDir& staging, const ReportInput& in) {
     write_file_atomic(staging / "report.html", report::html_page("The paper's experiments", body));
 }
 
-} // namespace crossroads::experiments
+}  // namespace crossroads::experiments

@@ -26,4 +26,4 @@ std::string table3_markdown(const std::vector<Table3Entry>& entries, const std::
 // events.csv, v2v_error.csv, the SVG plots, summary.json and report.html into `staging`.
 void write_report(StagingDir& staging, const ReportInput& input);
 
-} // namespace crossroads::experiments
+}  // namespace crossroads::experiments

@@ -2,7 +2,9 @@
 
 namespace crossroads::experiments {
 
-Settings full_settings() { return Settings{}; }
+Settings full_settings() {
+    return Settings{};
+}
 
 Settings quick_settings() {
     Settings s;
@@ -23,4 +25,4 @@ Settings quick_settings() {
     return s;
 }
 
-} // namespace crossroads::experiments
+}  // namespace crossroads::experiments

@@ -14,7 +14,9 @@ namespace {
 using eval::mean;
 using eval::spread;
 
-bool is_junction_row(const eval::ResultRow& r) { return r.stream == "all" && r.intersection != "all"; }
+bool is_junction_row(const eval::ResultRow& r) {
+    return r.stream == "all" && r.intersection != "all";
+}
 
 // The junction rows of a cell grouped by (policy, rate, junction): speeds and waits over seeds.
 struct Samples {
@@ -34,7 +36,8 @@ std::map<std::tuple<std::string, double, std::string>, Samples> junction_samples
 const MapPoint* find_point(const std::vector<MapPoint>& points, const std::string& pack, const std::string& mode,
                            const std::string& policy, double scale, double rate, const std::string& junction) {
     for (const auto& p : points)
-        if (p.pack == pack && p.mode == mode && p.policy == policy && p.scale == scale && p.rate == rate && p.junction == junction)
+        if (p.pack == pack && p.mode == mode && p.policy == policy && p.scale == scale && p.rate == rate &&
+            p.junction == junction)
             return &p;
     return nullptr;
 }
@@ -48,7 +51,7 @@ std::vector<double> scales_of(const std::vector<MapPoint>& points, const std::st
     return out;
 }
 
-} // namespace
+}  // namespace
 
 std::vector<MapPoint> map_points(const std::vector<CellResults>& cells) {
     std::vector<MapPoint> out;
@@ -69,7 +72,8 @@ std::vector<MapPoint> map_points(const std::vector<CellResults>& cells) {
     return out;
 }
 
-std::optional<double> congestion_onset(const std::vector<MapPoint>& points, const PackInfo& pack, const std::string& mode) {
+std::optional<double> congestion_onset(const std::vector<MapPoint>& points, const PackInfo& pack,
+                                       const std::string& mode) {
     const std::string& junction = pack.reference_junction().id;
     for (double scale : scales_of(points, pack.name))
         if (const MapPoint* p = find_point(points, pack.name, mode, "notl", scale, 0, junction); p && p->congested())
@@ -77,7 +81,8 @@ std::optional<double> congestion_onset(const std::vector<MapPoint>& points, cons
     return std::nullopt;
 }
 
-CongestedDemand congested_demand(const std::vector<MapPoint>& points, const PackInfo& pack, const std::vector<double>& scales) {
+CongestedDemand congested_demand(const std::vector<MapPoint>& points, const PackInfo& pack,
+                                 const std::vector<double>& scales) {
     if (auto onset = congestion_onset(points, pack, "allway")) return {*onset, true};
     return {scales.empty() ? 1.0 : scales.back(), false};
 }
@@ -86,7 +91,8 @@ std::vector<FreeRate> free_rates(const std::vector<MapPoint>& points, const Pack
     const std::string& junction = pack.reference_junction().id;
     std::map<std::tuple<std::string, std::string, double>, std::vector<const MapPoint*>> groups;  // mode, policy, scale
     for (const auto& p : points)
-        if (p.pack == pack.name && p.junction == junction && p.policy != "notl") groups[{p.mode, p.policy, p.scale}].push_back(&p);
+        if (p.pack == pack.name && p.junction == junction && p.policy != "notl")
+            groups[{p.mode, p.policy, p.scale}].push_back(&p);
     std::vector<FreeRate> out;
     for (auto& [key, list] : groups) {
         FreeRate f{pack.name, std::get<0>(key), std::get<1>(key), std::get<2>(key), std::nullopt};
@@ -112,10 +118,12 @@ std::vector<Table3Entry> table3(const std::vector<CellResults>& cells, const std
     for (const auto& c : cells) {
         if (c.cell.experiment != Experiment::table3 && c.cell.experiment != Experiment::table3_notl) continue;
         for (const auto& r : c.results.rows)
-            if (is_junction_row(r)) wait[{c.cell.pack, r.policy, r.rv_rate, r.seed, r.intersection}] = r.avg_waiting_time;
+            if (is_junction_row(r))
+                wait[{c.cell.pack, r.policy, r.rv_rate, r.seed, r.intersection}] = r.avg_waiting_time;
     }
     // Reductions per (pack, junction, policy, baseline, rate) over seeds.
-    std::map<std::tuple<std::string, std::string, std::string, std::string, double>, std::array<std::vector<double>, 3>> samples;
+    std::map<std::tuple<std::string, std::string, std::string, std::string, double>, std::array<std::vector<double>, 3>>
+        samples;
     for (const auto& [key, w] : wait) {
         const auto& [pack, policy, rate, seed, junction] = key;
         if (policy == "tl" || policy == "notl") continue;
@@ -154,7 +162,8 @@ std::vector<TimeLine> event_lines(const std::vector<CellResults>& cells) {
         const auto e = c.cell.experiment;
         if (e != Experiment::blackout && e != Experiment::drop && e != Experiment::drop_notl) continue;
         // (policy, rate) -> step -> values over seeds
-        std::map<std::pair<std::string, double>, std::map<long, std::pair<std::vector<double>, std::vector<double>>>> lines;
+        std::map<std::pair<std::string, double>, std::map<long, std::pair<std::vector<double>, std::vector<double>>>>
+            lines;
         for (const auto& s : c.results.series) {
             auto& v = lines[{s.policy, s.rv_rate}][s.step];
             v.first.push_back(s.avg_waiting_time);
@@ -164,7 +173,8 @@ std::vector<TimeLine> event_lines(const std::vector<CellResults>& cells) {
             TimeLine t;
             t.pack = c.cell.pack;
             std::string rate = std::to_string(eval::rate_percent(key.second)) + "%";
-            if (e == Experiment::drop) rate += "->" + std::to_string(eval::rate_percent(c.cell.config.rv_drop->to)) + "%";
+            if (e == Experiment::drop)
+                rate += "->" + std::to_string(eval::rate_percent(c.cell.config.rv_drop->to)) + "%";
             t.label = key.first + " " + rate + " RVs" + (e == Experiment::blackout ? " (blackout)" : "");
             for (const auto& [step, v] : steps) {
                 t.step.push_back(static_cast<double>(step));
@@ -200,4 +210,4 @@ std::vector<V2VPoint> v2v_points(const std::vector<CellResults>& cells) {
     return out;
 }
 
-} // namespace crossroads::experiments
+}  // namespace crossroads::experiments

@@ -19,13 +19,13 @@ struct CellResults {
 // over seeds. Rate 0 is the notl run of the mode (no RV is controlled without RVs).
 struct MapPoint {
     std::string pack;
-    std::string mode;     // allway | priority | all-green
-    std::string policy;   // go, queue, mlp:...; "notl" for the no-light probe
+    std::string mode;    // allway | priority | all-green
+    std::string policy;  // go, queue, mlp:...; "notl" for the no-light probe
     double scale = 1;
     double rate = 0;
     std::string junction;
-    double speed = 0;     // m/s
-    double waiting = 0;   // s, mean over seeds
+    double speed = 0;    // m/s
+    double waiting = 0;  // s, mean over seeds
     int seeds = 0;
     bool congested() const { return speed < eval::kCongestedSpeed; }
 };
@@ -33,7 +33,8 @@ std::vector<MapPoint> map_points(const std::vector<CellResults>& cells);
 
 // The lowest demand scale at which the no-light probe (`mode`) congests the pack's reference
 // junction; nullopt when no scale of the grid congests it.
-std::optional<double> congestion_onset(const std::vector<MapPoint>& points, const PackInfo& pack, const std::string& mode);
+std::optional<double> congestion_onset(const std::vector<MapPoint>& points, const PackInfo& pack,
+                                       const std::string& mode);
 
 // "The congested demand" of a pack: the onset with --notl allway, or the grid's largest scale
 // when nothing congests (found false).
@@ -41,7 +42,8 @@ struct CongestedDemand {
     double scale = 1;
     bool found = false;
 };
-CongestedDemand congested_demand(const std::vector<MapPoint>& points, const PackInfo& pack, const std::vector<double>& scales);
+CongestedDemand congested_demand(const std::vector<MapPoint>& points, const PackInfo& pack,
+                                 const std::vector<double>& scales);
 
 // For each demand of the map: the lowest RV rate at which `policy` keeps the reference junction
 // free (speed >= 1 m/s), 0 when notl already is, nullopt when no rate of the grid does.
@@ -60,7 +62,7 @@ struct Table3Entry {
     double reduction = 0;  // %, mean over seeds
     double spread = 0;
     int seeds = 0;
-    double waiting = 0;        // the policy's mean waiting, s
+    double waiting = 0;  // the policy's mean waiting, s
     double baseline_waiting = 0;
 };
 std::vector<Table3Entry> table3(const std::vector<CellResults>& cells, const std::vector<PackInfo>& packs);
@@ -78,8 +80,8 @@ struct V2VPoint {
     std::string pack, range;  // long | short
     double per = 0;
     std::optional<double> queue_error, waiting_error;
-    double avg_waiting = 0;   // scenario-wide, mean over the cell's runs
+    double avg_waiting = 0;  // scenario-wide, mean over the cell's runs
 };
 std::vector<V2VPoint> v2v_points(const std::vector<CellResults>& cells);
 
-} // namespace crossroads::experiments
+}  // namespace crossroads::experiments

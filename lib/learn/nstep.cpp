@@ -43,4 +43,4 @@ Transition NStepBuilder::make(size_t first, const Observation* next) const {
     return t;
 }
 
-} // namespace crossroads::learn
+}  // namespace crossroads::learn

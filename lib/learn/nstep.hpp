@@ -16,9 +16,9 @@ using Observation = std::array<float, policy::kObservationSize>;
 
 struct Transition {
     Observation obs{};
-    uint8_t action = 0;   // 0 stop, 1 go (the policy's choice, before the mechanism)
-    float reward = 0;     // the n-step return
-    float discount = 0;   // g^n for o_next, 0 when the trajectory ended before n steps
+    uint8_t action = 0;  // 0 stop, 1 go (the policy's choice, before the mechanism)
+    float reward = 0;    // the n-step return
+    float discount = 0;  // g^n for o_next, 0 when the trajectory ended before n steps
     Observation next{};
 };
 
@@ -47,4 +47,4 @@ private:
     std::deque<Step> m_steps;
 };
 
-} // namespace crossroads::learn
+}  // namespace crossroads::learn

@@ -74,7 +74,8 @@ void PrioritizedReplay::write(std::ostream& out) const {
     uint64_t header[3] = {m_capacity, m_next, m_size};
     out.write(reinterpret_cast<const char*>(header), sizeof header);
     out.write(reinterpret_cast<const char*>(&m_max_priority), sizeof m_max_priority);
-    out.write(reinterpret_cast<const char*>(m_tree.data() + m_leaves), static_cast<std::streamsize>(m_size * sizeof(double)));
+    out.write(reinterpret_cast<const char*>(m_tree.data() + m_leaves),
+              static_cast<std::streamsize>(m_size * sizeof(double)));
     out.write(reinterpret_cast<const char*>(m_items.data()), static_cast<std::streamsize>(m_size * sizeof(Transition)));
 }
 
@@ -95,4 +96,4 @@ void PrioritizedReplay::read(std::istream& in) {
     for (size_t node = m_leaves - 1; node >= 1; --node) m_tree[node] = m_tree[2 * node] + m_tree[2 * node + 1];
 }
 
-} // namespace crossroads::learn
+}  // namespace crossroads::learn

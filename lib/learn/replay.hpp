@@ -44,11 +44,11 @@ private:
     size_t find(double mass) const;
     size_t m_capacity;
     double m_alpha;
-    size_t m_leaves;  // power of two >= capacity
+    size_t m_leaves;             // power of two >= capacity
     std::vector<double> m_tree;  // sum tree: node i has children 2i, 2i+1; leaves at m_leaves + index
     std::vector<Transition> m_items;
     size_t m_next = 0, m_size = 0;
     double m_max_priority = 1.0;
 };
 
-} // namespace crossroads::learn
+}  // namespace crossroads::learn

@@ -32,4 +32,4 @@ double stream_waiting(const policy::JunctionSnapshot& snapshot, int stream);
 double reward(policy::Action chosen, double waiting_next, bool conflict, const RewardOptions& options = {},
               double zone_waiting_next = 0.0);
 
-} // namespace crossroads::learn
+}  // namespace crossroads::learn

@@ -60,7 +60,7 @@ private:
 struct Trajectory {
     NStepBuilder steps;
     int stream = -1;
-    int action = -1;     // the latest decision's action, -1 when none waits for a reward
+    int action = -1;  // the latest decision's action, -1 when none waits for a reward
     bool conflict = false;
     long last_step = -1;
 };
@@ -73,7 +73,8 @@ public:
         if (m_records.size() <= junction) m_records.resize(junction + 1);
         return m_records[junction];
     }
-    void decided(int step, size_t junction, const policy::JunctionSnapshot& snap, const std::vector<policy::Action>& actions);
+    void decided(int step, size_t junction, const policy::JunctionSnapshot& snap,
+                 const std::vector<policy::Action>& actions);
     // The run was cut off: the RVs still in a zone have no end to their trajectories, and a
     // terminal transition would tell the learner that waiting ends there; they are dropped.
     void finish() { m_trajectories.clear(); }
@@ -90,22 +91,24 @@ private:
 
 // At step k, for junction j: the rewards of step k-1's decisions (their stream's waiting time
 // now), the trajectories of RVs no longer controlled closed, and this step's decisions added.
-void Collector::decided(int step, size_t j, const policy::JunctionSnapshot& snap, const std::vector<policy::Action>& actions) {
+void Collector::decided(int step, size_t j, const policy::JunctionSnapshot& snap,
+                        const std::vector<policy::Action>& actions) {
     if (m_trajectories.size() <= j) m_trajectories.resize(j + 1);
     auto& trajectories = m_trajectories[j];
     const bool keep = step >= m_spec.warmup;
     const double zone = m_options.reward.lambda_global != 0 ? zone_waiting(snap) : 0.0;
     for (auto& [rank, t] : trajectories) {
         if (t.action < 0) continue;
-        double r = reward(t.action ? policy::Action::go : policy::Action::stop, stream_waiting(snap, t.stream), t.conflict,
-                          m_options.reward, zone);
+        double r = reward(t.action ? policy::Action::go : policy::Action::stop, stream_waiting(snap, t.stream),
+                          t.conflict, m_options.reward, zone);
         t.steps.reward(r);
         t.action = -1;
         if (keep) m_stats.reward_sum += r;
     }
     for (const auto& d : record(j)) {
         const auto& zv = snap.zone[static_cast<size_t>(d.index)];
-        auto [it, fresh] = trajectories.try_emplace(zv.id_rank, Trajectory{NStepBuilder(m_options.n_step, m_options.gamma)});
+        auto [it, fresh] =
+            trajectories.try_emplace(zv.id_rank, Trajectory{NStepBuilder(m_options.n_step, m_options.gamma)});
         Trajectory& t = it->second;
         t.stream = zv.stream;
         t.action = d.action;
@@ -130,7 +133,7 @@ void Collector::decided(int step, size_t j, const policy::JunctionSnapshot& snap
     m_discard.clear();
 }
 
-} // namespace
+}  // namespace
 
 EpisodeStats run_episode(const EpisodeSpec& spec, const RolloutOptions& options, const QFunction& q,
                          std::vector<Transition>& out) {
@@ -144,7 +147,8 @@ EpisodeStats run_episode(const EpisodeSpec& spec, const RolloutOptions& options,
     EpisodeStats stats;
     Collector collector(options, spec, out, stats);
     auto factory = [&](size_t j, const policy::ControlledJunction&) -> std::unique_ptr<policy::Policy> {
-        return std::make_unique<ExploringPolicy>(q, spec.epsilon, spec.explore_seed * 1000003ull + j, collector.record(j));
+        return std::make_unique<ExploringPolicy>(q, spec.epsilon, spec.explore_seed * 1000003ull + j,
+                                                 collector.record(j));
     };
     eval::CaseRun run(config, case_spec, factory);
     auto decided = [&](int step, size_t j, const policy::JunctionSnapshot& snap, const std::vector<uint8_t>&,
@@ -159,11 +163,20 @@ EpisodeStats run_episode(const EpisodeSpec& spec, const RolloutOptions& options,
 }
 
 void write_episode_spec(const fs::path& file, const EpisodeSpec& s, const RolloutOptions& o) {
-    json j{{"scenario", s.scenario.string()}, {"rv_rate", s.rv_rate}, {"demand_scale", s.demand_scale},
-           {"seed", s.seed}, {"warmup", s.warmup}, {"steps", s.steps}, {"epsilon", s.epsilon},
-           {"explore_seed", s.explore_seed}, {"n_step", o.n_step}, {"gamma", o.gamma},
-           {"lambda_local", o.reward.lambda_local}, {"w_max", o.reward.w_max},
-           {"conflict_punishment", o.reward.conflict_punishment}, {"lambda_global", o.reward.lambda_global}};
+    json j{{"scenario", s.scenario.string()},
+           {"rv_rate", s.rv_rate},
+           {"demand_scale", s.demand_scale},
+           {"seed", s.seed},
+           {"warmup", s.warmup},
+           {"steps", s.steps},
+           {"epsilon", s.epsilon},
+           {"explore_seed", s.explore_seed},
+           {"n_step", o.n_step},
+           {"gamma", o.gamma},
+           {"lambda_local", o.reward.lambda_local},
+           {"w_max", o.reward.w_max},
+           {"conflict_punishment", o.reward.conflict_punishment},
+           {"lambda_global", o.reward.lambda_global}};
     write_file_atomic(file, j.dump(1) + "\n");
 }
 
@@ -197,7 +210,8 @@ void write_transitions(const fs::path& file, const std::vector<Transition>& tran
     uint64_t n = transitions.size();
     f.stream().write(kTransitionsMagic, sizeof kTransitionsMagic);
     f.stream().write(reinterpret_cast<const char*>(&n), sizeof n);
-    f.stream().write(reinterpret_cast<const char*>(transitions.data()), static_cast<std::streamsize>(n * sizeof(Transition)));
+    f.stream().write(reinterpret_cast<const char*>(transitions.data()),
+                     static_cast<std::streamsize>(n * sizeof(Transition)));
     f.commit();
 }
 
@@ -207,7 +221,8 @@ std::vector<Transition> read_transitions(const fs::path& file) {
     uint64_t n = 0;
     in.read(magic, sizeof magic);
     in.read(reinterpret_cast<char*>(&n), sizeof n);
-    if (!in || std::memcmp(magic, kTransitionsMagic, sizeof magic) != 0) throw Error("not a transitions file: " + file.string());
+    if (!in || std::memcmp(magic, kTransitionsMagic, sizeof magic) != 0)
+        throw Error("not a transitions file: " + file.string());
     std::vector<Transition> out(n);
     in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(n * sizeof(Transition)));
     if (!in) throw Error("truncated transitions file: " + file.string());
@@ -215,8 +230,9 @@ std::vector<Transition> read_transitions(const fs::path& file) {
 }
 
 void write_stats(const fs::path& file, const EpisodeStats& s) {
-    json j{{"reward_sum", s.reward_sum}, {"decisions", s.decisions}, {"conflicts", s.conflicts},
-           {"avg_waiting_time", s.avg_waiting_time}, {"vehicle_steps", s.vehicle_steps}, {"seconds", s.seconds}};
+    json j{{"reward_sum", s.reward_sum},       {"decisions", s.decisions},
+           {"conflicts", s.conflicts},         {"avg_waiting_time", s.avg_waiting_time},
+           {"vehicle_steps", s.vehicle_steps}, {"seconds", s.seconds}};
     write_file_atomic(file, j.dump(1) + "\n");
 }
 
@@ -232,4 +248,4 @@ EpisodeStats read_stats(const fs::path& file) {
     return s;
 }
 
-} // namespace crossroads::learn
+}  // namespace crossroads::learn

@@ -22,20 +22,20 @@ struct EpisodeSpec {
     std::filesystem::path scenario;  // the pack
     double rv_rate = 0.5;
     double demand_scale = 1.0;
-    long seed = 42;                   // SUMO seed
-    int warmup = 0;                   // steps before transitions are kept (the network fills)
-    int steps = 600;                  // steps with transitions
-    double epsilon = 0.1;             // probability of a random action
-    uint64_t explore_seed = 1;        // the exploration draws
+    long seed = 42;             // SUMO seed
+    int warmup = 0;             // steps before transitions are kept (the network fills)
+    int steps = 600;            // steps with transitions
+    double epsilon = 0.1;       // probability of a random action
+    uint64_t explore_seed = 1;  // the exploration draws
 };
 
 struct EpisodeStats {
     double reward_sum = 0;
     long decisions = 0;
-    long conflicts = 0;          // Go decisions the mechanism turned into Stop
-    double avg_waiting_time = 0; // eval's measure over the kept steps, s
+    long conflicts = 0;           // Go decisions the mechanism turned into Stop
+    double avg_waiting_time = 0;  // eval's measure over the kept steps, s
     double vehicle_steps = 0;
-    double seconds = 0;          // wall time of the episode
+    double seconds = 0;  // wall time of the episode
     double conflict_rate() const { return decisions > 0 ? static_cast<double>(conflicts) / decisions : 0.0; }
     double mean_reward() const { return decisions > 0 ? reward_sum / decisions : 0.0; }
 };
@@ -59,4 +59,4 @@ std::vector<Transition> read_transitions(const std::filesystem::path& file);
 void write_stats(const std::filesystem::path& file, const EpisodeStats& stats);
 EpisodeStats read_stats(const std::filesystem::path& file);
 
-} // namespace crossroads::learn
+}  // namespace crossroads::learn

@@ -77,16 +77,18 @@ std::vector<std::string> merge_options(const std::vector<std::pair<std::string, 
 // OSM highway classes that carry cars. Anything else (footway, cycleway, path, steps, track,
 // proposed, construction, ...) is not a road for an intersection study.
 const std::set<std::string>& car_highways() {
-    static const std::set<std::string> classes{
-        "motorway", "motorway_link", "trunk", "trunk_link", "primary", "primary_link", "secondary",
-        "secondary_link", "tertiary", "tertiary_link", "unclassified", "residential", "living_street",
-        "service", "road"};
+    static const std::set<std::string> classes{"motorway",      "motorway_link", "trunk",        "trunk_link",
+                                               "primary",       "primary_link",  "secondary",    "secondary_link",
+                                               "tertiary",      "tertiary_link", "unclassified", "residential",
+                                               "living_street", "service",       "road"};
     return classes;
 }
 
 // Parking aisles are the lanes between parking bays: opening service roads to cars must not open
 // them, or routes would cut through car parks (LESSONS.md, point 7).
-bool is_parking_aisle(const std::string& service) { return service == "parking_aisle"; }
+bool is_parking_aisle(const std::string& service) {
+    return service == "parking_aisle";
+}
 
 // Our additions to netconvert's OSM type map. highway=service is closed to cars in SUMO's map,
 // but real count sites sit on service roads (Lifestyle Way and Napier Rd in Chattanooga), so
@@ -111,8 +113,9 @@ OsmPrepared prepare_osm(const fs::path& map, const fs::path& filtered, Temporary
     pugi::xml_document doc;
     pugi::xml_parse_result parsed = doc.load_file(map.c_str());
     if (!parsed) {
-        throw InputError(map.string(), 0, "", std::string("not a readable OSM XML file: ") + parsed.description() +
-                                                  " at byte " + std::to_string(parsed.offset));
+        throw InputError(map.string(), 0, "",
+                         std::string("not a readable OSM XML file: ") + parsed.description() + " at byte " +
+                             std::to_string(parsed.offset));
     }
     pugi::xml_node root = doc.child("osm");
     if (!root) throw InputError(map.string(), 1, "", "not an OSM XML file: the root element is not <osm>");
@@ -151,21 +154,21 @@ OsmPrepared prepare_osm(const fs::path& map, const fs::path& filtered, Temporary
 
 // Defaults per highway class for centre-line imports; the attributes of a feature override them.
 struct RoadClass {
-    int lanes;       // per direction
-    double kmh;      // speed limit
-    int priority;    // netconvert right of way: the higher road keeps it
-    bool oneway;     // OSM's implied one-way
+    int lanes;     // per direction
+    double kmh;    // speed limit
+    int priority;  // netconvert right of way: the higher road keeps it
+    bool oneway;   // OSM's implied one-way
 };
 
 const std::map<std::string, RoadClass>& road_classes() {
     static const std::map<std::string, RoadClass> classes{
-        {"motorway", {2, 100, 13, true}},      {"motorway_link", {1, 60, 12, true}},
-        {"trunk", {2, 80, 11, false}},         {"trunk_link", {1, 50, 10, false}},
-        {"primary", {2, 60, 10, false}},       {"primary_link", {1, 50, 9, false}},
-        {"secondary", {1, 50, 9, false}},      {"secondary_link", {1, 40, 8, false}},
-        {"tertiary", {1, 50, 8, false}},       {"tertiary_link", {1, 40, 7, false}},
-        {"unclassified", {1, 40, 5, false}},   {"residential", {1, 40, 4, false}},
-        {"living_street", {1, 20, 3, false}},  {"service", {1, 30, 2, false}},
+        {"motorway", {2, 100, 13, true}},     {"motorway_link", {1, 60, 12, true}},
+        {"trunk", {2, 80, 11, false}},        {"trunk_link", {1, 50, 10, false}},
+        {"primary", {2, 60, 10, false}},      {"primary_link", {1, 50, 9, false}},
+        {"secondary", {1, 50, 9, false}},     {"secondary_link", {1, 40, 8, false}},
+        {"tertiary", {1, 50, 8, false}},      {"tertiary_link", {1, 40, 7, false}},
+        {"unclassified", {1, 40, 5, false}},  {"residential", {1, 40, 4, false}},
+        {"living_street", {1, 20, 3, false}}, {"service", {1, 30, 2, false}},
         {"road", {1, 40, 3, false}}};
     return classes;
 }
@@ -266,7 +269,8 @@ std::unique_ptr<OGRCoordinateTransformation> to_wgs84_of(OGRLayer& layer, const 
 std::vector<const OGRLineString*> centre_lines(const OGRGeometry& geometry) {
     std::vector<const OGRLineString*> lines;
     auto type = wkbFlatten(geometry.getGeometryType());
-    if (type == wkbLineString) lines.push_back(geometry.toLineString());
+    if (type == wkbLineString)
+        lines.push_back(geometry.toLineString());
     else if (type == wkbMultiLineString)
         for (const OGRLineString* part : *geometry.toMultiLineString()) lines.push_back(part);
     return lines;
@@ -355,8 +359,8 @@ std::string unique_feature_id(std::string base, std::set<std::string>& used_ids)
 
 VectorRoads read_vector_roads(const fs::path& map) {
     GDALAllRegister();
-    std::unique_ptr<GDALDataset> ds(
-        static_cast<GDALDataset*>(GDALOpenEx(map.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
+    std::unique_ptr<GDALDataset> ds(static_cast<GDALDataset*>(
+        GDALOpenEx(map.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
     if (!ds) {
         throw InputError(map.string(), std::string("cannot open as a vector map (GeoJSON, GeoPackage, Shapefile): ") +
                                            CPLGetLastErrorMsg());
@@ -406,11 +410,15 @@ VectorRoads read_vector_roads(const fs::path& map) {
             add_roads(feature_road(highway, cls->second, attribute), base, lines, to_wgs84.get(), map, out);
         }
     }
-    if (skipped_class) out.warnings.push_back(std::to_string(skipped_class) + " features that are not car roads (footway, cycleway, ...) were left out");
-    if (skipped_aisle) out.warnings.push_back(std::to_string(skipped_aisle) + " parking aisles (service=parking_aisle) were left out");
+    if (skipped_class)
+        out.warnings.push_back(std::to_string(skipped_class) +
+                               " features that are not car roads (footway, cycleway, ...) were left out");
+    if (skipped_aisle)
+        out.warnings.push_back(std::to_string(skipped_aisle) + " parking aisles (service=parking_aisle) were left out");
     if (out.roads.empty()) {
-        throw InputError(map.string(), 0, "highway",
-                         "the map has no roads: no line feature with a car highway class (or without a highway attribute)");
+        throw InputError(
+            map.string(), 0, "highway",
+            "the map has no roads: no line feature with a car highway class (or without a highway attribute)");
     }
     return out;
 }
@@ -443,7 +451,9 @@ private:
     std::unordered_map<long long, std::vector<size_t>> m_grid;
 };
 
-std::string fixed2(double v) { return format_fixed(v, 2); }
+std::string fixed2(double v) {
+    return format_fixed(v, 2);
+}
 
 // The roads' vertices in UTM metres, merged within `tolerance` (Road::vertices); returns, per
 // vertex, the roads that pass through it.
@@ -487,16 +497,18 @@ std::vector<bool> node_vertices(const VectorRoads& input, const std::vector<std:
 std::string plain_edges_xml(const VectorRoads& input, const VertexIndex& index, const std::vector<bool>& is_node,
                             std::set<size_t>& used_nodes) {
     std::ostringstream edges;
-    edges << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- Written by crossroads mapbuild from road centre lines. -->\n<edges>\n";
+    edges << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- Written by crossroads mapbuild from road centre lines. "
+             "-->\n<edges>\n";
     auto shape_of = [&](const std::vector<size_t>& vs) {
         std::string s;
-        for (size_t v : vs) s += (s.empty() ? "" : " ") + fixed2(index.point(v).first) + "," + fixed2(index.point(v).second);
+        for (size_t v : vs)
+            s += (s.empty() ? "" : " ") + fixed2(index.point(v).first) + "," + fixed2(index.point(v).second);
         return s;
     };
     auto edge_line = [&](const std::string& id, const Road& road, const std::vector<size_t>& vs, int lanes) {
-        edges << "    <edge id=\"" << id << "\" from=\"n" << vs.front() << "\" to=\"n" << vs.back()
-              << "\" priority=\"" << road.priority << "\" numLanes=\"" << lanes << "\" speed=\""
-              << report::csv_number(road.speed, 2) << "\"";
+        edges << "    <edge id=\"" << id << "\" from=\"n" << vs.front() << "\" to=\"n" << vs.back() << "\" priority=\""
+              << road.priority << "\" numLanes=\"" << lanes << "\" speed=\"" << report::csv_number(road.speed, 2)
+              << "\"";
         if (!road.name.empty()) edges << " name=\"" << report::xml_escape(road.name) << "\"";
         edges << " shape=\"" << shape_of(vs) << "\"/>\n";
     };
@@ -535,7 +547,8 @@ std::string plain_nodes_xml(const VertexIndex& index, const std::set<size_t>& us
         y_max = std::max(y_max, index.point(v).second);
     }
     std::ostringstream nodes;
-    nodes << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- Written by crossroads mapbuild from road centre lines. -->\n<nodes>\n"
+    nodes << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- Written by crossroads mapbuild from road centre lines. "
+             "-->\n<nodes>\n"
           << "    <location netOffset=\"0.00,0.00\" convBoundary=\"" << fixed2(x_min) << "," << fixed2(y_min) << ","
           << fixed2(x_max) << "," << fixed2(y_max) << "\" origBoundary=\"" << lonlat_box[0] << "," << lonlat_box[1]
           << "," << lonlat_box[2] << "," << lonlat_box[3] << "\" projParameter=\"" << utm << "\"/>\n";
@@ -567,7 +580,7 @@ void write_plain_xml(const fs::path& map, VectorRoads& input, double tolerance, 
     lat0 /= static_cast<double>(n);
     if (lat0 < -80 || lat0 > 84 || lon0 < -180 || lon0 > 180) {
         throw InputError(map.string(), "the map's coordinates are not on the UTM grid (mean lat " +
-                                                  std::to_string(lat0) + ", lon " + std::to_string(lon0) + ")");
+                                           std::to_string(lat0) + ", lon " + std::to_string(lon0) + ")");
     }
     std::string utm = sites::utm_proj_string(lat0, lon0);
     sites::Projector projector(utm, 0.0, 0.0);
@@ -580,7 +593,7 @@ void write_plain_xml(const fs::path& map, VectorRoads& input, double tolerance, 
     write_file_atomic(edges_path, edges);
 }
 
-} // namespace
+}  // namespace
 
 MapFormat detect_format(const fs::path& map) {
     std::string name = to_lower(map.filename().string());
@@ -625,8 +638,8 @@ std::vector<std::pair<std::string, std::string>> default_netconvert_options() {
 }
 
 const std::vector<std::string>& unknown_vclasses() {
-    static const std::vector<std::string> classes{"subway", "cable_car", "aircraft", "wheelchair", "scooter",
-                                                  "drone", "container"};
+    static const std::vector<std::string> classes{"subway",  "cable_car", "aircraft", "wheelchair",
+                                                  "scooter", "drone",     "container"};
     return classes;
 }
 
@@ -658,8 +671,10 @@ int strip_unknown_vclasses(std::string& text) {
         out.append(text, pos, at - pos);
         if (removed) {
             ++changed;
-            if (is_allow && kept.empty()) out += " disallow=\"all\"";
-            else if (!kept.empty()) out += (is_allow ? " allow=\"" : " disallow=\"") + kept + "\"";
+            if (is_allow && kept.empty())
+                out += " disallow=\"all\"";
+            else if (!kept.empty())
+                out += (is_allow ? " allow=\"" : " disallow=\"") + kept + "\"";
             // a disallow list of only unknown classes disallowed nothing 1.15 knows: drop it
         } else {
             out.append(text, at, value_end + 1 - at);
@@ -699,7 +714,8 @@ BuildResult build_network(const MapBuildOptions& options, const fs::path& out_ne
         OsmPrepared osm = prepare_osm(options.map, beside(out_net, ".filtered.osm.xml"), temporaries);
         result.roads = osm.roads;
         if (osm.dropped_aisles > 0)
-            result.warnings.push_back(std::to_string(osm.dropped_aisles) + " parking aisles (service=parking_aisle) were left out");
+            result.warnings.push_back(std::to_string(osm.dropped_aisles) +
+                                      " parking aisles (service=parking_aisle) were left out");
         fs::path types = temporaries.add(beside(out_net, ".service.typ.xml"));
         write_file_atomic(types, service_type_map);
         // Later type files override earlier ones: SUMO's own OSM map, then our service roads.
@@ -738,4 +754,4 @@ BuildResult build_network(const MapBuildOptions& options, const fs::path& out_ne
     return result;
 }
 
-} // namespace crossroads::mapbuild
+}  // namespace crossroads::mapbuild

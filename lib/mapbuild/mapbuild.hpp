@@ -25,10 +25,10 @@ struct MapBuildOptions {
 
 struct BuildResult {
     MapFormat format = MapFormat::osm;
-    std::vector<std::string> warnings;        // what was changed or dropped, for reconstruct.json
-    std::vector<std::string> netconvert_args; // the netconvert command line used (empty for .net.xml)
-    int roads = 0;                            // road features/ways used from the map
-    int vclass_lists_stripped = 0;            // .net.xml: allow/disallow lists cleaned for SUMO 1.15
+    std::vector<std::string> warnings;         // what was changed or dropped, for reconstruct.json
+    std::vector<std::string> netconvert_args;  // the netconvert command line used (empty for .net.xml)
+    int roads = 0;                             // road features/ways used from the map
+    int vclass_lists_stripped = 0;             // .net.xml: allow/disallow lists cleaned for SUMO 1.15
 };
 
 // The processing defaults for intersection studies, name then value ("" for a plain switch),
@@ -46,4 +46,4 @@ const std::vector<std::string>& unknown_vclasses();
 // attributes changed. An allow list left empty becomes disallow="all" (it allowed only them).
 int strip_unknown_vclasses(std::string& net_text);
 
-} // namespace crossroads::mapbuild
+}  // namespace crossroads::mapbuild

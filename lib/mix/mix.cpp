@@ -33,7 +33,8 @@ std::vector<int> rate_percents(const std::vector<double>& rates) {
         double scaled = r * 100;
         int percent = static_cast<int>(std::lround(scaled));
         if (std::fabs(scaled - percent) > 1e-6)
-            throw UsageError("--rv-rates: " + std::to_string(r) + " is not a whole percent (the packs are rv-000 ... rv-100)");
+            throw UsageError("--rv-rates: " + std::to_string(r) +
+                             " is not a whole percent (the packs are rv-000 ... rv-100)");
         if (!seen.insert(percent).second) throw UsageError("--rv-rates: " + std::to_string(r) + " is given twice");
         out.push_back(percent);
     }
@@ -79,11 +80,13 @@ void write_mix_json(const MixConfig& config, const ScenarioPaths& pack, const Ve
         j["vtypes"][type->id] = t;
     }
     for (const auto& s : result.rates)
-        j["rates"].push_back({{"rate", s.percent / 100.0}, {"dir", s.dir.filename().string()},
-                              {"vehicles", s.vehicles}, {"rvs", s.rvs}});
+        j["rates"].push_back({{"rate", s.percent / 100.0},
+                              {"dir", s.dir.filename().string()},
+                              {"vehicles", s.vehicles},
+                              {"rvs", s.rvs}});
     write_file_atomic(pack.dir / "mix.json", j.dump(2) + "\n");
 }
-} // namespace
+}  // namespace
 
 MixResult run(const MixConfig& config) {
     // Options first: nothing is read or written when they are wrong.
@@ -123,8 +126,8 @@ MixResult run(const MixConfig& config) {
     // output (or is being written by another run) stops the command before it changed anything.
     std::vector<std::unique_ptr<OutputClaim>> claims;
     for (int percent : percents)
-        claims.push_back(std::make_unique<OutputClaim>(pack.rate_dir(percent / 100.0), "mix",
-                                                       std::vector<fs::path>{pack.net(), pack.routes(), pack.counts()}));
+        claims.push_back(std::make_unique<OutputClaim>(
+            pack.rate_dir(percent / 100.0), "mix", std::vector<fs::path>{pack.net(), pack.routes(), pack.counts()}));
     std::vector<std::unique_ptr<StagingDir>> staged;
     Progress progress("mix", static_cast<double>(percents.size()));
     for (std::size_t r = 0; r < percents.size(); ++r) {
@@ -148,4 +151,4 @@ MixResult run(const MixConfig& config) {
     return result;
 }
 
-} // namespace crossroads::mix
+}  // namespace crossroads::mix

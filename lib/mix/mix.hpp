@@ -9,11 +9,11 @@
 namespace crossroads::mix {
 
 struct MixConfig {
-    std::filesystem::path scenario;         // the pack (ScenarioPaths)
-    std::vector<double> rates;              // RV shares in [0, 1], whole percents
-    long long seed = 42;                    // which vehicles are RVs; also the sumocfg seed (0..kMaxSeed)
-    std::vector<std::string> hv_params;     // "name=value" vType overrides for hv
-    std::vector<std::string> rv_params;     // ... and for rv
+    std::filesystem::path scenario;      // the pack (ScenarioPaths)
+    std::vector<double> rates;           // RV shares in [0, 1], whole percents
+    long long seed = 42;                 // which vehicles are RVs; also the sumocfg seed (0..kMaxSeed)
+    std::vector<std::string> hv_params;  // "name=value" vType overrides for hv
+    std::vector<std::string> rv_params;  // ... and for rv
 };
 
 struct RateSummary {
@@ -24,7 +24,7 @@ struct RateSummary {
 };
 
 struct MixResult {
-    std::size_t groups = 0;                 // route-intervals
+    std::size_t groups = 0;  // route-intervals
     std::vector<RateSummary> rates;
 };
 
@@ -37,4 +37,4 @@ std::vector<int> rate_percents(const std::vector<double>& rates);
 // UsageError for bad options or a missing scenario directory, InputError for a bad pack file.
 MixResult run(const MixConfig& config);
 
-} // namespace crossroads::mix
+}  // namespace crossroads::mix

@@ -41,15 +41,18 @@ RouteFile RouteFile::read(const fs::path& path) {
         long line = doc.line_of(node);
         if (tag == "vehicle") {
             if (node.attribute("type"))
-                throw InputError(name, line, "type", std::string("vehicle '") + node.attribute("id").value() +
-                                                         "' already has a type; the fitted demand has none and mix sets hv/rv");
+                throw InputError(name, line, "type",
+                                 std::string("vehicle '") + node.attribute("id").value() +
+                                     "' already has a type; the fitted demand has none and mix sets hv/rv");
             doc.vehicle_nodes.push_back(node);
         } else if (tag == "flow" || tag == "trip" || tag == "personFlow" || tag == "person") {
-            throw InputError(name, line, "", "<" + tag + "> found: mix needs the individual <vehicle>s that reconstruct writes");
+            throw InputError(name, line, "",
+                             "<" + tag + "> found: mix needs the individual <vehicle>s that reconstruct writes");
         } else if (tag == "vType" && std::string(node.attribute("id").value()) == "DEFAULT_VEHTYPE") {
             continue;  // reconstruct's calibrated drivers for untyped vehicles; hv and rv are mix's own
         } else if (tag == "vType" || tag == "vTypeDistribution") {
-            throw InputError(name, line, "", "<" + tag + "> found: the fitted demand has no types; mix writes hv and rv");
+            throw InputError(name, line, "",
+                             "<" + tag + "> found: the fitted demand has no types; mix writes hv and rv");
         }
     }
     if (facts.vehicles.empty()) throw InputError(name, "no vehicles");
@@ -91,4 +94,4 @@ std::string RouteFile::typed_xml(const VehicleType& hv, const VehicleType& rv, c
     return out.str();
 }
 
-} // namespace crossroads::mix
+}  // namespace crossroads::mix

@@ -1,8 +1,8 @@
 #pragma once
 // The fitted demand of a pack (routes.rou.xml: <route> elements and individual <vehicle>s
-// sorted by depart, no types) as mix needs it. The facts (routes, vehicles, departures) come from lib/demand's read_routes(), the one reader of
-// the file; the XML elements are kept as they are, so the typed copy differs from the fitted
-// demand only in `type` (departLane, departSpeed and anything later steps add stay).
+// sorted by depart, no types) as mix needs it. The facts (routes, vehicles, departures) come from lib/demand's
+// read_routes(), the one reader of the file; the XML elements are kept as they are, so the typed copy differs from the
+// fitted demand only in `type` (departLane, departSpeed and anything later steps add stay).
 #include "mix/vtypes.hpp"
 
 #include <filesystem>
@@ -46,4 +46,4 @@ private:
     std::vector<std::string> m_route_ids;
 };
 
-} // namespace crossroads::mix
+}  // namespace crossroads::mix

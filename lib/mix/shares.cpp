@@ -67,4 +67,4 @@ std::vector<bool> choose_rvs(const std::vector<std::size_t>& group_of, std::size
     return is_rv;
 }
 
-} // namespace crossroads::mix
+}  // namespace crossroads::mix

@@ -22,4 +22,4 @@ std::vector<long> rv_counts(const std::vector<long>& sizes, int percent, const s
 std::vector<bool> choose_rvs(const std::vector<std::size_t>& group_of, std::size_t groups, int percent,
                              std::uint64_t seed);
 
-} // namespace crossroads::mix
+}  // namespace crossroads::mix

@@ -13,16 +13,33 @@ namespace {
 // vType attributes a user may set, and whether they take a number. Kept to the ones that matter
 // for car following and insertion; a typo must fail rather than be written and ignored by SUMO.
 const std::vector<std::pair<std::string, bool>>& known_attributes() {
-    static const std::vector<std::pair<std::string, bool>> known{
-        {"vClass", false},         {"carFollowModel", false}, {"laneChangeModel", false},
-        {"color", false},          {"accel", true},           {"decel", true},
-        {"emergencyDecel", true},  {"apparentDecel", true},   {"tau", true},
-        {"delta", true},           {"stepping", true},        {"sigma", true},
-        {"minGap", true},          {"length", true},          {"width", true},
-        {"maxSpeed", true},        {"speedFactor", false},    {"speedDev", true},
-        {"actionStepLength", true}, {"jmIgnoreFoeProb", true}, {"jmIgnoreFoeSpeed", true},
-        {"impatience", true},      {"lcStrategic", true},     {"lcCooperative", true},
-        {"lcSpeedGain", true},     {"lcKeepRight", true},     {"probability", true}};
+    static const std::vector<std::pair<std::string, bool>> known{{"vClass", false},
+                                                                 {"carFollowModel", false},
+                                                                 {"laneChangeModel", false},
+                                                                 {"color", false},
+                                                                 {"accel", true},
+                                                                 {"decel", true},
+                                                                 {"emergencyDecel", true},
+                                                                 {"apparentDecel", true},
+                                                                 {"tau", true},
+                                                                 {"delta", true},
+                                                                 {"stepping", true},
+                                                                 {"sigma", true},
+                                                                 {"minGap", true},
+                                                                 {"length", true},
+                                                                 {"width", true},
+                                                                 {"maxSpeed", true},
+                                                                 {"speedFactor", false},
+                                                                 {"speedDev", true},
+                                                                 {"actionStepLength", true},
+                                                                 {"jmIgnoreFoeProb", true},
+                                                                 {"jmIgnoreFoeSpeed", true},
+                                                                 {"impatience", true},
+                                                                 {"lcStrategic", true},
+                                                                 {"lcCooperative", true},
+                                                                 {"lcSpeedGain", true},
+                                                                 {"lcKeepRight", true},
+                                                                 {"probability", true}};
     return known;
 }
 
@@ -49,7 +66,7 @@ VehicleType idm(const std::string& id, const std::string& color) {
                         {"maxSpeed", "55.55"},
                         {"color", color}}};
 }
-} // namespace
+}  // namespace
 
 const std::string* VehicleType::find(const std::string& name) const {
     for (const auto& [n, v] : attributes)
@@ -66,10 +83,14 @@ void VehicleType::set(const std::string& name, const std::string& value) {
     attributes.emplace_back(name, value);
 }
 
-VehicleType default_hv() { return idm("hv", "yellow"); }
+VehicleType default_hv() {
+    return idm("hv", "yellow");
+}
 // The paper's RV accelerates with a_max and brakes with 4.5 m/s^2 (Table 1); outside the
 // control zone it follows IDM with those values.
-VehicleType default_rv() { return idm("rv", "red"); }
+VehicleType default_rv() {
+    return idm("rv", "red");
+}
 
 void set_param(VehicleType& type, const std::string& assignment, const std::string& option) {
     auto eq = assignment.find('=');
@@ -82,7 +103,8 @@ void set_param(VehicleType& type, const std::string& assignment, const std::stri
     if (it == known.end()) {
         std::string names;
         for (const auto& k : known) names += (names.empty() ? "" : " ") + k.first;
-        throw UsageError(option + " '" + assignment + "': unknown vType attribute '" + name + "' (known: " + names + ")");
+        throw UsageError(option + " '" + assignment + "': unknown vType attribute '" + name + "' (known: " + names +
+                         ")");
     }
     if (value.empty()) throw UsageError(option + " '" + assignment + "': empty value");
     if (it->second) {
@@ -99,4 +121,4 @@ std::string vtype_xml(const VehicleType& type) {
     return out + "/>\n";
 }
 
-} // namespace crossroads::mix
+}  // namespace crossroads::mix

@@ -31,4 +31,4 @@ void set_param(VehicleType& type, const std::string& assignment, const std::stri
 // <vType .../> line.
 std::string vtype_xml(const VehicleType& type);
 
-} // namespace crossroads::mix
+}  // namespace crossroads::mix

@@ -40,10 +40,14 @@ net::Turn turn_from_angle(double angle) {
 
 char dir_of_turn(net::Turn turn) {
     switch (turn) {
-    case net::Turn::left: return 'l';
-    case net::Turn::right: return 'r';
-    case net::Turn::uturn: return 't';
-    case net::Turn::through: break;
+        case net::Turn::left:
+            return 'l';
+        case net::Turn::right:
+            return 'r';
+        case net::Turn::uturn:
+            return 't';
+        case net::Turn::through:
+            break;
     }
     return 's';
 }
@@ -52,30 +56,40 @@ char dir_of_turn(net::Turn turn) {
 // candidates.
 double ideal_angle(char movement) {
     switch (movement) {
-    case 'L': return -90.0;
-    case 'R': return 90.0;
-    case 'U': return 180.0;
-    default: return 0.0;
+        case 'L':
+            return -90.0;
+        case 'R':
+            return 90.0;
+        case 'U':
+            return 180.0;
+        default:
+            return 0.0;
     }
 }
 
 // Travel bearing a (possibly diagonal) approach names: NB 0, NE 45, ... NW 315.
 std::optional<double> approach_bearing(const std::string& approach) {
-    static const std::vector<std::pair<std::string, double>> table{
-        {"NB", 0}, {"NE", 45}, {"EB", 90}, {"SE", 135}, {"SB", 180}, {"SW", 225}, {"WB", 270}, {"NW", 315}};
+    static const std::vector<std::pair<std::string, double>> table{{"NB", 0},   {"NE", 45},  {"EB", 90},  {"SE", 135},
+                                                                   {"SB", 180}, {"SW", 225}, {"WB", 270}, {"NW", 315}};
     for (const auto& [name, deg] : table)
         if (name == approach) return deg;
     return std::nullopt;
 }
 
-bool is_diagonal(const std::string& approach) { return approach.size() == 2 && approach[1] != 'B'; }
+bool is_diagonal(const std::string& approach) {
+    return approach.size() == 2 && approach[1] != 'B';
+}
 
 std::string turn_word(char movement) {
     switch (movement) {
-    case 'L': return "left turn";
-    case 'R': return "right turn";
-    case 'U': return "U-turn";
-    default: return "through movement";
+        case 'L':
+            return "left turn";
+        case 'R':
+            return "right turn";
+        case 'U':
+            return "U-turn";
+        default:
+            return "through movement";
     }
 }
 
@@ -87,7 +101,7 @@ struct Candidate {
     double deviation;
 };
 
-} // namespace
+}  // namespace
 
 const MappedMovement* MovementTable::find(const counts::MovementKey& key) const {
     for (const auto& row : rows)
@@ -100,7 +114,6 @@ namespace {
 // The movements of the junction group `group` (the site's junction first).
 std::vector<MappedMovement> classify_group(const net::Network& net, const SiteJunction& site,
                                            const std::set<std::string>& group) {
-
     // The legs of the group: edges that enter it from outside. For one junction these are
     // exactly Network::legs; for a group each junction's legs are filtered to those coming from
     // outside and the axes are assigned again over all of them, so that the inner edges of a
@@ -184,7 +197,7 @@ std::set<std::string> bounds_of(const std::vector<MappedMovement>& movements) {
     return out;
 }
 
-} // namespace
+}  // namespace
 
 std::vector<MappedMovement> classify_site(const net::Network& net, const SiteJunction& site) {
     std::set<std::string> group{site.junction};
@@ -276,8 +289,9 @@ std::string unmatched_reason(const net::Network& net, const SiteJunction& site, 
         }
     }
     return "no edge enters junction " + site.junction + " travelling " + approach +
-           (leaving.empty() ? " (no road on that side)"
-                            : " (the road on that side is one-way away from the junction: edge " + leaving + " only leaves)");
+           (leaving.empty()
+                ? " (no road on that side)"
+                : " (the road on that side is one-way away from the junction: edge " + leaving + " only leaves)");
 }
 
 // A site whose junction alone has every approach: its extra junctions were left out (a note).
@@ -291,7 +305,8 @@ void note_junction_alone(const net::Network& net, const SiteJunction& site, cons
     std::string extra;
     for (const auto& j : site.extra_junctions) extra += " " + j;
     table.notes.push_back(site.intersection + ": junction " + site.junction +
-                          " alone has every approach, so the nearby junctions" + extra + " were left out of its movements");
+                          " alone has every approach, so the nearby junctions" + extra +
+                          " were left out of its movements");
 }
 
 // Ties one count (approach, movement, total) of a site to the best candidate still free: one
@@ -344,18 +359,19 @@ void map_site(const net::Network& net, const SiteJunction& site,
         auto of_approach = movements_of_approach(network, approach);
         auto candidates = ranked_candidates(net, of_approach, movement);
         if (candidates.empty()) {
-            table.unmatched.push_back(
-                {intersection, approach, movement, total, unmatched_reason(net, site, approach, movement, of_approach)});
+            table.unmatched.push_back({intersection, approach, movement, total,
+                                       unmatched_reason(net, site, approach, movement, of_approach)});
             continue;
         }
-        if (map_count(std::move(candidates), intersection, approach, movement, total, used, table)) summary.mapped += total;
+        if (map_count(std::move(candidates), intersection, approach, movement, total, used, table))
+            summary.mapped += total;
     }
     for (const auto& m : network)
         if (!used.count({m.from_edge, m.to_edge}))
             table.uncovered.push_back({intersection, site.junction, m.from_edge, m.to_edge, m.dir});
 }
 
-} // namespace
+}  // namespace
 
 MovementTable map_movements(const net::Network& net, const counts::Table& counts,
                             const std::vector<SiteJunction>& sites) {
@@ -374,8 +390,8 @@ MovementTable map_movements(const net::Network& net, const counts::Table& counts
         auto found = site_of.find(intersection);
         if (found == site_of.end()) {
             for (const auto& [key, total] : by_movement)
-                table.unmatched.push_back({intersection, key.first, key.second, total,
-                                           "the count site was not resolved to a junction"});
+                table.unmatched.push_back(
+                    {intersection, key.first, key.second, total, "the count site was not resolved to a junction"});
         } else {
             summary.junction = found->second->junction;
             map_site(net, *found->second, by_movement, summary, table);
@@ -386,8 +402,8 @@ MovementTable map_movements(const net::Network& net, const counts::Table& counts
 }
 
 std::string to_csv(const MovementTable& table) {
-    report::CsvWriter csv({"intersection", "junction", "approach", "movement", "from_edge", "to_edge", "dir",
-                           "observed_total"});
+    report::CsvWriter csv(
+        {"intersection", "junction", "approach", "movement", "from_edge", "to_edge", "dir", "observed_total"});
     for (const auto& r : table.rows) {
         csv.row({r.intersection, r.junction, r.approach, std::string(1, r.movement), r.from_edge, r.to_edge,
                  std::string(1, r.dir), report::csv_number(r.observed_total, 3)});
@@ -400,8 +416,8 @@ namespace {
 const std::vector<counts::ColumnSpec>& movement_columns() {
     static const std::vector<counts::ColumnSpec> specs = [] {
         std::vector<counts::ColumnSpec> out;
-        for (const char* name : {"intersection", "junction", "approach", "movement", "from_edge", "to_edge", "dir",
-                                 "observed_total"})
+        for (const char* name :
+             {"intersection", "junction", "approach", "movement", "from_edge", "to_edge", "dir", "observed_total"})
             out.push_back({name, {name}});
         return out;
     }();
@@ -421,7 +437,8 @@ MappedMovement movement_row(const std::vector<std::string>& field, const std::st
     m.movement = movement[0];
     m.from_edge = field[4];
     m.to_edge = field[5];
-    if (field[6].size() != 1) throw InputError(file, line, "dir", "expected one SUMO dir letter, got '" + field[6] + "'");
+    if (field[6].size() != 1)
+        throw InputError(file, line, "dir", "expected one SUMO dir letter, got '" + field[6] + "'");
     m.dir = field[6][0];
     auto value = parse_double(field[7]);
     if (!value || *value < 0)
@@ -429,7 +446,7 @@ MappedMovement movement_row(const std::vector<std::string>& field, const std::st
     m.observed_total = *value;
     return m;
 }
-} // namespace
+}  // namespace
 
 MovementTable read_csv(const fs::path& path) {
     counts::CsvFile csv(path);
@@ -451,4 +468,4 @@ MovementTable read_csv(const fs::path& path) {
     return table;
 }
 
-} // namespace crossroads::movements
+}  // namespace crossroads::movements

@@ -29,7 +29,7 @@ struct MappedMovement {
     char movement = 'T';   // L T R U
     std::string from_edge;
     std::string to_edge;
-    char dir = 's';        // the SUMO connection dir it matched
+    char dir = 's';  // the SUMO connection dir it matched
     double observed_total = 0;
     // Travel bearing of from_edge as it arrives (degrees from north); how diagonal approaches
     // (NE ...) are matched. Not written to movements.csv (read_csv leaves it 0).
@@ -100,4 +100,4 @@ std::string to_csv(const MovementTable& table);
 // Reads a movements.csv written by to_csv (used by geh-report, mix and eval on a scenario).
 MovementTable read_csv(const std::filesystem::path& path);
 
-} // namespace crossroads::movements
+}  // namespace crossroads::movements

@@ -73,25 +73,34 @@ Point point_along(const std::vector<Point>& shape, double span) {
     return shape.back();
 }
 
-} // namespace
+}  // namespace
 
-bool Lane::allows_passenger() const { return permits_passenger(allow, disallow); }
+bool Lane::allows_passenger() const {
+    return permits_passenger(allow, disallow);
+}
 
 bool Edge::allows_passenger() const {
     return std::any_of(lanes.begin(), lanes.end(), [](const Lane& l) { return l.allows_passenger(); });
 }
 
-char turn_letter(Turn turn) { return static_cast<char>(turn); }
+char turn_letter(Turn turn) {
+    return static_cast<char>(turn);
+}
 
 std::optional<Turn> turn_from_dir(char dir) {
     switch (dir) {
-    case 's': return Turn::through;
-    case 'l':
-    case 'L': return Turn::left;
-    case 'r':
-    case 'R': return Turn::right;
-    case 't': return Turn::uturn;
-    default: return std::nullopt;
+        case 's':
+            return Turn::through;
+        case 'l':
+        case 'L':
+            return Turn::left;
+        case 'r':
+        case 'R':
+            return Turn::right;
+        case 't':
+            return Turn::uturn;
+        default:
+            return std::nullopt;
     }
 }
 
@@ -220,7 +229,7 @@ Connection parse_connection(const pugi::xml_node& c) {
     return conn;
 }
 
-} // namespace
+}  // namespace
 
 Network Network::parse(const std::string& text, const fs::path& path) {
     pugi::xml_document doc;
@@ -270,9 +279,12 @@ Network Network::parse(const std::string& text, const fs::path& path) {
     for (pugi::xml_node c : root.children("connection")) {
         Connection conn = parse_connection(c);
         const Edge* from = net.find_edge(conn.from);
-        if (!from) throw InputError(path.string(), line_of(c), "from", "connection from unknown edge '" + conn.from + "'");
-        if (!from->is_internal()) net.m_connections_from[conn.from].push_back(net.m_connections.size());
-        else if (!conn.via.empty()) net.m_next_internal.emplace(conn.from + "_" + std::to_string(conn.from_lane), conn.via);
+        if (!from)
+            throw InputError(path.string(), line_of(c), "from", "connection from unknown edge '" + conn.from + "'");
+        if (!from->is_internal())
+            net.m_connections_from[conn.from].push_back(net.m_connections.size());
+        else if (!conn.via.empty())
+            net.m_next_internal.emplace(conn.from + "_" + std::to_string(conn.from_lane), conn.via);
         net.m_connections.push_back(std::move(conn));
     }
     return net;
@@ -454,4 +466,4 @@ const Edge* continuation_through_plain_node(const Network& net, const Edge& edge
     return next;
 }
 
-} // namespace crossroads::net
+}  // namespace crossroads::net

@@ -230,4 +230,4 @@ double angle_difference(double a, double b);
 std::vector<int> assign_axes(const std::vector<double>& bearings);
 const char* axis_bound(int axis);  // "NB", "EB", "SB", "WB"
 
-} // namespace crossroads::net
+}  // namespace crossroads::net

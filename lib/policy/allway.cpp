@@ -6,7 +6,8 @@
 namespace crossroads::policy {
 
 void allway_hold(const ControlledJunction& junction, const JunctionSnapshot& snap, const std::vector<uint8_t>& stopped,
-                 const std::vector<uint8_t>& commanded, const std::vector<Action>& actions, std::vector<uint8_t>& hold) {
+                 const std::vector<uint8_t>& commanded, const std::vector<Action>& actions,
+                 std::vector<uint8_t>& hold) {
     hold.assign(snap.zone.size(), 0);
     std::array<bool, kStreams> busy = snap.inside;  // streams inside, entering or admitted
     // The leader of each lane: only it can be at the line.
@@ -28,8 +29,10 @@ void allway_hold(const ControlledJunction& junction, const JunctionSnapshot& sna
         if (v.distance > kAllwayLineReach) continue;
         // Faster than a start from the line: admitted before, on its way in. Slower: halted or
         // just starting after its stop (SUMO can stop it and start it again within one step).
-        if (policy_go || v.speed >= kAllwayStartSpeed) busy[static_cast<size_t>(v.stream)] = true;
-        else waiting.push_back(i);
+        if (policy_go || v.speed >= kAllwayStartSpeed)
+            busy[static_cast<size_t>(v.stream)] = true;
+        else
+            waiting.push_back(i);
     }
     std::sort(waiting.begin(), waiting.end(), [&](size_t a, size_t b) {
         const ZoneVehicle &x = snap.zone[a], &y = snap.zone[b];
@@ -38,7 +41,8 @@ void allway_hold(const ControlledJunction& junction, const JunctionSnapshot& sna
     for (size_t i : waiting) {
         const int s = snap.zone[i].stream;
         bool blocked = false;
-        for (int k = 0; k < kStreams && !blocked; ++k) blocked = busy[static_cast<size_t>(k)] && junction.conflicts(s, k);
+        for (int k = 0; k < kStreams && !blocked; ++k)
+            blocked = busy[static_cast<size_t>(k)] && junction.conflicts(s, k);
         if (blocked)
             hold[i] = 1;
         else
@@ -46,4 +50,4 @@ void allway_hold(const ControlledJunction& junction, const JunctionSnapshot& sna
     }
 }
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

@@ -24,7 +24,8 @@ inline constexpr double kAllwayStartSpeed = 3.0;  // m/s: slower at the line is 
 // its policy's `actions[i]` this step; a Go at the line counts as entering. Sets hold[i] = 1 for
 // each zone vehicle that must brake for the line (a leader that has not stood there yet, unless
 // it is already too fast and close to stop) or stay at it this step.
-void allway_hold(const ControlledJunction& junction, const JunctionSnapshot& snapshot, const std::vector<uint8_t>& stopped,
-                 const std::vector<uint8_t>& commanded, const std::vector<Action>& actions, std::vector<uint8_t>& hold);
+void allway_hold(const ControlledJunction& junction, const JunctionSnapshot& snapshot,
+                 const std::vector<uint8_t>& stopped, const std::vector<uint8_t>& commanded,
+                 const std::vector<Action>& actions, std::vector<uint8_t>& hold);
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

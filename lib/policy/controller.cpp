@@ -20,7 +20,8 @@ struct JunctionController::Impl {
 
 JunctionController::JunctionController(ControlledJunction junction, const std::string& policy_spec,
                                        const ControlOptions& options)
-    : m_junction(std::move(junction)), m_options(options),
+    : m_junction(std::move(junction)),
+      m_options(options),
       m_impl(std::make_unique<Impl>(make_policy(policy_spec), options)) {}
 
 JunctionController::JunctionController(ControlledJunction junction, std::unique_ptr<Policy> policy,
@@ -69,8 +70,7 @@ void JunctionController::step(const JunctionSnapshot& snapshot, std::vector<Acti
         ++m_counts.decisions;
         if (actions[i] == Action::go) ++m_counts.go;
     }
-    if (m_options.mechanism)
-        impl.mechanism.resolve(m_junction, snapshot, impl.truth, controlled, actions, m_counts);
+    if (m_options.mechanism) impl.mechanism.resolve(m_junction, snapshot, impl.truth, controlled, actions, m_counts);
 }
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

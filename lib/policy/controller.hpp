@@ -17,12 +17,12 @@ enum class ObservationSource { truth, v2v };
 enum class V2VMode { long_range, short_range };
 
 struct ControlOptions {
-    double zone = 30;                 // control zone length before the stop line, m
-    bool mechanism = true;            // --mechanism on|off
+    double zone = 30;       // control zone length before the stop line, m
+    bool mechanism = true;  // --mechanism on|off
     ObservationSource obs = ObservationSource::truth;
     V2VMode v2v = V2VMode::long_range;
-    double per = 0;                   // packet error rate per hop, [0, 1]
-    uint64_t seed = 1;                // V2V delivery draws
+    double per = 0;     // packet error rate per hop, [0, 1]
+    uint64_t seed = 1;  // V2V delivery draws
 };
 
 // Counts for the conflict rate (paper 3.3 step 3): decisions of controlled RVs and how many Go
@@ -77,4 +77,4 @@ private:
     std::unique_ptr<Impl> m_impl;
 };
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

@@ -89,4 +89,4 @@ void Mechanism::resolve(const ControlledJunction& junction, const JunctionSnapsh
     }
 }
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

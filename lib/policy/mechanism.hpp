@@ -65,4 +65,4 @@ private:
     std::vector<double> m_lane_front;  // smallest distance per incoming lane (reused)
 };
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

@@ -62,8 +62,12 @@ Spread spread(const std::vector<double>& values) {
     return out;
 }
 
-double throughput_vph(long vehicles, double seconds) { return seconds > 0 ? double(vehicles) * 3600.0 / seconds : 0.0; }
+double throughput_vph(long vehicles, double seconds) {
+    return seconds > 0 ? double(vehicles) * 3600.0 / seconds : 0.0;
+}
 
-bool congested(double mean_zone_speed) { return mean_zone_speed < kCongestionSpeed; }
+bool congested(double mean_zone_speed) {
+    return mean_zone_speed < kCongestionSpeed;
+}
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

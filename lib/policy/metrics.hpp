@@ -54,4 +54,4 @@ double throughput_vph(long vehicles, double seconds);
 // Congestion (paper 4.5): the mean speed of the vehicles in the zones is below 1 m/s.
 bool congested(double mean_zone_speed);
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

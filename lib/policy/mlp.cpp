@@ -55,9 +55,12 @@ MlpNetwork::Layer parse_layer(const json& layer, int expected_in, const std::str
     if (out <= 0) fail(name, where + ".out", "must be positive");
     const json& act = member(layer, "activation", name, where);
     MlpNetwork::Layer l;
-    if (act == "relu") l.activation = Activation::relu;
-    else if (act == "linear") l.activation = Activation::linear;
-    else fail(name, where + ".activation", "expected \"relu\" or \"linear\", got " + act.dump());
+    if (act == "relu")
+        l.activation = Activation::relu;
+    else if (act == "linear")
+        l.activation = Activation::linear;
+    else
+        fail(name, where + ".activation", "expected \"relu\" or \"linear\", got " + act.dump());
     const json& weights = member(layer, "weights", name, where);
     if (!weights.is_array() || weights.size() != size_t(out))
         fail(name, where + ".weights", "expected " + std::to_string(out) + " rows (one per output)");
@@ -77,7 +80,7 @@ MlpNetwork::Layer parse_layer(const json& layer, int expected_in, const std::str
     return l;
 }
 
-} // namespace
+}  // namespace
 
 MlpNetwork MlpNetwork::load(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
@@ -109,13 +112,13 @@ MlpNetwork MlpNetwork::parse(const std::string& text, const std::string& name) {
         fail(name, "format", std::string("expected \"") + kMlpFormat + "\"");
     int version = as_int(member(doc, "version", name, ""), name, "version");
     if (version != kMlpVersion)
-        fail(name, "version", "version " + std::to_string(version) + " is not supported (this build reads " +
-                                  std::to_string(kMlpVersion) + ")");
+        fail(name, "version",
+             "version " + std::to_string(version) + " is not supported (this build reads " +
+                 std::to_string(kMlpVersion) + ")");
     const json& obs = member(doc, "observation", name, "");
     const json& layout = member(obs, "layout", name, "observation");
     if (!layout.is_string() || layout.get<std::string>() != kObservationLayout)
-        fail(name, "observation.layout",
-             std::string("expected \"") + kObservationLayout + "\", got " + layout.dump());
+        fail(name, "observation.layout", std::string("expected \"") + kObservationLayout + "\", got " + layout.dump());
     int size = as_int(member(obs, "size", name, "observation"), name, "observation.size");
     if (size != kObservationSize)
         fail(name, "observation.size",
@@ -172,4 +175,4 @@ std::array<float, 2> MlpNetwork::q_values(const float* observation) {
     return {(*x)(0), (*x)(1)};
 }
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

@@ -46,4 +46,4 @@ private:
     Eigen::VectorXf m_input;
 };
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

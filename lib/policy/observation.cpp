@@ -6,9 +6,13 @@
 namespace crossroads::policy {
 
 namespace {
-double clip01(double v) { return std::clamp(v, 0.0, 1.0); }
-double capacity(double zone) { return zone > 0 ? zone / kVehicleSpacing : 1.0; }
-} // namespace
+double clip01(double v) {
+    return std::clamp(v, 0.0, 1.0);
+}
+double capacity(double zone) {
+    return zone > 0 ? zone / kVehicleSpacing : 1.0;
+}
+}  // namespace
 
 std::array<int, kObservedStreams> observation_streams(int ego_leg) {
     std::array<int, kObservedStreams> out{};
@@ -150,4 +154,4 @@ void V2VEstimator::estimate(const ControlledJunction& junction, const JunctionSn
     }
 }
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

@@ -17,9 +17,9 @@ namespace crossroads::policy {
 inline constexpr int kObservedStreams = 8;
 inline constexpr int kObservationSize = 2 * kObservedStreams + kSegments * kObservedStreams + 1;  // 97
 inline constexpr const char* kObservationLayout = "wang2024-97";
-inline constexpr double kVehicleSpacing = 5.0;   // v_len: vehicle length plus gap (paper 3.2.3), m
-inline constexpr double kMaxWaiting = 200.0;     // w_max (paper 3.2.4), s
-inline constexpr double kStandingSpeed = 0.1;    // below this a vehicle stands (waiting), m/s
+inline constexpr double kVehicleSpacing = 5.0;  // v_len: vehicle length plus gap (paper 3.2.3), m
+inline constexpr double kMaxWaiting = 200.0;    // w_max (paper 3.2.4), s
+inline constexpr double kStandingSpeed = 0.1;   // below this a vehicle stands (waiting), m/s
 
 // The streams of observation slots 0..7 for an ego arriving on `ego_leg`.
 std::array<int, kObservedStreams> observation_streams(int ego_leg);
@@ -40,7 +40,7 @@ void truth_stats(const JunctionSnapshot& snapshot, double zone, StreamStats& out
 // relative error is undefined), summed so that the runner can average over receivers, junctions
 // and steps.
 struct EstimationError {
-    double queue_sum = 0;    // sum of relative errors of l_j
+    double queue_sum = 0;  // sum of relative errors of l_j
     long queue_count = 0;
     double waiting_sum = 0;  // sum of relative errors of w_j
     long waiting_count = 0;
@@ -85,4 +85,4 @@ private:
     std::uniform_real_distribution<double> m_uniform{0.0, 1.0};
 };
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

@@ -48,7 +48,10 @@ void QueuePolicy::begin_step(const PolicyInput& input) {
         for (size_t k = 0; k < m_pairs.size(); ++k)
             if (m_pairs[k] == m_active) best = int(k);
         for (size_t k = 0; k < m_pairs.size(); ++k) {
-            if (best < 0) { best = int(k); continue; }
+            if (best < 0) {
+                best = int(k);
+                continue;
+            }
             double pk = score(m_pairs[k], product), pb = score(m_pairs[size_t(best)], product);
             double qk = score(m_pairs[k], queue), qb = score(m_pairs[size_t(best)], queue);
             if (pk > pb || (pk == pb && qk > qb)) best = int(k);
@@ -105,7 +108,7 @@ void load_plugin(const std::string& kind) {
     makers()[kind] = *maker;  // the plugin stays loaded for the rest of the process
 }
 
-} // namespace
+}  // namespace
 
 std::unique_ptr<Policy> make_policy(const std::string& spec) {
     if (spec == "go") return std::make_unique<GoPolicy>();
@@ -127,12 +130,16 @@ std::unique_ptr<Policy> make_policy(const std::string& spec) {
         if (file.empty()) throw UsageError("--policy torch:FILE needs a TorchScript file (.pt)");
         if (makers().find("torch") == makers().end()) load_plugin("torch");
         if (auto it = makers().find("torch"); it != makers().end()) return it->second(file);
-        throw UsageError("--policy " + spec + ": this build of Crossroads has no libtorch (torch: policies need "
-                         "libtorch-dev at configure time: scripts/install-deps.sh, then cmake again); mlp:FILE runs without it");
+        throw UsageError(
+            "--policy " + spec +
+            ": this build of Crossroads has no libtorch (torch: policies need "
+            "libtorch-dev at configure time: scripts/install-deps.sh, then cmake again); mlp:FILE runs without it");
     }
     throw UsageError("unknown policy '" + spec + "' (expected tl, notl, go, queue, mlp:FILE or torch:FILE)");
 }
 
-void register_policy_kind(const std::string& kind, PolicyMaker maker) { makers()[kind] = std::move(maker); }
+void register_policy_kind(const std::string& kind, PolicyMaker maker) {
+    makers()[kind] = std::move(maker);
+}
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

@@ -90,4 +90,4 @@ std::unique_ptr<Policy> make_policy(const std::string& spec);
 using PolicyMaker = std::function<std::unique_ptr<Policy>(const std::string& file)>;
 void register_policy_kind(const std::string& kind, PolicyMaker maker);
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

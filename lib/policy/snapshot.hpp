@@ -19,23 +19,29 @@ enum class TurnId : uint8_t { C = 0, L = 1, R = 2 };
 inline constexpr int kLegs = 4;
 inline constexpr int kStreams = 12;
 inline constexpr int kSegments = 10;  // occupancy map cells per stream (paper 3.2.2)
-constexpr int stream_index(int leg, int turn) { return leg * 3 + turn; }
-constexpr int stream_leg(int stream) { return stream / 3; }
-constexpr int stream_turn(int stream) { return stream % 3; }
+constexpr int stream_index(int leg, int turn) {
+    return leg * 3 + turn;
+}
+constexpr int stream_leg(int stream) {
+    return stream / 3;
+}
+constexpr int stream_turn(int stream) {
+    return stream % 3;
+}
 
 // A vehicle on an incoming lane of the junction within the control zone (default 30 m of the
 // stop line), with a movement through the junction (its next edge is an outgoing edge).
 struct ZoneVehicle {
-    int slot = -1;          // the runner's own index of the vehicle (stable while it is in the zone);
-                            // actions are returned per zone entry, the slot lets the runner map back
-    long id_rank = 0;       // orders vehicles as "the lower vehicle id" for ties (paper 3.3): the
-                            // runner gives the order in which it first saw the vehicle (depart order)
-    int stream = -1;        // 0..11, ControlledJunction::stream_of(lane, next edge)
-    int lane = -1;          // index into ControlledJunction::lanes() (ControlledJunction::lane_index)
-    bool is_rv = false;     // vType "rv"
-    double distance = 0;    // to the stop line (lane length - lane position), m
-    double speed = 0;       // m/s
-    double waiting = 0;     // accumulated standing time (speed < 0.1 m/s) in this zone, s
+    int slot = -1;        // the runner's own index of the vehicle (stable while it is in the zone);
+                          // actions are returned per zone entry, the slot lets the runner map back
+    long id_rank = 0;     // orders vehicles as "the lower vehicle id" for ties (paper 3.3): the
+                          // runner gives the order in which it first saw the vehicle (depart order)
+    int stream = -1;      // 0..11, ControlledJunction::stream_of(lane, next edge)
+    int lane = -1;        // index into ControlledJunction::lanes() (ControlledJunction::lane_index)
+    bool is_rv = false;   // vType "rv"
+    double distance = 0;  // to the stop line (lane length - lane position), m
+    double speed = 0;     // m/s
+    double waiting = 0;   // accumulated standing time (speed < 0.1 m/s) in this zone, s
 };
 
 struct JunctionSnapshot {
@@ -61,4 +67,4 @@ struct JunctionSnapshot {
     }
 };
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

@@ -15,7 +15,9 @@ const char* const kStreamNames[kStreams] = {"N-C", "N-L", "N-R", "E-C", "E-L", "
                                             "S-C", "S-L", "S-R", "W-C", "W-L", "W-R"};
 const char* const kLegNames[kLegs] = {"N", "E", "S", "W"};
 
-std::string lane_id(const std::string& edge, int index) { return edge + "_" + std::to_string(index); }
+std::string lane_id(const std::string& edge, int index) {
+    return edge + "_" + std::to_string(index);
+}
 
 bool excluded_type(const std::string& type) {
     return type == "internal" || type == "dead_end" || type == "rail_signal" || type == "rail_crossing" ||
@@ -50,7 +52,8 @@ constexpr double kClearance = 5.0 + 3.5;
 // InternalLane::clear_at for every chain: the last point where any lane of the chain crosses a
 // lane of stream s, in chain metres, plus kClearance; infinity where nothing crosses (streams
 // that only merge, or lanes without shapes: the whole chain blocks, as before).
-void set_clearances(const net::Network& net, std::vector<InternalLane>& internal, const std::vector<std::vector<int>>& chains) {
+void set_clearances(const net::Network& net, std::vector<InternalLane>& internal,
+                    const std::vector<std::vector<int>>& chains) {
     std::vector<double> found;
     for (const auto& chain : chains) {
         if (chain.empty()) continue;
@@ -67,7 +70,8 @@ void set_clearances(const net::Network& net, std::vector<InternalLane>& internal
                 if (!b || b->shape.size() < 2) continue;
                 found.clear();
                 crossings(a->shape, lane.length, b->shape, found);
-                for (double t : found) last[size_t(other.stream)] = std::max(last[size_t(other.stream)], lane.offset + t);
+                for (double t : found)
+                    last[size_t(other.stream)] = std::max(last[size_t(other.stream)], lane.offset + t);
             }
         }
         for (int li : chain)
@@ -123,7 +127,8 @@ std::vector<LegLink> links_by_lane(const net::Network& net, const net::Junction&
             links.push_back({c, l, turn, order == lane_order.end() ? 1 << 20 : order->second});
         }
     }
-    std::stable_sort(links.begin(), links.end(), [](const LegLink& a, const LegLink& b) { return a.lane_order < b.lane_order; });
+    std::stable_sort(links.begin(), links.end(),
+                     [](const LegLink& a, const LegLink& b) { return a.lane_order < b.lane_order; });
     return links;
 }
 
@@ -159,10 +164,14 @@ bool streams_conflict(const net::Junction& junction, const Stream& a, const Stre
     return false;
 }
 
-} // namespace
+}  // namespace
 
-const char* stream_name(int stream) { return stream >= 0 && stream < kStreams ? kStreamNames[stream] : "?"; }
-const char* leg_name(int leg) { return leg >= 0 && leg < kLegs ? kLegNames[leg] : "?"; }
+const char* stream_name(int stream) {
+    return stream >= 0 && stream < kStreams ? kStreamNames[stream] : "?";
+}
+const char* leg_name(int leg) {
+    return leg >= 0 && leg < kLegs ? kLegNames[leg] : "?";
+}
 
 int stream_from_name(std::string_view name) {
     for (int s = 0; s < kStreams; ++s)
@@ -172,10 +181,17 @@ int stream_from_name(std::string_view name) {
 
 int turn_from_dir(char dir) {
     switch (dir) {
-    case 's': return static_cast<int>(TurnId::C);
-    case 'l': case 'L': case 't': return static_cast<int>(TurnId::L);
-    case 'r': case 'R': return static_cast<int>(TurnId::R);
-    default: return -1;
+        case 's':
+            return static_cast<int>(TurnId::C);
+        case 'l':
+        case 'L':
+        case 't':
+            return static_cast<int>(TurnId::L);
+        case 'r':
+        case 'R':
+            return static_cast<int>(TurnId::R);
+        default:
+            return -1;
     }
 }
 
@@ -193,10 +209,10 @@ bool paper_conflict_free(int a, int b) {
     auto s = [](LegId leg, TurnId turn) { return stream_index(static_cast<int>(leg), static_cast<int>(turn)); };
     using L = LegId;
     using T = TurnId;
-    static const std::pair<int, int> kFree[] = {
-        {s(L::S, T::C), s(L::N, T::C)}, {s(L::W, T::C), s(L::E, T::C)}, {s(L::S, T::L), s(L::N, T::L)},
-        {s(L::E, T::L), s(L::W, T::L)}, {s(L::S, T::C), s(L::S, T::L)}, {s(L::E, T::C), s(L::E, T::L)},
-        {s(L::N, T::C), s(L::N, T::L)}, {s(L::W, T::C), s(L::W, T::L)}};
+    static const std::pair<int, int> kFree[] = {{s(L::S, T::C), s(L::N, T::C)}, {s(L::W, T::C), s(L::E, T::C)},
+                                                {s(L::S, T::L), s(L::N, T::L)}, {s(L::E, T::L), s(L::W, T::L)},
+                                                {s(L::S, T::C), s(L::S, T::L)}, {s(L::E, T::C), s(L::E, T::L)},
+                                                {s(L::N, T::C), s(L::N, T::L)}, {s(L::W, T::C), s(L::W, T::L)}};
     for (auto [x, y] : kFree)
         if ((a == x && b == y) || (a == y && b == x)) return true;
     return false;
@@ -303,7 +319,8 @@ ControlledJunction ControlledJunction::build(const net::Network& net, const std:
             cj.m_lane_streams.emplace_back();
         }
         int lane = it->second;
-        if (std::find(stream.lanes.begin(), stream.lanes.end(), lane) == stream.lanes.end()) stream.lanes.push_back(lane);
+        if (std::find(stream.lanes.begin(), stream.lanes.end(), lane) == stream.lanes.end())
+            stream.lanes.push_back(lane);
         cj.m_lane_streams[lane].emplace(c.to, s);
         if (std::find(stream.to_edges.begin(), stream.to_edges.end(), c.to) == stream.to_edges.end())
             stream.to_edges.push_back(c.to);
@@ -360,4 +377,4 @@ void ControlledJunction::occupy(JunctionSnapshot& snapshot, int internal, double
     snapshot.inside[size_t(lane.stream)] = true;
 }
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

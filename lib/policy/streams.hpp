@@ -27,7 +27,7 @@ int leg_from_bound(std::string_view bound);
 enum class ConflictSource { paper, net };
 
 struct StreamOptions {
-    bool control_right = false;                     // control all 12 streams (paper 4.11), else 8
+    bool control_right = false;  // control all 12 streams (paper 4.11), else 8
     ConflictSource conflicts = ConflictSource::paper;
 };
 
@@ -35,8 +35,8 @@ struct IncomingLane {
     std::string id;
     int leg = -1;
     double length = 0;
-    net::Point stop_line;        // lane end
-    double dir_x = 0, dir_y = 1; // unit travel direction over the lane's last metres
+    net::Point stop_line;         // lane end
+    double dir_x = 0, dir_y = 1;  // unit travel direction over the lane's last metres
     // Where a vehicle `distance` metres before the stop line is (straight back along dir).
     net::Point point_at(double distance) const {
         return {stop_line.x - dir_x * distance, stop_line.y - dir_y * distance};
@@ -47,7 +47,7 @@ struct IncomingLane {
 struct InternalLane {
     std::string id;
     int stream = -1;
-    double offset = 0;        // chain length before this lane, m
+    double offset = 0;  // chain length before this lane, m
     double length = 0;
     double chain_length = 0;  // the whole chain (connection via ... to the outgoing edge), m
     // Per other stream s: chain position (m) past which the front of a vehicle on this chain has
@@ -57,10 +57,10 @@ struct InternalLane {
 };
 
 struct Stream {
-    bool present = false;      // the junction has at least one connection of this stream
-    bool controlled = false;   // present and controlled (8 streams, or 12 with control_right)
-    std::vector<int> lanes;    // indices into ControlledJunction::lanes()
-    std::vector<int> link_indices;   // the junction's request indices of its connections
+    bool present = false;           // the junction has at least one connection of this stream
+    bool controlled = false;        // present and controlled (8 streams, or 12 with control_right)
+    std::vector<int> lanes;         // indices into ControlledJunction::lanes()
+    std::vector<int> link_indices;  // the junction's request indices of its connections
     std::vector<std::string> to_edges;
 };
 
@@ -140,4 +140,4 @@ std::vector<Controllability> find_controllable(const net::Network& net);
 // with `counted` empty this is find_controllable(net).
 std::vector<Controllability> find_controllable(const net::Network& net, const std::vector<std::string>& counted);
 
-} // namespace crossroads::policy
+}  // namespace crossroads::policy

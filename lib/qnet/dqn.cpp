@@ -33,7 +33,10 @@ struct DqnLearner::Adam {
 };
 
 DqnLearner::DqnLearner(const NetShape& shape, const DqnOptions& options, uint64_t seed)
-    : m_shape(shape), m_options(options), m_online(Net::create(shape, seed)), m_target(m_online.clone()),
+    : m_shape(shape),
+      m_options(options),
+      m_online(Net::create(shape, seed)),
+      m_target(m_online.clone()),
       m_adam(std::make_unique<Adam>()) {
     for (auto& p : m_online.impl().parameters()) {
         p.requires_grad_(true);
@@ -71,15 +74,16 @@ BatchTensors to_tensors(const std::vector<const learn::Transition*>& batch, int 
     return t;
 }
 
-} // namespace
+}  // namespace
 
-std::vector<float> DqnLearner::train(const std::vector<const learn::Transition*>& batch, const std::vector<float>& weights) {
+std::vector<float> DqnLearner::train(const std::vector<const learn::Transition*>& batch,
+                                     const std::vector<float>& weights) {
     auto t = to_tensors(batch, m_shape.inputs);
     torch::Tensor target;
     {
         torch::NoGradGuard no_grad;
-        target = double_q_targets(t.reward, t.discount, m_online.impl().forward(t.next), m_target.impl().forward(t.next),
-                                  m_options.double_q);
+        target = double_q_targets(t.reward, t.discount, m_online.impl().forward(t.next),
+                                  m_target.impl().forward(t.next), m_options.double_q);
     }
     auto q = m_online.impl().forward(t.obs).gather(1, t.action).squeeze(1);
     auto td = target - q;
@@ -96,8 +100,8 @@ std::vector<float> DqnLearner::train(const std::vector<const learn::Transition*>
         ++m_adam->t;
         for (size_t i = 0; i < params.size(); ++i) {
             auto g = scale == 1.0 ? params[i].grad() : params[i].grad() * scale;
-            adam_step(params[i], g, m_adam->m[i], m_adam->v[i], m_adam->t, m_options.learning_rate, m_options.adam_beta1,
-                      m_options.adam_beta2, m_options.adam_epsilon);
+            adam_step(params[i], g, m_adam->m[i], m_adam->v[i], m_adam->t, m_options.learning_rate,
+                      m_options.adam_beta1, m_options.adam_beta2, m_options.adam_epsilon);
         }
     }
     ++m_updates;
@@ -105,7 +109,9 @@ std::vector<float> DqnLearner::train(const std::vector<const learn::Transition*>
     return std::vector<float>(td.data_ptr<float>(), td.data_ptr<float>() + td.numel());
 }
 
-void DqnLearner::sync_target() { m_target.copy_from(m_online); }
+void DqnLearner::sync_target() {
+    m_target.copy_from(m_online);
+}
 
 void DqnLearner::save(const fs::path& dir) const {
     m_online.save(dir / "online.pt");
@@ -133,4 +139,4 @@ void DqnLearner::load(const fs::path& dir) {
     m_updates = state[2 * n][1].item<int64_t>();
 }
 
-} // namespace crossroads::qnet
+}  // namespace crossroads::qnet

@@ -17,10 +17,11 @@ struct DqnOptions {
     double learning_rate = 0.0005;  // Table 1
     double adam_beta1 = 0.9;
     double adam_beta2 = 0.999;
-    double adam_epsilon = 1.5e-4;   // Rainbow's Adam epsilon
+    double adam_epsilon = 1.5e-4;  // Rainbow's Adam epsilon
     bool double_q = true;
-    double huber_delta = 1.0;       // the TD loss is Huber's (squared within delta): a rare large error does not swamp a step
-    double grad_clip = 10.0;        // global gradient norm limit
+    double huber_delta =
+        1.0;                  // the TD loss is Huber's (squared within delta): a rare large error does not swamp a step
+    double grad_clip = 10.0;  // global gradient norm limit
 };
 
 class DqnLearner {
@@ -49,4 +50,4 @@ private:
     long m_updates = 0;
 };
 
-} // namespace crossroads::qnet
+}  // namespace crossroads::qnet

@@ -14,4 +14,4 @@ torch::Tensor double_q_targets(const torch::Tensor& reward, const torch::Tensor&
 void adam_step(torch::Tensor& p, const torch::Tensor& g, torch::Tensor& m, torch::Tensor& v, long t, double lr,
                double beta1, double beta2, double eps);
 
-} // namespace crossroads::qnet
+}  // namespace crossroads::qnet

@@ -14,4 +14,4 @@ struct Net::Impl {
     torch::Tensor forward(const torch::Tensor& batch) const;
 };
 
-} // namespace crossroads::qnet
+}  // namespace crossroads::qnet

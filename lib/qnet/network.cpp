@@ -5,9 +5,9 @@
 #include "core/text.hpp"
 #include "policy/mlp.hpp"
 
+#include <dlfcn.h>
 #include <cmath>
 #include <cstdio>
-#include <dlfcn.h>
 #include <map>
 
 namespace crossroads::qnet {
@@ -17,7 +17,8 @@ std::vector<int> parse_hidden(const std::string& text, const std::string& option
     std::vector<int> sizes;
     for (const auto& part : split(text, ',')) {
         auto n = parse_integer(trim(part));
-        if (!n || *n < 1 || *n > 4096) throw UsageError(option + ": expected layer sizes such as 512,512,512, got '" + text + "'");
+        if (!n || *n < 1 || *n > 4096)
+            throw UsageError(option + ": expected layer sizes such as 512,512,512, got '" + text + "'");
         sizes.push_back(static_cast<int>(*n));
     }
     if (sizes.empty()) throw UsageError(option + ": at least one hidden layer");
@@ -31,7 +32,8 @@ namespace {
 std::string forward_source(size_t layers, bool dueling) {
     std::string s = "def forward(self, x):\n    h = x\n";
     for (size_t i = 0; i < layers; ++i)
-        s += "    h = torch.relu(torch.matmul(h, self.w" + std::to_string(i) + ".t()) + self.b" + std::to_string(i) + ")\n";
+        s += "    h = torch.relu(torch.matmul(h, self.w" + std::to_string(i) + ".t()) + self.b" + std::to_string(i) +
+             ")\n";
     if (dueling) {
         s += "    v = torch.matmul(h, self.wv.t()) + self.bv\n";
         s += "    a = torch.matmul(h, self.wa.t()) + self.ba\n";
@@ -60,7 +62,8 @@ policy::MlpNetwork::Layer layer_of(const torch::Tensor& w, const torch::Tensor& 
 
 // Q = V + A - mean(A) with V = wv h + bv and A = Wa h + ba: row i of the folded layer is
 // wv + Wa_i - mean_j Wa_j, its bias bv + ba_i - mean_j ba_j.
-policy::MlpNetwork::Layer fold_dueling(const policy::MlpNetwork::Layer& value, const policy::MlpNetwork::Layer& advantage) {
+policy::MlpNetwork::Layer fold_dueling(const policy::MlpNetwork::Layer& value,
+                                       const policy::MlpNetwork::Layer& advantage) {
     policy::MlpNetwork::Layer q;
     Eigen::RowVectorXf mean_w = advantage.weights.colwise().mean();
     float mean_b = advantage.bias.mean();
@@ -79,7 +82,7 @@ torch::Tensor probe_observations(int inputs) {
     return torch::from_blob(values.data(), {kProbes, inputs}, torch::kFloat32).clone();
 }
 
-} // namespace
+}  // namespace
 
 std::optional<policy::MlpNetwork> Net::to_mlp() const {
     torch::NoGradGuard no_grad;
@@ -169,8 +172,8 @@ Net Net::load(const fs::path& file, int inputs) {
     try {
         net.m_impl->module = torch::jit::load(file.string());
     } catch (const std::exception& e) {
-        throw InputError(file.string(), std::string("not a TorchScript module (torch.jit.save): ") +
-                                            split(e.what(), '\n').front());
+        throw InputError(file.string(),
+                         std::string("not a TorchScript module (torch.jit.save): ") + split(e.what(), '\n').front());
     }
     net.m_impl->inputs = inputs;
     torch::NoGradGuard no_grad;
@@ -182,8 +185,9 @@ Net Net::load(const fs::path& file, int inputs) {
                                             "-value observations: " + split(e.what(), '\n').front());
     }
     if (q.dim() != 2 || q.size(0) != 1 || q.size(1) != 2)
-        throw InputError(file.string(), "its forward must return two Q-values (stop, go) per observation, not a tensor of shape " +
-                                            std::string(c10::str(q.sizes())));
+        throw InputError(file.string(),
+                         "its forward must return two Q-values (stop, go) per observation, not a tensor of shape " +
+                             std::string(c10::str(q.sizes())));
     return net;
 }
 
@@ -233,4 +237,4 @@ void use_one_thread() {
     torch::jit::setGraphExecutorOptimize(false);
 }
 
-} // namespace crossroads::qnet
+}  // namespace crossroads::qnet

@@ -17,7 +17,7 @@ class MlpNetwork;
 namespace crossroads::qnet {
 
 struct NetShape {
-    int inputs = 97;                     // policy::kObservationSize
+    int inputs = 97;                         // policy::kObservationSize
     std::vector<int> hidden{512, 512, 512};  // the paper's three FC layers of 512 (Table 1)
     bool dueling = true;
 };
@@ -63,4 +63,4 @@ private:
 // threads on two cores made a training step about 2x slower (torch-notes.md).
 void use_one_thread();
 
-} // namespace crossroads::qnet
+}  // namespace crossroads::qnet

@@ -14,10 +14,17 @@ using json = nlohmann::json;
 json curve_json(const std::vector<RoundStats>& curve) {
     json out = json::array();
     for (const auto& s : curve)
-        out.push_back({{"round", s.round}, {"epsilon", s.epsilon}, {"mean_reward", s.mean_reward},
-                       {"conflict_rate", s.conflict_rate}, {"avg_waiting_time", s.avg_waiting_time},
-                       {"steps_per_second", s.steps_per_second}, {"vehicle_steps", s.vehicle_steps},
-                       {"decisions", s.decisions}, {"replay", s.replay}, {"updates", s.updates}, {"seconds", s.seconds},
+        out.push_back({{"round", s.round},
+                       {"epsilon", s.epsilon},
+                       {"mean_reward", s.mean_reward},
+                       {"conflict_rate", s.conflict_rate},
+                       {"avg_waiting_time", s.avg_waiting_time},
+                       {"steps_per_second", s.steps_per_second},
+                       {"vehicle_steps", s.vehicle_steps},
+                       {"decisions", s.decisions},
+                       {"replay", s.replay},
+                       {"updates", s.updates},
+                       {"seconds", s.seconds},
                        {"learn_seconds", s.learn_seconds}});
     return out;
 }
@@ -46,13 +53,15 @@ std::vector<RoundStats> curve_from_json(const json& j) {
 namespace {
 
 std::string curve_csv(const std::vector<RoundStats>& curve) {
-    std::string out = "round,epsilon,mean_reward,conflict_rate,avg_waiting_time,vehicle_steps_per_second,decisions,replay,updates,seconds,learn_seconds\n";
+    std::string out =
+        "round,epsilon,mean_reward,conflict_rate,avg_waiting_time,vehicle_steps_per_second,decisions,replay,updates,"
+        "seconds,learn_seconds\n";
     for (const auto& s : curve)
-        out += std::to_string(s.round) + "," + report::csv_number(s.epsilon, 4) + "," + report::csv_number(s.mean_reward, 6) +
-               "," + report::csv_number(s.conflict_rate, 6) + "," + report::csv_number(s.avg_waiting_time, 4) + "," +
-               report::csv_number(s.steps_per_second, 0) + "," + std::to_string(s.decisions) + "," +
-               std::to_string(s.replay) + "," + std::to_string(s.updates) + "," + report::csv_number(s.seconds, 2) + "," +
-               report::csv_number(s.learn_seconds, 2) + "\n";
+        out += std::to_string(s.round) + "," + report::csv_number(s.epsilon, 4) + "," +
+               report::csv_number(s.mean_reward, 6) + "," + report::csv_number(s.conflict_rate, 6) + "," +
+               report::csv_number(s.avg_waiting_time, 4) + "," + report::csv_number(s.steps_per_second, 0) + "," +
+               std::to_string(s.decisions) + "," + std::to_string(s.replay) + "," + std::to_string(s.updates) + "," +
+               report::csv_number(s.seconds, 2) + "," + report::csv_number(s.learn_seconds, 2) + "\n";
     return out;
 }
 
@@ -78,22 +87,43 @@ std::string plot(const std::vector<RoundStats>& curve, double RoundStats::*field
 json record(const TrainConfig& c, const std::vector<RoundStats>& curve, double seconds) {
     std::vector<std::string> scenarios;
     for (const auto& s : c.scenarios) scenarios.push_back(s.string());
-    return {{"command", c.command_line}, {"seed", c.seed}, {"scenarios", scenarios}, {"rv_rates", c.rv_rates},
-            {"demand_scales", c.demand_scales}, {"rounds", c.rounds}, {"rounds_done", curve.size()}, {"jobs", c.jobs},
-            {"episode_steps", c.episode_steps}, {"episode_warmup", c.episode_warmup}, {"hidden", c.shape.hidden},
-            {"dueling", c.shape.dueling}, {"double_q", c.dqn.double_q}, {"n_step", c.rollout.n_step},
-            {"gamma", c.rollout.gamma}, {"learning_rate", c.dqn.learning_rate}, {"batch", c.batch},
-            {"replay_capacity", c.replay_capacity}, {"priority_alpha", c.priority_alpha},
-            {"priority_beta", c.priority_beta}, {"epsilon_start", c.epsilon_start}, {"epsilon_end", c.epsilon_end},
-            {"epsilon_fraction", c.epsilon_fraction}, {"updates_per_round", c.updates_per_round},
-            {"target_update", c.target_update}, {"learn_start", c.learn_start}, {"eval_every", c.eval_every},
-            {"lambda_local", c.rollout.reward.lambda_local}, {"w_max", c.rollout.reward.w_max},
+    return {{"command", c.command_line},
+            {"seed", c.seed},
+            {"scenarios", scenarios},
+            {"rv_rates", c.rv_rates},
+            {"demand_scales", c.demand_scales},
+            {"rounds", c.rounds},
+            {"rounds_done", curve.size()},
+            {"jobs", c.jobs},
+            {"episode_steps", c.episode_steps},
+            {"episode_warmup", c.episode_warmup},
+            {"hidden", c.shape.hidden},
+            {"dueling", c.shape.dueling},
+            {"double_q", c.dqn.double_q},
+            {"n_step", c.rollout.n_step},
+            {"gamma", c.rollout.gamma},
+            {"learning_rate", c.dqn.learning_rate},
+            {"batch", c.batch},
+            {"replay_capacity", c.replay_capacity},
+            {"priority_alpha", c.priority_alpha},
+            {"priority_beta", c.priority_beta},
+            {"epsilon_start", c.epsilon_start},
+            {"epsilon_end", c.epsilon_end},
+            {"epsilon_fraction", c.epsilon_fraction},
+            {"updates_per_round", c.updates_per_round},
+            {"target_update", c.target_update},
+            {"learn_start", c.learn_start},
+            {"eval_every", c.eval_every},
+            {"lambda_local", c.rollout.reward.lambda_local},
+            {"w_max", c.rollout.reward.w_max},
             {"conflict_punishment", c.rollout.reward.conflict_punishment},
-            {"lambda_global", c.rollout.reward.lambda_global}, {"training_seconds", seconds},
-            {"policy", "policy.pt"}, {"policy_format", "TorchScript: observation [N, 97] (wang2024-97) -> Q [N, 2] (stop, go)"}};
+            {"lambda_global", c.rollout.reward.lambda_global},
+            {"training_seconds", seconds},
+            {"policy", "policy.pt"},
+            {"policy_format", "TorchScript: observation [N, 97] (wang2024-97) -> Q [N, 2] (stop, go)"}};
 }
 
-} // namespace
+}  // namespace
 
 void write_report(const fs::path& dir, const TrainConfig& c, const std::vector<RoundStats>& curve, double seconds) {
     write_file_atomic(dir / "curve.csv", curve_csv(curve));
@@ -102,10 +132,11 @@ void write_report(const fs::path& dir, const TrainConfig& c, const std::vector<R
     body << "<p>" << curve.size() << " of " << c.rounds << " rounds, " << report::csv_number(seconds / 60, 1)
          << " min of training; the command is in train.json.</p>\n";
     body << "<h2>Mean reward per decision</h2>\n" << plot(curve, &RoundStats::mean_reward, "Mean reward", "reward");
-    body << "<h2>Conflict rate</h2>\n" << plot(curve, &RoundStats::conflict_rate, "Conflict rate", "conflict decisions / decisions");
+    body << "<h2>Conflict rate</h2>\n"
+         << plot(curve, &RoundStats::conflict_rate, "Conflict rate", "conflict decisions / decisions");
     body << "<h2>Average waiting time</h2>\n"
          << plot(curve, &RoundStats::avg_waiting_time, "Average waiting time", "s");
     write_file_atomic(dir / "report.html", report::html_page("train: learning curve", body.str()));
 }
 
-} // namespace crossroads::qnet
+}  // namespace crossroads::qnet

@@ -39,4 +39,4 @@ void register_torch_policy() {
     policy::register_policy_kind("torch", torch_policy_maker());
 }
 
-} // namespace crossroads::qnet
+}  // namespace crossroads::qnet

@@ -24,4 +24,4 @@ policy::PolicyMaker torch_policy_maker();
 // `eval` gets the same through the plugin (torch_plugin.cpp).
 void register_torch_policy();
 
-} // namespace crossroads::qnet
+}  // namespace crossroads::qnet

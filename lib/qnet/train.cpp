@@ -109,7 +109,9 @@ std::string tail_of(const fs::path& log) {
 class Trainer {
 public:
     explicit Trainer(const TrainConfig& c)
-        : m_c(c), m_learner(c.shape, c.dqn, static_cast<uint64_t>(c.seed)), m_replay(c.replay_capacity, c.priority_alpha),
+        : m_c(c),
+          m_learner(c.shape, c.dqn, static_cast<uint64_t>(c.seed)),
+          m_replay(c.replay_capacity, c.priority_alpha),
           m_rng(static_cast<uint64_t>(c.seed) + 17) {}
     void run();
 
@@ -217,7 +219,7 @@ RoundStats Trainer::round(int r, const fs::path& work) {
     return stats;
 }
 
-} // namespace
+}  // namespace
 
 namespace {
 
@@ -236,8 +238,12 @@ void Trainer::checkpoint(StagingDir& staging, int next_round) {
     double seconds = m_seconds_before;
     for (size_t i = 0; i < m_curve.size(); ++i)
         if (static_cast<int>(i) >= m_start) seconds += m_curve[i].seconds;
-    json state{{"next_round", next_round}, {"rng", rng.str()}, {"curve", curve_json(m_curve)},
-               {"hidden", m_c.shape.hidden}, {"dueling", m_c.shape.dueling}, {"replay_capacity", m_c.replay_capacity},
+    json state{{"next_round", next_round},
+               {"rng", rng.str()},
+               {"curve", curve_json(m_curve)},
+               {"hidden", m_c.shape.hidden},
+               {"dueling", m_c.shape.dueling},
+               {"replay_capacity", m_c.replay_capacity},
                {"seconds", seconds}};
     write_file_atomic(dir / "state.json", state.dump(1) + "\n");
     m_learner.online().save(staging / "policy.pt");
@@ -249,7 +255,8 @@ void Trainer::resume() {
     if (!fs::exists(dir / "state.json"))
         throw UsageError("--resume: " + m_c.out.string() + " holds no checkpoint of train (checkpoint/state.json)");
     json state = json::parse(read_file(dir / "state.json"));
-    if (state.at("hidden").get<std::vector<int>>() != m_c.shape.hidden || state.at("dueling").get<bool>() != m_c.shape.dueling ||
+    if (state.at("hidden").get<std::vector<int>>() != m_c.shape.hidden ||
+        state.at("dueling").get<bool>() != m_c.shape.dueling ||
         state.at("replay_capacity").get<size_t>() != m_c.replay_capacity)
         throw UsageError("--resume: the checkpoint in " + m_c.out.string() +
                          " has another network or replay capacity (--hidden, --dueling, --replay-capacity)");
@@ -265,11 +272,12 @@ void Trainer::resume() {
 
 void print_round(const RoundStats& s, int rounds) {
     if (quiet()) return;
-    std::fprintf(stderr,
-                 "train: round %d/%d%s: mean reward %.4f, conflict rate %.2f%%, avg waiting %.2f s, %.0f vehicle-steps/s, "
-                 "epsilon %.2f, replay %ld, updates %ld [%.1f s, learning %.1f s]\n",
-                 s.round, rounds, s.epsilon == 0 ? " (greedy)" : "", s.mean_reward, 100 * s.conflict_rate,
-                 s.avg_waiting_time, s.steps_per_second, s.epsilon, s.replay, s.updates, s.seconds, s.learn_seconds);
+    std::fprintf(
+        stderr,
+        "train: round %d/%d%s: mean reward %.4f, conflict rate %.2f%%, avg waiting %.2f s, %.0f vehicle-steps/s, "
+        "epsilon %.2f, replay %ld, updates %ld [%.1f s, learning %.1f s]\n",
+        s.round, rounds, s.epsilon == 0 ? " (greedy)" : "", s.mean_reward, 100 * s.conflict_rate, s.avg_waiting_time,
+        s.steps_per_second, s.epsilon, s.replay, s.updates, s.seconds, s.learn_seconds);
 }
 
 void Trainer::run() {
@@ -288,7 +296,7 @@ void Trainer::run() {
     }
 }
 
-} // namespace
+}  // namespace
 
 void train(const TrainConfig& c) {
     validate(c);
@@ -314,4 +322,4 @@ void run_worker(const fs::path& dir) {
     learn::write_stats(dir / "stats.json", stats);
 }
 
-} // namespace crossroads::qnet
+}  // namespace crossroads::qnet

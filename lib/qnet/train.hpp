@@ -23,19 +23,19 @@ struct TrainConfig {
     std::vector<double> demand_scales{1.0};
     std::filesystem::path out;
     long seed = 1;
-    int jobs = 2;                 // rollout worker processes per round
+    int jobs = 2;  // rollout worker processes per round
     int rounds = 40;
-    int episode_steps = 600;      // steps with transitions per episode
-    int episode_warmup = 100;     // steps before (the network fills)
+    int episode_steps = 600;   // steps with transitions per episode
+    int episode_warmup = 100;  // steps before (the network fills)
     NetShape shape;
     DqnOptions dqn;
     learn::RolloutOptions rollout;  // n-step (3), discount (0.99), reward (lambda_L 1, w_max 200, -1)
     int batch = 32;
     size_t replay_capacity = 50000;
     double priority_alpha = 0.5;
-    double priority_beta = 0.4;   // importance-sampling exponent, annealed to 1 over the rounds
-    double epsilon_start = 1.0;   // exploration: linear from start to end over the first
-    double epsilon_end = 0.05;    // epsilon_fraction of the rounds
+    double priority_beta = 0.4;  // importance-sampling exponent, annealed to 1 over the rounds
+    double epsilon_start = 1.0;  // exploration: linear from start to end over the first
+    double epsilon_end = 0.05;   // epsilon_fraction of the rounds
     double epsilon_fraction = 0.5;
     int updates_per_round = 300;  // Adam steps while the workers run a round
     int target_update = 500;      // Adam steps between target-network copies
@@ -43,9 +43,9 @@ struct TrainConfig {
     int eval_every = 5;           // every N-th round is greedy (epsilon 0): the curve's evaluation points
     int checkpoint_every = 5;     // rounds between checkpoints (DIR replaced whole)
     bool resume = false;
-    int stop_after = 0;           // > 0: end with a checkpoint after this many rounds of this run (resume later)
-    std::filesystem::path self;   // this program, for the workers
-    std::string command_line;     // for train.json
+    int stop_after = 0;          // > 0: end with a checkpoint after this many rounds of this run (resume later)
+    std::filesystem::path self;  // this program, for the workers
+    std::string command_line;    // for train.json
 };
 
 // Throws crossroads::Error with the exit code to use.
@@ -55,4 +55,4 @@ void train(const TrainConfig& config);
 // DIR/stats.json (train --worker DIR).
 void run_worker(const std::filesystem::path& dir);
 
-} // namespace crossroads::qnet
+}  // namespace crossroads::qnet

@@ -71,10 +71,12 @@ void relight_foreign_programs(const ReconstructConfig& config, net::Network& net
     auto foreign = signals::foreign_programs(net);
     if (foreign.empty()) return;
     std::string list;
-    for (const auto& p : foreign) list += (list.empty() ? "" : ", ") + p.tl + " (" + p.type + ", programID " + p.program_id + ")";
+    for (const auto& p : foreign)
+        list += (list.empty() ? "" : ", ") + p.tl + " (" + p.type + ", programID " + p.program_id + ")";
     if (config.keep_net_programs) {
-        warnings.push_back("signals: the net's programs " + list +
-                           " are kept as written (--keep-net-programs); SUMO 1.15 does not run them as they were made to run");
+        warnings.push_back(
+            "signals: the net's programs " + list +
+            " are kept as written (--keep-net-programs); SUMO 1.15 does not run them as they were made to run");
         return;
     }
     signals::relight(net, {}, true, out_net);
@@ -88,8 +90,8 @@ void relight_foreign_programs(const ReconstructConfig& config, net::Network& net
 
 // Stage: programs timed for the counted flows at every signalised counted site (no timing file);
 // the lanes the warrants added before are kept in the record.
-void write_counted_programs(const net::Network& net, const counts::Table& period,
-                            signals::CountedTimingOptions options, const fs::path& tls, Result& result) {
+void write_counted_programs(const net::Network& net, const counts::Table& period, signals::CountedTimingOptions options,
+                            const fs::path& tls, Result& result) {
     options.add_lanes = false;  // added already (or --keep-map-lanes)
     auto counted = signals::timing_from_counts(net, result.sites, site_volumes(period, result.sites),
                                                movements::classify_site, options);
@@ -111,18 +113,19 @@ void write_counted_programs(const net::Network& net, const counts::Table& period
     for (const auto& site : counted.sites)
         stage("signals: " + site.intersection + " timed for the counted flows: Y " +
               report::csv_number(site.webster.flow_ratio, 2) + ", L " + report::csv_number(site.webster.lost_time, 1) +
-              " s, cycle " + report::csv_number(site.webster.cycle, 0) + " s (" +
-              report::csv_number(site.cycle, 0) + " s at the maximum greens)");
+              " s, cycle " + report::csv_number(site.webster.cycle, 0) + " s (" + report::csv_number(site.cycle, 0) +
+              " s at the maximum greens)");
     stage(std::to_string(programs.programs.size()) + " signal programs timed for the counted flows, " +
           std::to_string(programs.kept.size()) + " sites keep the net's");
     result.counted_timing = std::move(counted.sites);
 }
 
-} // namespace
+}  // namespace
 
 void validate(const ReconstructConfig& config) {
     if (config.map.empty() == config.net_file.empty())
-        throw UsageError("give exactly one of --map FILE (OSM, GeoJSON, GeoPackage, Shapefile, .net.xml) and -n/--net-file FILE");
+        throw UsageError(
+            "give exactly one of --map FILE (OSM, GeoJSON, GeoPackage, Shapefile, .net.xml) and -n/--net-file FILE");
     if (config.counts.empty()) throw UsageError("--counts FILE is required");
     if (config.out.empty()) throw UsageError("--out DIR is required");
     check_range("--snap-radius", config.snap_radius, 0.1, 1000);
@@ -132,8 +135,10 @@ void validate(const ReconstructConfig& config) {
     check_range("--calibrate", static_cast<long long>(config.calibrate_rounds), 0, 20);
     if (config.saturation_flow && *config.saturation_flow != 0 &&
         !(*config.saturation_flow >= 300 && *config.saturation_flow <= 3600))
-        throw UsageError("--saturation-flow: expected 0 (SUMO's default drivers) or a number from 300 to 3600 veh/h "
-                         "per lane, got " + report::csv_number(*config.saturation_flow, 6));
+        throw UsageError(
+            "--saturation-flow: expected 0 (SUMO's default drivers) or a number from 300 to 3600 veh/h "
+            "per lane, got " +
+            report::csv_number(*config.saturation_flow, 6));
     if (config.begin && config.end && *config.end <= *config.begin)
         throw UsageError("-e/--end must be after -b/--begin");
     if (!config.net_file.empty() && mapbuild::detect_format(config.net_file) != mapbuild::MapFormat::sumo_net)
@@ -142,10 +147,13 @@ void validate(const ReconstructConfig& config) {
     for (const auto& p : config.counts.paths)
         if (!fs::exists(p)) throw UsageError("counts not found: " + p.string());
     if (config.warmup > 0 && !config.begin) throw UsageError("--warmup needs -b/--begin (the warm-up comes before it)");
-    if (!config.sites.empty() && !fs::exists(config.sites)) throw UsageError("sites not found: " + config.sites.string());
+    if (!config.sites.empty() && !fs::exists(config.sites))
+        throw UsageError("sites not found: " + config.sites.string());
 }
 
-fs::path map_source(const ReconstructConfig& config) { return config.map.empty() ? config.net_file : config.map; }
+fs::path map_source(const ReconstructConfig& config) {
+    return config.map.empty() ? config.net_file : config.map;
+}
 
 Inputs load_inputs(const ReconstructConfig& config) {
     Inputs inputs;
@@ -217,7 +225,8 @@ nlohmann::json reconstruct_log(const movements::MovementTable& table, const std:
         nlohmann::json uncovered = nlohmann::json::array();
         for (const auto& u : table.uncovered)
             if (u.intersection == s.intersection)
-                uncovered.push_back({{"from_edge", u.from_edge}, {"to_edge", u.to_edge}, {"dir", std::string(1, u.dir)}});
+                uncovered.push_back(
+                    {{"from_edge", u.from_edge}, {"to_edge", u.to_edge}, {"dir", std::string(1, u.dir)}});
         nlohmann::json lanes = nlohmann::json::array();
         for (const auto& w : widened)
             if (w.intersection == s.intersection)
@@ -321,8 +330,8 @@ std::string summary_text(const movements::MovementTable& table) {
         for (const auto& u : table.unmatched)
             if (u.intersection == s.intersection) unmatched += u.total;
         out << "reconstruct: " << s.intersection << " junction " << (s.junction.empty() ? "-" : s.junction) << ": "
-            << format_percent(s.share(), 2) << " of " << report::csv_number(s.counted, 0) << " counted vehicles mapped, "
-            << report::csv_number(unmatched, 0) << " unmatched\n";
+            << format_percent(s.share(), 2) << " of " << report::csv_number(s.counted, 0)
+            << " counted vehicles mapped, " << report::csv_number(unmatched, 0) << " unmatched\n";
     }
     return out.str();
 }
@@ -373,7 +382,8 @@ void light_timed_sites(Work& w) {
         if (std::count(result.signalised.begin(), result.signalised.end(), site.junction))
             result.warnings.push_back("signals: intersection " + site.intersection + " (junction " + site.junction +
                                       "): the timing file times it but the map does not signalise it; "
-                                      "made a traffic light (netconvert --tls.set " + site.junction + ")");
+                                      "made a traffic light (netconvert --tls.set " +
+                                      site.junction + ")");
 }
 
 // Stage: crop to the corridor (lib/calib), opt-in. netconvert keeps edge and junction ids.
@@ -405,7 +415,8 @@ void add_counted_turn_lanes(Work& w, const signals::CountedTimingOptions& option
     Result& result = w.result;
     auto counted = signals::timing_from_counts(w.net, result.sites, site_volumes(w.period, result.sites),
                                                movements::classify_site, options);
-    signals::LanePlan lanes = signals::plan_stop_bar_lanes(w.net, result.sites, counted.lane_timing, movements::classify_site);
+    signals::LanePlan lanes =
+        signals::plan_stop_bar_lanes(w.net, result.sites, counted.lane_timing, movements::classify_site);
     if (!lanes.empty()) {
         signals::apply_lane_plan(w.net, lanes, w.staged.net());
         reload_network(w, true);
@@ -437,7 +448,8 @@ void right_turn_on_red(Work& w, bool counted_programs) {
 // stage writes it as the default vType of routes.rou.xml (read before any vehicle, kept by
 // calibration rounds).
 void calibrate_drivers(Work& w) {
-    double saturation = w.config.saturation_flow ? *w.config.saturation_flow : (w.timing ? w.timing->ideal_flow() : 0.0);
+    double saturation =
+        w.config.saturation_flow ? *w.config.saturation_flow : (w.timing ? w.timing->ideal_flow() : 0.0);
     if (saturation <= 0) return;
     fs::path work = w.staging.path() / ".drivers";
     const auto& drivers = w.result.drivers = calib::calibrate_sigma(saturation, work);
@@ -457,9 +469,9 @@ void fit_demand(Work& w) {
     stage(std::string("demand: ") + demand::router_name(options.router) + ", endpoints " +
           demand::endpoints_name(options.candidates.endpoints));
     fs::path work = w.staging.path() / ".demand";
-    w.result.demand =
-        demand::run_demand({w.net, w.result.movements, w.inputs.counts, w.result.sites}, options, w.staging.path(), work)
-            .figures;
+    w.result.demand = demand::run_demand({w.net, w.result.movements, w.inputs.counts, w.result.sites}, options,
+                                         w.staging.path(), work)
+                          .figures;
     fs::remove_all(work);
 }
 
@@ -497,7 +509,8 @@ nlohmann::json write_scenario(const Work& w, const mapbuild::BuildResult& build)
     write_file_atomic(w.staged.movements(), movements::to_csv(result.movements));
     write_file_atomic(w.staged.counts(), counts::to_long_csv(w.period));
     SiteRecords records;
-    for (const auto& site : result.counted_timing) records[site.intersection]["signal_timing"] = counted_site_json(site);
+    for (const auto& site : result.counted_timing)
+        records[site.intersection]["signal_timing"] = counted_site_json(site);
     for (const auto& site : result.sites)
         if (std::count(result.signalised.begin(), result.signalised.end(), site.junction))
             records[site.intersection]["made_traffic_light"] = "timed by the timing file, not signalised in the map";
@@ -537,13 +550,18 @@ void calibrate_routes(Work& w, nlohmann::json manifest_json) {
     calibration.report.begin = w.config.begin;
     calibration.report.end = w.config.end;
     calibration.report.seed = w.config.demand.seed;
-    calib::Scenario scenario{w.staged, std::move(w.net), w.result.movements, w.period,
-                             demand::read_routes(w.staged.routes()), std::move(manifest_json)};
+    calib::Scenario scenario{w.staged,
+                             std::move(w.net),
+                             w.result.movements,
+                             w.period,
+                             demand::read_routes(w.staged.routes()),
+                             std::move(manifest_json)};
     auto calibrated = calib::calibrate(calibration, scenario);
     const auto& best = calibrated.rounds[calibrated.best_round].overall;
     stage("calibration: best round " + std::to_string(calibrated.best_round) + " of " +
-          std::to_string(calibrated.rounds.size() - 1) + ", GEH < 5 for " + report::csv_number(100 * best.share_geh5, 1) +
-          "% of movement-intervals" + (calibrated.passed ? " (passes)" : " (acceptance not met)"));
+          std::to_string(calibrated.rounds.size() - 1) + ", GEH < 5 for " +
+          report::csv_number(100 * best.share_geh5, 1) + "% of movement-intervals" +
+          (calibrated.passed ? " (passes)" : " (acceptance not met)"));
 }
 
 // The network stages: load, lights, sites, movements, crop, lanes (each may rewrite the net).
@@ -558,7 +576,7 @@ void build_network_stages(Work& w, const mapbuild::BuildResult& build, const sig
     right_turn_on_red(w, counted_programs);
 }
 
-} // namespace
+}  // namespace
 
 Result run(const ReconstructConfig& config) {
     validate(config);
@@ -576,7 +594,14 @@ Result run(const ReconstructConfig& config) {
     if (!config.signals.empty()) timing = signals::read_utdf(config.signals);
 
     StagingDir staging(claim);
-    Work w{config, inputs, timing, staging, ScenarioPaths{staging.path()}, result, {}, period_counts(inputs.counts, config)};
+    Work w{config,
+           inputs,
+           timing,
+           staging,
+           ScenarioPaths{staging.path()},
+           result,
+           {},
+           period_counts(inputs.counts, config)};
     stage("building the network from " + map_source(config).string());
     mapbuild::BuildResult build = prepare_network(config, w.staged.net());
     result.warnings.insert(result.warnings.end(), build.warnings.begin(), build.warnings.end());
@@ -604,4 +629,4 @@ Result run(const ReconstructConfig& config) {
     return result;
 }
 
-} // namespace crossroads::reconstruct
+}  // namespace crossroads::reconstruct

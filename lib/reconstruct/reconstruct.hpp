@@ -3,8 +3,8 @@
 // section 3). run() is a sequence of stages, each a function here so it can be tested alone and
 // so later stages (demand, calibration, signals) slot in with small edits:
 //   load inputs -> build net -> load net -> resolve sites -> map movements -> [demand] -> write.
-#include "core/scenario.hpp"
 #include "calib/drivers.hpp"
+#include "core/scenario.hpp"
 #include "counts/counts.hpp"
 #include "demand/demand.hpp"
 #include "mapbuild/mapbuild.hpp"
@@ -38,11 +38,12 @@ struct ReconstructConfig {
     // --warmup S: demand is also fitted and written for the S seconds before --begin, so the
     // network is loaded when the compared period starts (counts.csv keeps only the period).
     double warmup = 0;
-    double snap_radius = 30.0;       // --snap-radius, metres
+    double snap_radius = 30.0;                    // --snap-radius, metres
     std::vector<std::string> netconvert_options;  // --netconvert-option ... and after `--`
     // stage options: demand (lib/demand), calibration (lib/calib), signals (lib/signals)
-    demand::DemandOptions demand;  // --router, --endpoints, --main-road, --departures, --seed, ... (begin/end from above)
-    std::filesystem::path signals;   // --signals: UTDF signal timing (Synchro CSV, or a directory of its files)
+    demand::DemandOptions
+        demand;  // --router, --endpoints, --main-road, --departures, --seed, ... (begin/end from above)
+    std::filesystem::path signals;  // --signals: UTDF signal timing (Synchro CSV, or a directory of its files)
     // --keep-map-lanes: do not widen approaches to the timing's stop-bar lanes (signals::plan_stop_bar_lanes),
     // nor add the turn lanes the counted flows warrant (signals::timing_from_counts) without --signals
     bool keep_map_lanes = false;
@@ -90,8 +91,8 @@ struct Result {
     movements::MovementTable movements;
     std::vector<movements::SiteJunction> sites;
     std::vector<std::string> warnings;
-    demand::DemandFigures demand;  // the demand stage's figures (fit.json has the details)
-    std::vector<signals::WidenedApproach> widened;  // approaches given the timing's stop-bar lanes
+    demand::DemandFigures demand;                     // the demand stage's figures (fit.json has the details)
+    std::vector<signals::WidenedApproach> widened;    // approaches given the timing's stop-bar lanes
     std::optional<calib::DriverCalibration> drivers;  // when the drivers were calibrated
     std::vector<std::string> resplit_notes;           // --resplit: per intersection, old -> new greens
     // Without --signals: the timing made from the counted flows (signals::timing_from_counts),
@@ -135,4 +136,4 @@ std::string summary_text(const movements::MovementTable& table);
 // failure leaves no directory behind. Throws crossroads::Error (InputError, UsageError, ToolError).
 Result run(const ReconstructConfig& config);
 
-} // namespace crossroads::reconstruct
+}  // namespace crossroads::reconstruct

@@ -64,4 +64,4 @@ void CsvWriter::row(const std::vector<std::string>& fields) {
     m_out << '\n';
 }
 
-} // namespace crossroads::report
+}  // namespace crossroads::report

@@ -26,4 +26,4 @@ private:
     std::ostringstream m_out;
 };
 
-} // namespace crossroads::report
+}  // namespace crossroads::report

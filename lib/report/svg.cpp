@@ -13,7 +13,9 @@ namespace {
 
 const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
 
-std::string num(double v) { return format_fixed(v, 2); }
+std::string num(double v) {
+    return format_fixed(v, 2);
+}
 
 // A "nice" tick step for a range, 1, 2 or 5 times a power of ten.
 double tick_step(double range, int ticks = 5) {
@@ -38,7 +40,8 @@ std::string tick_label(double v) {
     return format_significant(v, 2);
 }
 
-void axes(std::ostringstream& s, const Frame& f, const std::string& title, const std::string& xl, const std::string& yl) {
+void axes(std::ostringstream& s, const Frame& f, const std::string& title, const std::string& xl,
+          const std::string& yl) {
     s << "<rect x=\"0\" y=\"0\" width=\"" << f.width << "\" height=\"" << f.height << "\" fill=\"white\"/>\n";
     s << "<text x=\"" << f.width / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">" << xml_escape(title)
       << "</text>\n";
@@ -50,8 +53,8 @@ void axes(std::ostringstream& s, const Frame& f, const std::string& title, const
           << "\" text-anchor=\"middle\" font-size=\"11\">" << tick_label(x) << "</text>\n";
     }
     for (double y = std::ceil(f.y0 / ys) * ys; y <= f.y1 + 1e-9; y += ys) {
-        s << "<line x1=\"" << num(f.px(f.x0)) << "\" y1=\"" << num(f.py(y)) << "\" x2=\"" << num(f.px(f.x1)) << "\" y2=\""
-          << num(f.py(y)) << "\" stroke=\"#eee\"/>\n";
+        s << "<line x1=\"" << num(f.px(f.x0)) << "\" y1=\"" << num(f.py(y)) << "\" x2=\"" << num(f.px(f.x1))
+          << "\" y2=\"" << num(f.py(y)) << "\" stroke=\"#eee\"/>\n";
         s << "<text x=\"" << num(f.px(f.x0) - 6) << "\" y=\"" << num(f.py(y) + 4)
           << "\" text-anchor=\"end\" font-size=\"11\">" << tick_label(y) << "</text>\n";
     }
@@ -63,17 +66,26 @@ void axes(std::ostringstream& s, const Frame& f, const std::string& title, const
       << "transform=\"rotate(-90 16 " << (f.top + f.height - f.bottom) / 2 << ")\">" << xml_escape(yl) << "</text>\n";
 }
 
-} // namespace
+}  // namespace
 
 std::string xml_escape(const std::string& text) {
     std::string out;
     for (char c : text) {
         switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += c;
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            default:
+                out += c;
         }
     }
     return out;
@@ -89,8 +101,8 @@ std::string svg_scatter(const std::vector<ScatterPoint>& points, const ScatterOp
       << "\" viewBox=\"0 0 " << o.width << " " << o.height << "\" font-family=\"sans-serif\">\n";
     axes(s, f, o.title, o.x_label, o.y_label);
     if (o.identity_line) {
-        s << "<line class=\"identity\" x1=\"" << num(f.px(0)) << "\" y1=\"" << num(f.py(0)) << "\" x2=\"" << num(f.px(hi))
-          << "\" y2=\"" << num(f.py(hi)) << "\" stroke=\"#888\" stroke-dasharray=\"4 3\"/>\n";
+        s << "<line class=\"identity\" x1=\"" << num(f.px(0)) << "\" y1=\"" << num(f.py(0)) << "\" x2=\""
+          << num(f.px(hi)) << "\" y2=\"" << num(f.py(hi)) << "\" stroke=\"#888\" stroke-dasharray=\"4 3\"/>\n";
     }
     for (const auto& p : points) {
         s << "<circle class=\"point\" cx=\"" << num(f.px(p.x)) << "\" cy=\"" << num(f.py(p.y))
@@ -129,8 +141,8 @@ std::string svg_lines(const std::vector<Series>& series, const LineOptions& o) {
         if (o.markers && se.x.size() <= 60) {
             for (size_t i = 0; i < se.x.size() && i < se.y.size(); ++i)
                 if (std::isfinite(se.y[i]))
-                    s << "<circle cx=\"" << num(f.px(se.x[i])) << "\" cy=\"" << num(f.py(se.y[i])) << "\" r=\"2.5\" fill=\""
-                      << colour << "\"/>\n";
+                    s << "<circle cx=\"" << num(f.px(se.x[i])) << "\" cy=\"" << num(f.py(se.y[i]))
+                      << "\" r=\"2.5\" fill=\"" << colour << "\"/>\n";
         }
         double ly = f.top + 14 + 18.0 * static_cast<double>(k);
         s << "<line x1=\"" << o.width - f.right + 10 << "\" y1=\"" << num(ly) << "\" x2=\"" << o.width - f.right + 30
@@ -151,7 +163,7 @@ std::string html_page(const std::string& title, const std::string& body) {
            xml_escape(title) + "</h1>\n" + body + "\n</body>\n</html>\n";
 }
 
-} // namespace crossroads::report
+}  // namespace crossroads::report
 
 namespace crossroads::report {
 
@@ -186,7 +198,7 @@ double scale_length(double metres) {
     return step > 0 ? step : 1;
 }
 
-} // namespace
+}  // namespace
 
 std::string svg_map(const std::vector<MapPath>& paths, const std::vector<MapLabel>& labels, const MapOptions& o) {
     int height = 0;
@@ -224,8 +236,8 @@ std::string svg_map(const std::vector<MapPath>& paths, const std::vector<MapLabe
     }
     double lx = 12, ly = height - 14.0;
     for (const auto& item : o.legend) {
-        s << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly - 4) << "\" x2=\"" << num(lx + 22) << "\" y2=\"" << num(ly - 4)
-          << "\" stroke=\"" << item.stroke << "\" stroke-width=\"" << num(item.width) << "\"";
+        s << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly - 4) << "\" x2=\"" << num(lx + 22) << "\" y2=\""
+          << num(ly - 4) << "\" stroke=\"" << item.stroke << "\" stroke-width=\"" << num(item.width) << "\"";
         if (item.opacity < 1) s << " stroke-opacity=\"" << num(item.opacity) << "\"";
         s << "/>\n<text x=\"" << num(lx + 27) << "\" y=\"" << num(ly) << "\" font-size=\"11\">" << xml_escape(item.text)
           << "</text>\n";
@@ -233,11 +245,11 @@ std::string svg_map(const std::vector<MapPath>& paths, const std::vector<MapLabe
     }
     double metres = scale_length((o.width - 24) / f.scale);
     double bar = metres * f.scale, bx = o.width - 16 - bar;
-    s << "<line x1=\"" << num(bx) << "\" y1=\"" << num(ly - 4) << "\" x2=\"" << num(bx + bar) << "\" y2=\"" << num(ly - 4)
-      << "\" stroke=\"#333\" stroke-width=\"2\"/>\n<text x=\"" << num(bx + bar / 2) << "\" y=\"" << num(ly - 8)
-      << "\" text-anchor=\"middle\" font-size=\"11\">" << tick_label(metres) << " m</text>\n";
+    s << "<line x1=\"" << num(bx) << "\" y1=\"" << num(ly - 4) << "\" x2=\"" << num(bx + bar) << "\" y2=\""
+      << num(ly - 4) << "\" stroke=\"#333\" stroke-width=\"2\"/>\n<text x=\"" << num(bx + bar / 2) << "\" y=\""
+      << num(ly - 8) << "\" text-anchor=\"middle\" font-size=\"11\">" << tick_label(metres) << " m</text>\n";
     s << "</svg>\n";
     return s.str();
 }
 
-} // namespace crossroads::report
+}  // namespace crossroads::report

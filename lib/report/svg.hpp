@@ -48,10 +48,10 @@ using MapPolyline = std::vector<std::pair<double, double>>;
 struct MapPath {
     std::vector<MapPolyline> parts;  // one <path> element, one subpath per part
     std::string stroke = "#bbb";
-    double width = 1;                // px
+    double width = 1;  // px
     double opacity = 1;
     std::string css_class;
-    std::string title;               // tooltip
+    std::string title;  // tooltip
 };
 struct MapLabel {
     double x = 0;
@@ -81,4 +81,4 @@ std::string xml_escape(const std::string& text);
 // A minimal standalone HTML page around `body` (already HTML).
 std::string html_page(const std::string& title, const std::string& body);
 
-} // namespace crossroads::report
+}  // namespace crossroads::report

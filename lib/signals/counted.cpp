@@ -19,8 +19,8 @@ struct Approach {
     double speed = 0;
     std::set<char> turns;  // the movements it has (L T R U; a U-turn follows the left, programs.hpp)
     bool turn_on_edge_l = false, turn_on_edge_r = false;  // the turn leaves from the approach edge
-    LaneCount left, through, right;  // the lane groups' own lanes (Synchro's layout)
-    double flow_l = 0, flow_t = 0, flow_r = 0;  // veh/h, U-turns with the left
+    LaneCount left, through, right;                       // the lane groups' own lanes (Synchro's layout)
+    double flow_l = 0, flow_t = 0, flow_r = 0;            // veh/h, U-turns with the left
 };
 
 double flow(const GroupVolumes& flows, const std::string& column) {
@@ -71,8 +71,10 @@ std::vector<LaneChange> warrant_lanes(Approach& a, int edge_lanes, const Counted
     for (const auto& c : changes) (c.turn == 'L' ? l : r) = c.lanes_after;
     if (l + a.through.lanes + r < edge_lanes) return {};
     for (const auto& c : changes) {
-        if (c.turn == 'L') a.left.lanes = c.lanes_after, a.through.shared &= ~1;
-        else a.right.lanes = c.lanes_after, a.through.shared &= ~2;
+        if (c.turn == 'L')
+            a.left.lanes = c.lanes_after, a.through.shared &= ~1;
+        else
+            a.right.lanes = c.lanes_after, a.through.shared &= ~2;
     }
     return changes;
 }
@@ -175,7 +177,7 @@ double actuated_maxima(const Intersection& webster, double factor, Intersection&
     return cycle;
 }
 
-} // namespace
+}  // namespace
 
 double ite_yellow(double speed, const CountedTimingOptions& o) {
     if (speed <= 0) return 3.0;
@@ -290,8 +292,8 @@ CountedTiming timing_from_counts(const net::Network& net, const std::vector<move
                     for (const net::Connection* c : net.connections_from(e)) signalised = signalised || !c->tl.empty();
         if (!signalised) continue;
         auto flows = volumes.find(site.intersection);
-        CountedSite plan = counted_plan(net, site, classify(net, site), flows == volumes.end() ? GroupVolumes{} : flows->second,
-                                        options);
+        CountedSite plan = counted_plan(net, site, classify(net, site),
+                                        flows == volumes.end() ? GroupVolumes{} : flows->second, options);
         if (plan.webster.over_capacity)
             out.notes.push_back("signals: intersection " + site.intersection + ": the counted flows need " +
                                 report::csv_number(100 * plan.webster.flow_ratio, 0) +
@@ -301,7 +303,8 @@ CountedTiming timing_from_counts(const net::Network& net, const std::vector<move
         std::set<std::string> changed;
         for (const auto& c : plan.lanes) changed.insert(c.approach);
         for (auto it = lanes_only.lane_counts.begin(); it != lanes_only.lane_counts.end();)
-            it = changed.count(it->first.substr(0, it->first.size() - 1)) ? std::next(it) : lanes_only.lane_counts.erase(it);
+            it = changed.count(it->first.substr(0, it->first.size() - 1)) ? std::next(it)
+                                                                          : lanes_only.lane_counts.erase(it);
         out.timing.intersections[plan.plan.id] = plan.plan;
         out.lane_timing.intersections[plan.plan.id] = std::move(lanes_only);
         out.sites.push_back(std::move(plan));
@@ -309,4 +312,4 @@ CountedTiming timing_from_counts(const net::Network& net, const std::vector<move
     return out;
 }
 
-} // namespace crossroads::signals
+}  // namespace crossroads::signals

@@ -40,7 +40,7 @@
 namespace crossroads::signals {
 
 struct CountedTimingOptions {
-    double saturation_per_lane = 1800;  // veh/h of green per lane (HCM base 1900, less for real lanes)
+    double saturation_per_lane = 1800;       // veh/h of green per lane (HCM base 1900, less for real lanes)
     double min_cycle = 40, max_cycle = 150;  // s
     double max_flow_ratio = 0.95;            // Y at or above: the cycle is max_cycle
     double min_green = 7;                    // s (TSTM: 7-10 s for a through phase)
@@ -82,7 +82,7 @@ struct LaneChange {
     char turn = 'L';
     int lanes_before = 0;  // the turn's own lanes in the map
     int lanes_after = 0;
-    double flow = 0;       // veh/h
+    double flow = 0;  // veh/h
     std::string reason;
 };
 
@@ -91,14 +91,14 @@ struct CountedSite {
     std::string junction;
     Intersection plan;  // the timing (id: timing_id(site))
     WebsterCycle webster;
-    double cycle = 0;   // the nominal cycle at MaxGreen
+    double cycle = 0;               // the nominal cycle at MaxGreen
     std::vector<LaneChange> lanes;  // what the warrants add
     std::vector<std::string> notes;
 };
 
 struct CountedTiming {
-    Timing timing;        // one Intersection per signalised counted site
-    Timing lane_timing;   // the same with lane counts only on the approaches the warrants change
+    Timing timing;       // one Intersection per signalised counted site
+    Timing lane_timing;  // the same with lane counts only on the approaches the warrants change
     std::vector<CountedSite> sites;
     std::vector<std::string> notes;  // over-capacity cycles, sites left out
 };
@@ -116,4 +116,4 @@ CountedTiming timing_from_counts(const net::Network& net, const std::vector<move
                                  const SiteVolumes& volumes, const Classifier& classify,
                                  const CountedTimingOptions& options = {});
 
-} // namespace crossroads::signals
+}  // namespace crossroads::signals

@@ -32,18 +32,21 @@ std::map<int, std::vector<RequestLink>> tl_links(const net::Network& net, const 
     return out;
 }
 
-bool is_green(char c) { return c == 'G' || c == 'g' || c == 's'; }
+bool is_green(char c) {
+    return c == 'G' || c == 'g' || c == 's';
+}
 // At run time a lower-case green waits for the foes its response names; 'G' does not.
 bool waits_for(char state, const RequestLink& a, const RequestLink& b) {
     return state != 'G' && a.junction->yields(a.request, b.request);
 }
 
-} // namespace
+}  // namespace
 
 std::string ConflictingGreen::describe() const {
     return "traffic light " + tl + " program " + program + " phase " + std::to_string(phase) + " (" + state +
-           ") gives links " + std::to_string(link_a) + " and " + std::to_string(link_b) + " green together, but at junction " +
-           junction + " they are foes and neither yields: vehicles on them would drive into each other";
+           ") gives links " + std::to_string(link_a) + " and " + std::to_string(link_b) +
+           " green together, but at junction " + junction +
+           " they are foes and neither yields: vehicles on them would drive into each other";
 }
 
 std::vector<ConflictingGreen> conflicting_greens(const net::Network& net, const std::string& tl,
@@ -94,4 +97,4 @@ std::vector<std::string> check_greens(const net::Network& net, const ProgramSet&
     return warnings;
 }
 
-} // namespace crossroads::signals
+}  // namespace crossroads::signals

@@ -17,7 +17,7 @@ struct ConflictingGreen {
     size_t phase = 0;     // index in the program
     std::string state;
     std::string junction;
-    int link_a = -1;      // tl link indices
+    int link_a = -1;  // tl link indices
     int link_b = -1;
     std::string describe() const;
 };
@@ -34,4 +34,4 @@ std::vector<ConflictingGreen> conflicting_greens(const net::Network& net, const 
 // Ours are those of a timing file and those timed from the counts (counted.hpp) alike.
 std::vector<std::string> check_greens(const net::Network& net, const ProgramSet& set);
 
-} // namespace crossroads::signals
+}  // namespace crossroads::signals

@@ -4,12 +4,12 @@
 #include "report/svg.hpp"
 #include "sumo/tools.hpp"
 
+#include <unistd.h>
 #include <algorithm>
 #include <functional>
 #include <optional>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 
 namespace crossroads::signals {
 namespace fs = std::filesystem;
@@ -109,7 +109,7 @@ std::vector<std::pair<int, int>> lane_links(char movement, const std::vector<int
     return out;
 }
 
-} // namespace
+}  // namespace
 
 std::vector<int> split_lanes(int lanes, int exit_lanes, const std::vector<bool>& goes_on) {
     // Equal shares: block i starts at the first exit lane whose centre lies in lane i's share.
@@ -130,7 +130,8 @@ std::vector<int> split_lanes(int lanes, int exit_lanes, const std::vector<bool>&
             int served = 0, distance = 0;
             for (int b = 0; b < lanes; ++b) {
                 bool any = goes_on.empty();
-                for (int t = cut[static_cast<size_t>(b)]; t < cut[static_cast<size_t>(b) + 1] && !any; ++t) any = goes_on[static_cast<size_t>(t)];
+                for (int t = cut[static_cast<size_t>(b)]; t < cut[static_cast<size_t>(b) + 1] && !any; ++t)
+                    any = goes_on[static_cast<size_t>(t)];
                 served += any;
                 distance += std::abs(cut[static_cast<size_t>(b)] - centre[static_cast<size_t>(b)]);
             }
@@ -219,7 +220,8 @@ std::vector<WidenedApproach> exit_stubs(const net::Network& net, const std::vect
             int next_lanes = 0;
             for (const auto* c : net.connections_from(exit_id))
                 if (movement_of(*c) == 'T')
-                    if (const net::Edge* next = net.find_edge(c->to)) next_lanes = std::max(next_lanes, static_cast<int>(next->lanes.size()));
+                    if (const net::Edge* next = net.find_edge(c->to))
+                        next_lanes = std::max(next_lanes, static_cast<int>(next->lanes.size()));
             if (next_lanes < w.through) continue;
             WidenedApproach stub;
             stub.intersection = w.intersection;
@@ -276,8 +278,9 @@ void relink_out_of(Relinking& r, const WidenedApproach& w) {
         if (lanes == w.lanes_of.end() || lanes->second.empty()) continue;
         bool signalised = !c->tl.empty();
         int exit_lanes = r.lanes_after(c->to);
-        for (auto [from_lane, to_lane] : lane_links(m, lanes->second, exit_lanes, r.widened.count(c->to) > 0, signalised,
-                                                    signalised ? r.goes_on(c->to, exit_lanes) : std::vector<bool>{}))
+        for (auto [from_lane, to_lane] :
+             lane_links(m, lanes->second, exit_lanes, r.widened.count(c->to) > 0, signalised,
+                        signalised ? r.goes_on(c->to, exit_lanes) : std::vector<bool>{}))
             r.added.insert({c->from, c->to, from_lane, to_lane});
     }
 }
@@ -302,10 +305,12 @@ void relink_into(Relinking& r, const WidenedApproach& w) {
             for (const auto* c : r.net.connections_from(key.first)) connected.insert(c->from_lane);
             int lanes = static_cast<int>(r.net.find_edge(key.first)->lanes.size());
             for (int lane = 0; lane < lanes; ++lane)
-                if (!connected.count(lane) && r.net.find_edge(key.first)->lanes[static_cast<size_t>(lane)].allows_passenger())
+                if (!connected.count(lane) &&
+                    r.net.find_edge(key.first)->lanes[static_cast<size_t>(lane)].allows_passenger())
                     lane_set.insert(lane);
         }
-        for (auto [from_lane, to_lane] : lane_links(key.second, {lane_set.begin(), lane_set.end()}, w.lanes_after, true, false, {}))
+        for (auto [from_lane, to_lane] :
+             lane_links(key.second, {lane_set.begin(), lane_set.end()}, w.lanes_after, true, false, {}))
             r.added.insert({key.first, w.edge, from_lane, to_lane});
     }
 }
@@ -344,7 +349,7 @@ std::string connections_xml(const Relinking& r) {
     return con.str();
 }
 
-} // namespace
+}  // namespace
 
 LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
                              const Timing& timing, const Classifier& classify) {
@@ -404,7 +409,8 @@ void apply_lane_plan(const net::Network& net, const LanePlan& plan, const fs::pa
     try {
         write_file_atomic(edges, patch.edges_xml);
         write_file_atomic(connections, patch.connections_xml);
-        rewrite_network(net.path(), {"--edge-files", edges.string(), "--connection-files", connections.string()}, out_net);
+        rewrite_network(net.path(), {"--edge-files", edges.string(), "--connection-files", connections.string()},
+                        out_net);
     } catch (...) {
         clean();
         throw;
@@ -412,4 +418,4 @@ void apply_lane_plan(const net::Network& net, const LanePlan& plan, const fs::pa
     clean();
 }
 
-} // namespace crossroads::signals
+}  // namespace crossroads::signals

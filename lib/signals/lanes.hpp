@@ -12,13 +12,13 @@
 // lanes, the left-turn lanes. A turn without lanes of its own uses the through lane beside it
 // (Shared), or the outermost lane when there is no through lane; a U-turn uses the leftmost.
 // Through lanes spread evenly over the exit edge's lanes, each lane onto the exit lanes under its
-// share of the width (2 onto 5: 0 -> 0-2, 1 -> 2-4; 3 onto 2: 0 -> 0, 1 -> 0 and 1, 2 -> 1); left turns go onto the exit's left lanes, right turns onto its right
-// lanes. Through a signalised junction lanes fanning out onto at least as many exit lanes share
-// none (split_lanes): both links would be 'G', and SUMO lets two 'G' streams meet on one lane. Onto a widened edge (the connections into it are rebuilt too) every movement spreads
-// over all its lanes, because a vehicle has no room to change lanes on the short approach edges
-// OSM leaves between junctions: it must reach the lane of its next turn at the junction before.
-// An approach with as many lanes as the timing is laid out anew (its connections out, not its
-// lanes) only where the timing gives a movement more lanes than the map's connections do
+// share of the width (2 onto 5: 0 -> 0-2, 1 -> 2-4; 3 onto 2: 0 -> 0, 1 -> 0 and 1, 2 -> 1); left turns go onto the
+// exit's left lanes, right turns onto its right lanes. Through a signalised junction lanes fanning out onto at least as
+// many exit lanes share none (split_lanes): both links would be 'G', and SUMO lets two 'G' streams meet on one lane.
+// Onto a widened edge (the connections into it are rebuilt too) every movement spreads over all its lanes, because a
+// vehicle has no room to change lanes on the short approach edges OSM leaves between junctions: it must reach the lane
+// of its next turn at the junction before. An approach with as many lanes as the timing is laid out anew (its
+// connections out, not its lanes) only where the timing gives a movement more lanes than the map's connections do
 // (Chattanooga 0413 southbound: the off-ramp's left turn on the left lane and the shared
 // through/left lane in the timing, on the left lane alone in the map); otherwise it is left as
 // the map has it.
@@ -57,7 +57,7 @@ struct WidenedApproach {
     int right = 0;
     // The lanes (0 = rightmost) each movement of the approach may use: 'L', 'T', 'R', 'U'.
     std::map<char, std::vector<int>> lanes_of;
-    Origin origin;  // the Lanes row
+    Origin origin;           // the Lanes row
     bool exit_stub = false;  // the exit stub of the approach `approach` names (see above)
     bool relaid = false;     // as many lanes as before, laid out anew (see above)
 };
@@ -106,4 +106,4 @@ void rewrite_network(const std::filesystem::path& in_net, const std::vector<std:
 // `out_net` may be net.path() itself.
 void apply_lane_plan(const net::Network& net, const LanePlan& plan, const std::filesystem::path& out_net);
 
-} // namespace crossroads::signals
+}  // namespace crossroads::signals

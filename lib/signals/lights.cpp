@@ -31,7 +31,7 @@ std::string join(const std::vector<std::string>& list) {
     return out;
 }
 
-} // namespace
+}  // namespace
 
 std::vector<std::string> untimed_lights(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
                                         const Timing& timing) {
@@ -58,7 +58,8 @@ std::vector<ForeignProgram> foreign_programs(const net::Network& net) {
     return out;
 }
 
-std::vector<std::string> right_on_red_junctions(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
+std::vector<std::string> right_on_red_junctions(const net::Network& net,
+                                                const std::vector<movements::SiteJunction>& sites,
                                                 const Timing* timing) {
     std::vector<std::string> out;
     for (const auto& site : sites) {
@@ -66,9 +67,10 @@ std::vector<std::string> right_on_red_junctions(const net::Network& net, const s
         if (timing) {
             const Intersection* in = timing->find(timing_id(site));
             if (!in) continue;
-            bool rtor = std::any_of(in->allow_rtor.begin(), in->allow_rtor.end(), [](const auto& e) { return e.second; }) ||
-                        std::any_of(in->lane_groups.begin(), in->lane_groups.end(),
-                                    [](const LaneGroup& g) { return g.allow_rtor; });
+            bool rtor =
+                std::any_of(in->allow_rtor.begin(), in->allow_rtor.end(), [](const auto& e) { return e.second; }) ||
+                std::any_of(in->lane_groups.begin(), in->lane_groups.end(),
+                            [](const LaneGroup& g) { return g.allow_rtor; });
             if (!rtor) continue;
         }
         out.push_back(site.junction);
@@ -106,4 +108,4 @@ void relight(const net::Network& net, const std::vector<std::string>& signalise,
     fs::remove(nodes);
 }
 
-} // namespace crossroads::signals
+}  // namespace crossroads::signals

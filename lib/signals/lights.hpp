@@ -46,7 +46,8 @@ void relight(const net::Network& net, const std::vector<std::string>& signalise,
 // our programs is safe there and stays. The junctions of the sites whose timing lets a right
 // turn go on red (`timing`; null: timed from the counts, where every right turn may), that a
 // light controls.
-std::vector<std::string> right_on_red_junctions(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
+std::vector<std::string> right_on_red_junctions(const net::Network& net,
+                                                const std::vector<movements::SiteJunction>& sites,
                                                 const Timing* timing);
 
-} // namespace crossroads::signals
+}  // namespace crossroads::signals

@@ -18,14 +18,14 @@ namespace {
 
 // What one link of the light does: the timed movements it belongs to.
 struct LinkPlan {
-    std::vector<const LaneGroup*> own;     // lane groups of the movements the link carries
-    const LaneGroup* followed = nullptr;   // the group it follows when it has none of its own
-    std::string follow_name;               // the movement it stands for when following
-    bool follow_fully = false;             // a right turn in the through's group takes its G too
-    bool allow_rtor = false;               // Allow RTOR of its own column (right turns)
+    std::vector<const LaneGroup*> own;    // lane groups of the movements the link carries
+    const LaneGroup* followed = nullptr;  // the group it follows when it has none of its own
+    std::string follow_name;              // the movement it stands for when following
+    bool follow_fully = false;            // a right turn in the through's group takes its G too
+    bool allow_rtor = false;              // Allow RTOR of its own column (right turns)
     char turn = 'T';
     bool through = false;
-    std::string lane;                      // the incoming lane (for max-gap)
+    std::string lane;  // the incoming lane (for max-gap)
 };
 
 struct Stage {
@@ -68,8 +68,10 @@ char green_state(const LinkPlan& link, const std::vector<int>& running, bool rto
         if (serves(g->permitted_phases)) state = 'g';
     }
     if (state == 'r' && link.followed) {
-        if (serves(link.followed->protected_phases)) state = link.follow_fully ? 'G' : 'g';
-        else if (serves(link.followed->permitted_phases)) state = 'g';
+        if (serves(link.followed->protected_phases))
+            state = link.follow_fully ? 'G' : 'g';
+        else if (serves(link.followed->permitted_phases))
+            state = 'g';
     }
     if (state == 'r' && rtor_option && link.turn == 'R') {
         bool rtor = link.allow_rtor ||
@@ -79,13 +81,15 @@ char green_state(const LinkPlan& link, const std::vector<int>& running, bool rto
     return state;
 }
 
-bool is_green(char c) { return c == 'G' || c == 'g'; }
+bool is_green(char c) {
+    return c == 'G' || c == 'g';
+}
 
 // The junction's own link order (incoming lanes in incLanes order, each lane's connections in
 // file order). For a light of one junction netconvert numbers the tl links the same way; only
 // then are the junction's <request> foes valid for tl link indices.
 std::optional<std::map<int, int>> request_index(const net::Network& net, const net::Junction& junction,
-                                               const std::string& tl) {
+                                                const std::string& tl) {
     std::map<int, int> out;
     int k = 0;
     for (const auto& lane_id : junction.incoming_lanes) {
@@ -118,20 +122,20 @@ struct SiteBuild {
     const BuildOptions& options;
     std::vector<std::string>& warnings;
     std::string signal_id;
-    const Intersection* in = nullptr;           // the site's timing
-    std::set<std::string> group;                // the junctions of the site
-    std::string tl;                             // the one light that controls them
+    const Intersection* in = nullptr;  // the site's timing
+    std::set<std::string> group;       // the junctions of the site
+    std::string tl;                    // the one light that controls them
     int n_links = 0;
     std::map<int, const net::Connection*> links;  // tl link index -> its (first) connection
-    std::vector<LinkPlan> plan;                 // per tl link
-    std::vector<bool> covered;                  // per tl link: some movement uses it
+    std::vector<LinkPlan> plan;                   // per tl link
+    std::vector<bool> covered;                    // per tl link: some movement uses it
     std::map<std::string, std::string> approach_of_edge;
-    const net::Junction* single = nullptr;      // the one junction the light controls, if so
-    std::optional<std::map<int, int>> requests; // set when `single`'s foes hold for tl links
+    const net::Junction* single = nullptr;       // the one junction the light controls, if so
+    std::optional<std::map<int, int>> requests;  // set when `single`'s foes hold for tl links
     std::vector<Stage> stages;
-    size_t start = 0;                           // the stage Synchro's offset refers to
-    std::vector<std::string> states;            // per stage, its green state
-    std::vector<std::string> notes;             // timing notes, warned about after the cycle
+    size_t start = 0;                 // the stage Synchro's offset refers to
+    std::vector<std::string> states;  // per stage, its green state
+    std::vector<std::string> notes;   // timing notes, warned about after the cycle
 };
 
 std::string comma_list(const std::set<std::string>& names) {
@@ -154,7 +158,8 @@ KeepReason resolve_light(SiteBuild& b, const Timing& timing, const std::set<std:
             for (const net::Connection* c : b.net.connections_from(e))
                 if (!c->tl.empty()) tls.insert(c->tl);
     }
-    if (tls.empty()) return std::string("no traffic light controls the junction in the network (it is not signalised there)");
+    if (tls.empty())
+        return std::string("no traffic light controls the junction in the network (it is not signalised there)");
     if (tls.size() > 1) return "its links belong to several traffic lights (" + comma_list(tls) + ")";
     b.tl = *tls.begin();
     if (programmed_tls.count(b.tl)) return "traffic light " + b.tl + " already got a program from another site";
@@ -248,7 +253,8 @@ KeepReason plan_movement_links(SiteBuild& b, const Classifier& classify) {
     std::vector<movements::MappedMovement> moves = classify(b.net, b.site);
     b.plan.assign(static_cast<size_t>(b.n_links), LinkPlan{});
     b.covered.assign(static_cast<size_t>(b.n_links), false);
-    for (auto [index, c] : b.links) b.plan[static_cast<size_t>(index)].lane = c->from + "_" + std::to_string(c->from_lane);
+    for (auto [index, c] : b.links)
+        b.plan[static_cast<size_t>(index)].lane = c->from + "_" + std::to_string(c->from_lane);
     std::set<std::string> matched_groups;
     std::vector<std::string> untimed;
     int timed_links = 0;
@@ -423,8 +429,8 @@ void keep_cycle(SiteBuild& b) {
         }
     }
     if (std::fabs(total - tp.cycle) > 0.05) {
-        bool has_reference = std::any_of(b.stages.begin(), b.stages.end(),
-                                         [&](const Stage& s) { return holds_reference_phase(s, tp); });
+        bool has_reference =
+            std::any_of(b.stages.begin(), b.stages.end(), [&](const Stage& s) { return holds_reference_phase(s, tp); });
         Stage& absorb = has_reference ? b.stages[b.start] : b.stages.back();
         double green = absorb.green + tp.cycle - total;
         b.notes.push_back("the splits add up to " + format_seconds(total) + " s, the cycle is " +
@@ -478,7 +484,8 @@ void drop_unseen_rtor(const SiteBuild& b, std::string& state) {
 std::string stage_state(const SiteBuild& b, const Stage& s) {
     std::string state(static_cast<size_t>(b.n_links), 'r');
     for (int i = 0; i < b.n_links; ++i)
-        state[static_cast<size_t>(i)] = green_state(b.plan[static_cast<size_t>(i)], s.phases, b.options.right_turn_on_red);
+        state[static_cast<size_t>(i)] =
+            green_state(b.plan[static_cast<size_t>(i)], s.phases, b.options.right_turn_on_red);
     if (b.requests) {
         yield_to_foes(b, state);
         drop_unseen_rtor(b, state);
@@ -641,7 +648,7 @@ KeepReason build_site_program(SiteBuild& b, const Timing& timing, const Classifi
     return std::nullopt;
 }
 
-} // namespace
+}  // namespace
 
 double TlProgram::total_duration() const {
     return std::accumulate(phases.begin(), phases.end(), 0.0,
@@ -687,7 +694,8 @@ std::string to_xml(const ProgramSet& set) {
             << ", junction " << xml_escape(p.junction) << ": cycle " << format_seconds(p.cycle) << " s, offset "
             << format_seconds(p.offset) << " s. Links:";
         for (const auto& l : p.links)
-            out << " " << l.link_index << "=" << (l.movement.empty() ? "-" : xml_escape(l.movement)) << (l.follows ? "*" : "");
+            out << " " << l.link_index << "=" << (l.movement.empty() ? "-" : xml_escape(l.movement))
+                << (l.follows ? "*" : "");
         out << " (* follows that movement) -->\n";
         out << "    <tlLogic id=\"" << xml_escape(p.tl_id) << "\" type=\"actuated\" programID=\""
             << xml_escape(p.program_id) << "\" offset=\"" << format_seconds(p.offset) << "\">\n";
@@ -695,8 +703,8 @@ std::string to_xml(const ProgramSet& set) {
             out << "        <param key=\"" << xml_escape(key) << "\" value=\"" << xml_escape(value) << "\"/>\n";
         for (const auto& ph : p.phases) {
             out << "        <phase duration=\"" << format_seconds(ph.duration) << "\" minDur=\""
-                << format_seconds(ph.min_duration) << "\" maxDur=\"" << format_seconds(ph.max_duration)
-                << "\" state=\"" << ph.state << "\" name=\"" << xml_escape(ph.name) << "\"/>\n";
+                << format_seconds(ph.min_duration) << "\" maxDur=\"" << format_seconds(ph.max_duration) << "\" state=\""
+                << ph.state << "\" name=\"" << xml_escape(ph.name) << "\"/>\n";
         }
         out << "    </tlLogic>\n";
     }
@@ -704,6 +712,8 @@ std::string to_xml(const ProgramSet& set) {
     return out.str();
 }
 
-void write_tls(const ProgramSet& set, const fs::path& path) { write_file_atomic(path, to_xml(set)); }
+void write_tls(const ProgramSet& set, const fs::path& path) {
+    write_file_atomic(path, to_xml(set));
+}
 
-} // namespace crossroads::signals
+}  // namespace crossroads::signals

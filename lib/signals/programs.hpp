@@ -76,8 +76,8 @@ struct ProgramPhase {
     double min_duration = 0;
     double max_duration = 0;
     std::string state;
-    std::string name;           // "1+5", "1+5 yellow", "1+5 all-red"
-    std::vector<int> nema;      // the Synchro phases that are green (empty for clearance steps)
+    std::string name;       // "1+5", "1+5 yellow", "1+5 all-red"
+    std::vector<int> nema;  // the Synchro phases that are green (empty for clearance steps)
     bool green() const { return !nema.empty(); }
 };
 
@@ -115,7 +115,7 @@ struct ProgramSet {
     std::vector<TlProgram> programs;
     std::vector<KeptProgram> kept;
     std::vector<std::string> warnings;
-    std::string source;  // the timing file, for the header comment
+    std::string source;                     // the timing file, for the header comment
     std::string made_from = "UTDF timing";  // what the programs were made from, for the header comment
 };
 
@@ -131,4 +131,4 @@ std::string to_xml(const ProgramSet& set);
 // Writes it atomically (ScenarioPaths::tls() in a scenario).
 void write_tls(const ProgramSet& set, const std::filesystem::path& path);
 
-} // namespace crossroads::signals
+}  // namespace crossroads::signals

@@ -70,7 +70,7 @@ Rings rings_of(const Intersection& in, std::map<int, double>& ratio) {
     return rings;
 }
 
-} // namespace
+}  // namespace
 
 CriticalPath critical_path(const Intersection& in, const GroupVolumes& volumes, const ResplitOptions& options) {
     auto ratio = phase_ratios(in, volumes, options);
@@ -105,7 +105,8 @@ Intersection resplit(const Intersection& in, const GroupVolumes& volumes, const 
     }
     double spare = in.plan.cycle - minimum_cycle;
     if (total_ratio <= 0 || spare <= 0) {
-        notes.push_back(where + (total_ratio <= 0 ? "no counted flow on its phases" : "its minimum greens fill the cycle") +
+        notes.push_back(where +
+                        (total_ratio <= 0 ? "no counted flow on its phases" : "its minimum greens fill the cycle") +
                         "; the plan's splits are kept");
         return in;
     }
@@ -129,4 +130,4 @@ Intersection resplit(const Intersection& in, const GroupVolumes& volumes, const 
     return out;
 }
 
-} // namespace crossroads::signals
+}  // namespace crossroads::signals

@@ -48,4 +48,4 @@ CriticalPath critical_path(const Intersection& in, const GroupVolumes& volumes, 
 Intersection resplit(const Intersection& in, const GroupVolumes& volumes, const ResplitOptions& options,
                      std::vector<std::string>& notes);
 
-} // namespace crossroads::signals
+}  // namespace crossroads::signals

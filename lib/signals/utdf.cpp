@@ -1,9 +1,9 @@
 #include "signals/utdf.hpp"
 
 #include "core/errors.hpp"
-#include "core/quote.hpp"
 #include "core/file_kind.hpp"
 #include "core/output.hpp"
+#include "core/quote.hpp"
 #include "core/text.hpp"
 #include "report/csv.hpp"
 
@@ -76,8 +76,8 @@ void read_sections(const fs::path& path, const std::string& default_section, std
         if (first.size() >= 2 && first.front() == '[' && first.back() == ']') {
             current = section_key(first.substr(1, first.size() - 2));
             if (out.count(current) && !out[current].header.empty())
-                throw InputError(path.string(), line_number, "", "section [" + first.substr(1, first.size() - 2) +
-                                                                     "] appears twice");
+                throw InputError(path.string(), line_number, "",
+                                 "section [" + first.substr(1, first.size() - 2) + "] appears twice");
             section = &out[current];
             section->file = path.string();
             section->line = line_number;
@@ -158,7 +158,9 @@ void read_lane_geometry(const Section& s, const Row& row, const std::string& key
         const std::string& column = s.header[c];
         if (key == "storage" || key == "idealflow") {
             double value = number(s, row, c, row.at(0));
-            if (value < 0) throw InputError(s.file, row.line, column, row.at(0) + " must not be negative, not " + quoted_value(text));
+            if (value < 0)
+                throw InputError(s.file, row.line, column,
+                                 row.at(0) + " must not be negative, not " + quoted_value(text));
             (key == "storage" ? count.storage_ft : count.ideal_flow) = value;
             continue;
         }
@@ -166,7 +168,8 @@ void read_lane_geometry(const Section& s, const Row& row, const std::string& key
         long most = key == "shared" ? 3 : 8;
         if (!value || *value < 0 || *value > most)
             throw InputError(s.file, row.line, column,
-                             row.at(0) + " must be a whole number from 0 to " + std::to_string(most) + ", not " + quoted_value(text));
+                             row.at(0) + " must be a whole number from 0 to " + std::to_string(most) + ", not " +
+                                 quoted_value(text));
         int v = static_cast<int>(*value);
         if (key == "lanes") {
             count.lanes = v;
@@ -220,7 +223,8 @@ void read_lanes(const Section& s, Timing& timing, std::map<std::string, long>& f
             group.turn = col->second.second;
             if (is_rtor) {
                 if (!value || (*value != 0 && *value != 1))
-                    throw InputError(s.file, row.line, s.header[c], "Allow RTOR must be 0 or 1, not " + quoted_value(text));
+                    throw InputError(s.file, row.line, s.header[c],
+                                     "Allow RTOR must be 0 or 1, not " + quoted_value(text));
                 group.allow_rtor = *value == 1;
                 continue;
             }
@@ -263,8 +267,9 @@ void read_phases(const Section& s, Timing& timing) {
                 if (text.empty()) continue;
                 auto brp = parse_integer(text);
                 if (!brp || *brp < 111 || *brp > 999 || (*brp / 10) % 10 == 0 || *brp % 10 == 0)
-                    throw InputError(s.file, row.line, s.header[c],
-                                     "BRP must be three digits: barrier, ring, position (e.g. 112), not " + quoted_value(text));
+                    throw InputError(
+                        s.file, row.line, s.header[c],
+                        "BRP must be three digits: barrier, ring, position (e.g. 112), not " + quoted_value(text));
                 p.barrier = static_cast<int>(*brp / 100);
                 p.ring = static_cast<int>((*brp / 10) % 10);
                 p.position = static_cast<int>(*brp % 10);
@@ -332,7 +337,7 @@ void read_timeplans(const Section& s, Timing& timing) {
     }
 }
 
-} // namespace
+}  // namespace
 
 const LaneGroup* Intersection::find_group(const std::string& approach, char turn) const {
     for (const auto& g : lane_groups)
@@ -354,30 +359,71 @@ const Intersection* Timing::find(const std::string& id) const {
     return it == intersections.end() ? nullptr : &it->second;
 }
 
-Timing read_utdf(const fs::path& path) {
+namespace {
+
+// The UTDF sections of `path`: one combined file, or a folder of the separate files (names as
+// Synchro writes them, any case); each file read goes into timing.files.
+std::map<std::string, Section> read_utdf_sections(const fs::path& path, Timing& timing) {
     std::map<std::string, Section> sections;
-    Timing timing;
-    if (fs::is_directory(path)) {
-        // The separate UTDF files; names as Synchro writes them, any case.
-        for (const auto& entry : fs::directory_iterator(path)) {
-            if (!entry.is_regular_file()) continue;
-            std::string name = to_lower(entry.path().filename().string());
-            std::string key;
-            if (name == "lanes.csv") key = "lanes";
-            else if (name == "phases.csv") key = "phases";
-            else if (name == "timing.csv" || name == "timeplans.csv") key = "timeplans";
-            if (key.empty()) continue;
-            if (sections.count(key))
-                throw InputError(entry.path().string(), "both Timing.csv and Timeplans.csv are present; keep one");
-            read_sections(entry.path(), key, sections);
-            timing.files.push_back(entry.path());
-        }
-        std::sort(timing.files.begin(), timing.files.end());
-    } else {
+    if (!fs::is_directory(path)) {
         if (!fs::exists(path)) throw InputError(path.string(), "cannot open the signal timing file");
         read_sections(path, "", sections);
         timing.files.push_back(path);
+        return sections;
     }
+    for (const auto& entry : fs::directory_iterator(path)) {
+        if (!entry.is_regular_file()) continue;
+        std::string name = to_lower(entry.path().filename().string());
+        std::string key;
+        if (name == "lanes.csv")
+            key = "lanes";
+        else if (name == "phases.csv")
+            key = "phases";
+        else if (name == "timing.csv" || name == "timeplans.csv")
+            key = "timeplans";
+        if (key.empty()) continue;
+        if (sections.count(key))
+            throw InputError(entry.path().string(), "both Timing.csv and Timeplans.csv are present; keep one");
+        read_sections(entry.path(), key, sections);
+        timing.files.push_back(entry.path());
+    }
+    std::sort(timing.files.begin(), timing.files.end());
+    return sections;
+}
+
+// Every phase a lane group of `in` names has a BRP and a MaxGreen, and no two share a BRP.
+void check_phases(const Intersection& in) {
+    std::map<std::tuple<int, int, int>, int> brp_seen;
+    for (int n : in.used_phases()) {
+        auto p = in.phases.find(n);
+        for (const auto& g : in.lane_groups) {
+            bool names = std::count(g.protected_phases.begin(), g.protected_phases.end(), n) ||
+                         std::count(g.permitted_phases.begin(), g.permitted_phases.end(), n);
+            if (!names) continue;
+            if (p == in.phases.end())
+                throw InputError(g.origin.file, g.origin.line, g.name(),
+                                 "INTID " + in.id + ": phase " + std::to_string(n) + " has no BRP in [Phases]");
+            if (p->second.max_green <= 0)
+                throw InputError(p->second.origin.file, p->second.origin.line, "D" + std::to_string(n),
+                                 "INTID " + in.id + ": phase " + std::to_string(n) + " serves " + g.name() +
+                                     " but its MaxGreen is 0");
+            break;
+        }
+        const PhaseTiming& t = p->second;
+        auto key = std::make_tuple(t.barrier, t.ring, t.position);
+        auto [seen, fresh] = brp_seen.emplace(key, n);
+        if (!fresh)
+            throw InputError(t.origin.file, t.origin.line, "D" + std::to_string(n),
+                             "INTID " + in.id + ": phases " + std::to_string(seen->second) + " and " +
+                                 std::to_string(n) + " have the same BRP");
+    }
+}
+
+}  // namespace
+
+Timing read_utdf(const fs::path& path) {
+    Timing timing;
+    std::map<std::string, Section> sections = read_utdf_sections(path, timing);
     std::string where = path.string();
     const Section& lanes = require(sections, "lanes", where, "[Lanes]");
     const Section& phases = require(sections, "phases", where, "[Phases]");
@@ -399,35 +445,14 @@ Timing read_utdf(const fs::path& path) {
             continue;
         }
         if (in.lane_groups.empty())
-            throw InputError(lanes.file, lane_line->second, "Phase1", "INTID " + in.id + ": no lane group names a phase");
+            throw InputError(lanes.file, lane_line->second, "Phase1",
+                             "INTID " + in.id + ": no lane group names a phase");
         if (in.phases.empty())
-            throw InputError(phases.file, phases.header_line, "BRP", "INTID " + in.id + " has no [Phases] rows with a BRP");
+            throw InputError(phases.file, phases.header_line, "BRP",
+                             "INTID " + in.id + " has no [Phases] rows with a BRP");
         if (in.plan.cycle <= 0)
             throw InputError(plans.file, plans.header_line, "Cycle Length", "INTID " + in.id + " has no Cycle Length");
-        std::map<std::tuple<int, int, int>, int> brp_seen;
-        for (int n : in.used_phases()) {
-            auto p = in.phases.find(n);
-            for (const auto& g : in.lane_groups) {
-                bool names = std::count(g.protected_phases.begin(), g.protected_phases.end(), n) ||
-                             std::count(g.permitted_phases.begin(), g.permitted_phases.end(), n);
-                if (!names) continue;
-                if (p == in.phases.end())
-                    throw InputError(g.origin.file, g.origin.line, g.name(),
-                                     "INTID " + in.id + ": phase " + std::to_string(n) + " has no BRP in [Phases]");
-                if (p->second.max_green <= 0)
-                    throw InputError(p->second.origin.file, p->second.origin.line, "D" + std::to_string(n),
-                                     "INTID " + in.id + ": phase " + std::to_string(n) + " serves " + g.name() +
-                                         " but its MaxGreen is 0");
-                break;
-            }
-            const PhaseTiming& t = p->second;
-            auto key = std::make_tuple(t.barrier, t.ring, t.position);
-            auto [seen, fresh] = brp_seen.emplace(key, n);
-            if (!fresh)
-                throw InputError(t.origin.file, t.origin.line, "D" + std::to_string(n),
-                                 "INTID " + in.id + ": phases " + std::to_string(seen->second) + " and " +
-                                     std::to_string(n) + " have the same BRP");
-        }
+        check_phases(in);
         ++it;
     }
     if (timing.intersections.empty()) throw InputError(where, "the timing file describes no intersection");
@@ -445,4 +470,4 @@ double Timing::ideal_flow() const {
     return n % 2 ? flows[n / 2] : (flows[n / 2 - 1] + flows[n / 2]) / 2;
 }
 
-} // namespace crossroads::signals
+}  // namespace crossroads::signals

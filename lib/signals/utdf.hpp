@@ -33,10 +33,10 @@ struct LaneGroup {
 struct LaneCount {
     int lanes = 0;
     int shared = 0;
-    double storage_ft = 0;   // length of a turn pocket (Storage), 0 when the lanes run through
-    int storage_lanes = 0;   // how many of the lanes are pocket lanes (StLanes)
-    double ideal_flow = 0;   // IdealFlow: saturation flow per lane under ideal conditions (veh/h), 0 when not given
-    Origin origin;           // the Lanes row
+    double storage_ft = 0;  // length of a turn pocket (Storage), 0 when the lanes run through
+    int storage_lanes = 0;  // how many of the lanes are pocket lanes (StLanes)
+    double ideal_flow = 0;  // IdealFlow: saturation flow per lane under ideal conditions (veh/h), 0 when not given
+    Origin origin;          // the Lanes row
 };
 
 // One NEMA phase D1..D8 of [Phases].
@@ -53,30 +53,30 @@ struct PhaseTiming {
     int recall = 0;  // 0 none, 1 minimum, 2 maximum, 3 pedestrian (UTDF codes)
     double walk = 0;
     double dont_walk = 0;
-    Origin origin;   // the BRP row
+    Origin origin;  // the BRP row
     // The phase's share of the cycle in Synchro: green plus its clearance.
     double split() const { return max_green + yellow + all_red; }
 };
 
 struct TimingPlan {
-    int control_type = 3;      // 0 pretimed, 1 actuated-uncoordinated, 2 semi-actuated, 3 actuated-coordinated
-    double cycle = 0;          // s
-    double offset = 0;         // s
-    int referenced_to = 0;     // what the offset refers to (UTDF code, kept for the record)
+    int control_type = 3;               // 0 pretimed, 1 actuated-uncoordinated, 2 semi-actuated, 3 actuated-coordinated
+    double cycle = 0;                   // s
+    double offset = 0;                  // s
+    int referenced_to = 0;              // what the offset refers to (UTDF code, kept for the record)
     std::vector<int> reference_phases;  // "206" = phases 2 and 6, the coordinated phases
-    Origin origin;             // the Cycle Length row
+    Origin origin;                      // the Cycle Length row
 };
 
 struct Intersection {
-    std::string id;  // INTID
-    std::vector<LaneGroup> lane_groups;     // only the groups that some phase serves
+    std::string id;                      // INTID
+    std::vector<LaneGroup> lane_groups;  // only the groups that some phase serves
     // Allow RTOR of every right-turn column, also of those without a phase of their own (a
     // right turn sharing the through lane group, which Synchro writes with empty phases).
     std::map<std::string, bool> allow_rtor;  // "EBR" -> 1/0
     // The Lanes, Shared, Storage and StLanes rows by column ("WBT"), for every column that has a
     // Lanes value.
     std::map<std::string, LaneCount> lane_counts;
-    std::map<int, PhaseTiming> phases;      // by phase number, only phases with a BRP
+    std::map<int, PhaseTiming> phases;  // by phase number, only phases with a BRP
     TimingPlan plan;
     const LaneGroup* find_group(const std::string& approach, char turn) const;
     // The phases some lane group refers to, in number order.
@@ -84,7 +84,7 @@ struct Intersection {
 };
 
 struct Timing {
-    std::vector<std::filesystem::path> files;  // what was read
+    std::vector<std::filesystem::path> files;           // what was read
     std::map<std::string, Intersection> intersections;  // by INTID
     std::vector<std::string> warnings;
     const Intersection* find(const std::string& id) const;
@@ -98,4 +98,4 @@ struct Timing {
 // not define, an intersection without a cycle length.
 Timing read_utdf(const std::filesystem::path& path);
 
-} // namespace crossroads::signals
+}  // namespace crossroads::signals

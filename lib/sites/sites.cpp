@@ -32,11 +32,15 @@ const std::vector<counts::ColumnSpec>& column_specs() {
     return specs;
 }
 
-std::string fmt(double value, int decimals) { return report::csv_number(value, decimals); }
+std::string fmt(double value, int decimals) {
+    return report::csv_number(value, decimals);
+}
 
-std::string place(const net::Network& net) { return "the network " + net.path().string(); }
+std::string place(const net::Network& net) {
+    return "the network " + net.path().string();
+}
 
-} // namespace
+}  // namespace
 
 const Site* SitesFile::find(const std::string& intersection) const {
     for (const auto& s : sites)
@@ -44,16 +48,17 @@ const Site* SitesFile::find(const std::string& intersection) const {
     return nullptr;
 }
 
-SitesFile read_sites(const fs::path& path) {
-    counts::CsvFile csv(path);
+namespace {
+
+// The header must name an intersection column and a way to locate it; a misspelt column name is
+// an error when the column it resembles is absent (else the file's locator or signal id would be
+// silently ignored); other extra columns are ignored.
+void check_sites_header(const counts::CsvFile& csv, const counts::HeaderColumns& columns) {
     const std::string& file = csv.file();
-    counts::HeaderColumns columns = counts::match_header(csv, column_specs());
     const std::vector<int>& index = columns.index;
     std::vector<std::string> unknown;
     for (size_t i : columns.unknown) unknown.push_back(csv.header()[i]);
     auto has = [&](Column c) { return index[c] >= 0; };
-    // A misspelt column name is an error when the column it resembles is absent (else the
-    // file's locator or signal id would be silently ignored); other extra columns are ignored.
     // Where the file still locates its sites, only near-certain misspellings count (one edit, two
     // for long names), so that e.g. a "notes" column is not taken for "node".
     bool locates = has(c_intersection) && (has(c_junction) || has(c_osm_node) || (has(c_lat) && has(c_lon)));
@@ -64,18 +69,32 @@ SitesFile read_sites(const fs::path& path) {
             std::string near = counts::closest_name(u, spec.names);
             if (near.empty() || (locates && counts::edit_distance(u, near) > (near.size() > 8 ? 2u : 1u))) continue;
             throw InputError(file, csv.header_line(), spec.canonical,
-                             "unknown column '" + u + "': did you mean '" + near + "'? (a sites file has "
-                             "intersection and junction, or osm_node, or lat and lon; optional signal_id, name)");
+                             "unknown column '" + u + "': did you mean '" + near +
+                                 "'? (a sites file has "
+                                 "intersection and junction, or osm_node, or lat and lon; optional signal_id, name)");
         }
     if (!has(c_intersection))
-        throw InputError(file, csv.header_line(), "intersection",
-                         "missing column 'intersection' (accepted names: intersection, intersection_id, site, site_id)");
+        throw InputError(
+            file, csv.header_line(), "intersection",
+            "missing column 'intersection' (accepted names: intersection, intersection_id, site, site_id)");
     if (has(c_lat) != has(c_lon))
-        throw InputError(file, csv.header_line(), has(c_lat) ? "lon" : "lat", "positions need both a lat and a lon column");
+        throw InputError(file, csv.header_line(), has(c_lat) ? "lon" : "lat",
+                         "positions need both a lat and a lon column");
     if (!has(c_junction) && !has(c_osm_node) && !has(c_lat))
         throw InputError(file, csv.header_line(), "junction",
                          "missing a locating column: give junction (a SUMO junction id), osm_node (an OSM node id) or "
                          "lat and lon (WGS 84)");
+}
+
+}  // namespace
+
+SitesFile read_sites(const fs::path& path) {
+    counts::CsvFile csv(path);
+    const std::string& file = csv.file();
+    counts::HeaderColumns columns = counts::match_header(csv, column_specs());
+    const std::vector<int>& index = columns.index;
+    auto has = [&](Column c) { return index[c] >= 0; };
+    check_sites_header(csv, columns);
 
     SitesFile out;
     out.source = file;
@@ -89,8 +108,9 @@ SitesFile read_sites(const fs::path& path) {
     while (csv.next(fields)) {
         long line = csv.line();
         if (fields.size() != csv.header().size())
-            throw InputError(file, line, "", "the row has " + std::to_string(fields.size()) + " fields, the header " +
-                                                 std::to_string(csv.header().size()));
+            throw InputError(file, line, "",
+                             "the row has " + std::to_string(fields.size()) + " fields, the header " +
+                                 std::to_string(csv.header().size()));
         Site site;
         site.line = line;
         site.intersection = get(c_intersection);
@@ -146,18 +166,20 @@ const std::string& checked_projection(const net::Network& net) {
                                                   "\">), so lat/lon positions cannot be placed in it");
     return net.location().proj_parameter;
 }
-} // namespace
+}  // namespace
 
 Projector::Projector(const net::Network& net)
     : Projector(checked_projection(net), net.location().offset_x, net.location().offset_y) {}
 
-Projector::Projector(const std::string& target_crs, double offset_x, double offset_y) : m_state(std::make_unique<State>()) {
+Projector::Projector(const std::string& target_crs, double offset_x, double offset_y)
+    : m_state(std::make_unique<State>()) {
     m_state->offset_x = offset_x;
     m_state->offset_y = offset_y;
     m_state->context = proj_context_create();
     // SUMO writes bare PROJ strings; PROJ wants "+type=crs" to read one as a CRS.
     std::string target = target_crs;
-    if (target.find("+proj=") != std::string::npos && target.find("+type=crs") == std::string::npos) target += " +type=crs";
+    if (target.find("+proj=") != std::string::npos && target.find("+type=crs") == std::string::npos)
+        target += " +type=crs";
     PJ* raw = proj_create_crs_to_crs(m_state->context, "EPSG:4326", target.c_str(), nullptr);
     if (!raw)
         throw Error("PROJ cannot build a transformation from EPSG:4326 to '" + target_crs +
@@ -202,9 +224,13 @@ std::string utm_proj_string(double lat, double lon) {
 
 namespace {
 
-double distance(const net::Point& a, const net::Point& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double distance(const net::Point& a, const net::Point& b) {
+    return std::hypot(a.x - b.x, a.y - b.y);
+}
 
-bool can_be_site(const net::Junction& j) { return !j.is_internal(); }
+bool can_be_site(const net::Junction& j) {
+    return !j.is_internal();
+}
 
 // Where an error about a site goes: its sites row, or the counts file.
 struct Origin {
@@ -227,7 +253,9 @@ long first_line(const counts::Table& counts, const std::string& id) {
     return line;
 }
 
-size_t incoming_count(const net::Junction& j) { return j.incoming_edges.size(); }
+size_t incoming_count(const net::Junction& j) {
+    return j.incoming_edges.size();
+}
 
 std::string snap(const net::Network& net, const Projector& projector, double lat, double lon, const Origin& origin,
                  const ResolveOptions& options) {
@@ -245,13 +273,14 @@ std::string snap(const net::Network& net, const Projector& projector, double lat
         }
         if (d <= options.snap_radius) near.push_back({d, &j});
     }
-    std::string where = "lat " + fmt(lat, 7) + ", lon " + fmt(lon, 7) + " (network x " + fmt(p.x, 1) + ", y " +
-                        fmt(p.y, 1) + ")";
+    std::string where =
+        "lat " + fmt(lat, 7) + ", lon " + fmt(lon, 7) + " (network x " + fmt(p.x, 1) + ", y " + fmt(p.y, 1) + ")";
     if (near.empty())
-        throw InputError(origin.file, origin.line, origin.field,
-                         "no junction within " + fmt(options.snap_radius, 1) + " m of " + where +
-                             (nearest ? "; the nearest is '" + nearest->id + "' at " + fmt(nearest_distance, 1) + " m" : "") +
-                             " in " + place(net));
+        throw InputError(
+            origin.file, origin.line, origin.field,
+            "no junction within " + fmt(options.snap_radius, 1) + " m of " + where +
+                (nearest ? "; the nearest is '" + nearest->id + "' at " + fmt(nearest_distance, 1) + " m" : "") +
+                " in " + place(net));
     std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) {
         return a.first < b.first || (a.first == b.first && a.second->id < b.second->id);
     });
@@ -267,18 +296,19 @@ std::string snap(const net::Network& net, const Projector& projector, double lat
             double d0 = distance(p, tied.front()->position), d1 = distance(p, j->position);
             throw InputError(origin.file, origin.line, origin.field,
                              "ambiguous: " + where + " is equally near junctions '" + tied.front()->id + "' (" +
-                                 fmt(d0, 1) + " m) and '" + j->id + "' (" + fmt(d1, 1) +
-                                 " m) in " + place(net) + "; name the junction or the OSM node instead");
+                                 fmt(d0, 1) + " m) and '" + j->id + "' (" + fmt(d1, 1) + " m) in " + place(net) +
+                                 "; name the junction or the OSM node instead");
         }
     }
     const net::Junction* best = tied.front();
     for (const auto* j : tied)
-        if (incoming_count(*j) > incoming_count(*best) || (incoming_count(*j) == incoming_count(*best) && j->id < best->id))
+        if (incoming_count(*j) > incoming_count(*best) ||
+            (incoming_count(*j) == incoming_count(*best) && j->id < best->id))
             best = j;
     return best->id;
 }
 
-} // namespace
+}  // namespace
 
 std::vector<std::string> extra_junctions(const net::Network& net, const std::string& junction, double radius) {
     std::vector<std::string> out;
@@ -334,14 +364,15 @@ std::vector<movements::SiteJunction> resolve(const net::Network& net, const Site
             sj.signal_id = site->signal_id;
             if (!site->junction.empty() || !site->osm_node.empty()) {
                 const std::string& key = site->junction.empty() ? site->osm_node : site->junction;
-                const net::Junction* j = site->junction.empty() ? net.find_junction_by_original_id(key) : by_id(net, key);
+                const net::Junction* j =
+                    site->junction.empty() ? net.find_junction_by_original_id(key) : by_id(net, key);
                 if (!j)
-                    throw InputError(origin.file, origin.line, origin.field,
-                                     std::string(site->junction.empty() ? "OSM node '" : "junction '") + key +
-                                         "' is not a junction of " + place(net) +
-                                         (site->junction.empty()
-                                              ? " (netconvert keeps only the nodes where roads meet or end)"
-                                              : ""));
+                    throw InputError(
+                        origin.file, origin.line, origin.field,
+                        std::string(site->junction.empty() ? "OSM node '" : "junction '") + key +
+                            "' is not a junction of " + place(net) +
+                            (site->junction.empty() ? " (netconvert keeps only the nodes where roads meet or end)"
+                                                    : ""));
                 sj.junction = j->id;
             } else {
                 sj.junction = snap(net, projector_for(origin), *site->lat, *site->lon, origin, options);
@@ -356,8 +387,10 @@ std::vector<movements::SiteJunction> resolve(const net::Network& net, const Site
             for (const auto& s : sites.sites) listed.push_back(s.intersection);
             std::string near = counts::closest_name(id, listed);
             throw InputError(sites.source, 0, "intersection",
-                             "no row for the counted intersection '" + id + "', and it is neither a junction nor an "
-                             "OSM node id of " + place(net) + (near.empty() ? "" : " (the file has '" + near + "')"));
+                             "no row for the counted intersection '" + id +
+                                 "', and it is neither a junction nor an "
+                                 "OSM node id of " +
+                                 place(net) + (near.empty() ? "" : " (the file has '" + near + "')"));
         } else {
             throw InputError(counts.file_of(id), first_line(counts, id), "intersection",
                              "count site '" + id + "' is neither a junction id nor an OSM node id of " + place(net) +
@@ -367,10 +400,10 @@ std::vector<movements::SiteJunction> resolve(const net::Network& net, const Site
         auto [it, inserted] = taken.emplace(sj.junction, id);
         if (!inserted) {
             const Site* other = sites.find(it->second);
-            throw InputError(site ? sites.source : counts.file_of(id), site ? site->line : 0, site ? site->field : "intersection",
-                             "intersections '" + it->second + "'" +
-                                 (other ? " (line " + std::to_string(other->line) + ")" : "") + " and '" + id +
-                                 "' both resolve to junction '" + sj.junction + "'");
+            throw InputError(
+                site ? sites.source : counts.file_of(id), site ? site->line : 0, site ? site->field : "intersection",
+                "intersections '" + it->second + "'" + (other ? " (line " + std::to_string(other->line) + ")" : "") +
+                    " and '" + id + "' both resolve to junction '" + sj.junction + "'");
         }
         sj.extra_junctions = extra_junctions(net, sj.junction, options.snap_radius);
         out.push_back(std::move(sj));
@@ -378,4 +411,4 @@ std::vector<movements::SiteJunction> resolve(const net::Network& net, const Site
     return out;
 }
 
-} // namespace crossroads::sites
+}  // namespace crossroads::sites

@@ -17,14 +17,14 @@ namespace crossroads::sites {
 // `osm_node`, `lat`+`lon`.
 struct Site {
     std::string intersection;
-    std::string junction;   // a SUMO junction id
-    std::string osm_node;   // an OSM node id (may sit inside a joined cluster)
+    std::string junction;       // a SUMO junction id
+    std::string osm_node;       // an OSM node id (may sit inside a joined cluster)
     std::optional<double> lat;  // WGS 84 degrees
     std::optional<double> lon;
     std::string signal_id;  // optional: the intersection's id in a signal timing file (Synchro INTID)
     std::string name;       // optional, for messages
     long line = 0;
-    std::string field;      // the column that locates it as written in the header, for messages
+    std::string field;  // the column that locates it as written in the header, for messages
 };
 
 struct SitesFile {
@@ -41,8 +41,8 @@ struct SitesFile {
 SitesFile read_sites(const std::filesystem::path& path);
 
 struct ResolveOptions {
-    double snap_radius = 30.0;    // metres: a lat/lon site snaps to a junction at most this far
-    double tie_tolerance = 0.5;   // metres: two junctions closer in distance than this are a tie
+    double snap_radius = 30.0;   // metres: a lat/lon site snaps to a junction at most this far
+    double tie_tolerance = 0.5;  // metres: two junctions closer in distance than this are a tie
 };
 
 // Every intersection of the counts, in the counts' order (sorted ids), tied to a junction:
@@ -94,4 +94,4 @@ private:
 // the string netconvert writes for --proj.utm.
 std::string utm_proj_string(double lat, double lon);
 
-} // namespace crossroads::sites
+}  // namespace crossroads::sites

@@ -52,7 +52,7 @@ std::string number(double v) {
     s << v;
     return s.str();
 }
-} // namespace
+}  // namespace
 
 std::string sumocfg_xml(const SimulationConfig& c, const fs::path& config_path) {
     fs::path base = config_path.parent_path().empty() ? fs::path(".") : config_path.parent_path();
@@ -60,13 +60,16 @@ std::string sumocfg_xml(const SimulationConfig& c, const fs::path& config_path) 
     std::ostringstream x;
     x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<configuration>\n    <input>\n";
     x << "        <net-file value=\"" << attr(relative_to(c.net_file, base, c.relative_root)) << "\"/>\n";
-    if (!c.route_files.empty()) x << "        <route-files value=\"" << attr(joined(c.route_files, base, c.relative_root)) << "\"/>\n";
+    if (!c.route_files.empty())
+        x << "        <route-files value=\"" << attr(joined(c.route_files, base, c.relative_root)) << "\"/>\n";
     if (!c.additional_files.empty())
-        x << "        <additional-files value=\"" << attr(joined(c.additional_files, base, c.relative_root)) << "\"/>\n";
+        x << "        <additional-files value=\"" << attr(joined(c.additional_files, base, c.relative_root))
+          << "\"/>\n";
     x << "    </input>\n    <time>\n        <begin value=\"" << number(c.begin) << "\"/>\n";
     if (c.end) x << "        <end value=\"" << number(*c.end) << "\"/>\n";
     x << "        <step-length value=\"" << number(c.step_length) << "\"/>\n    </time>\n";
-    x << "    <processing>\n        <time-to-teleport value=\"" << number(c.time_to_teleport) << "\"/>\n    </processing>\n";
+    x << "    <processing>\n        <time-to-teleport value=\"" << number(c.time_to_teleport)
+      << "\"/>\n    </processing>\n";
     x << "    <random_number>\n        <seed value=\"" << c.seed << "\"/>\n    </random_number>\n";
     x << "    <report>\n        <no-step-log value=\"" << (c.no_step_log ? "true" : "false") << "\"/>\n    </report>\n";
     x << "</configuration>\n";
@@ -74,8 +77,7 @@ std::string sumocfg_xml(const SimulationConfig& c, const fs::path& config_path) 
     std::string text = x.str();
     if (!c.extra.empty()) {
         std::string extra;
-        for (const auto& [name, value] : c.extra)
-            extra += "    <" + name + " value=\"" + attr(value) + "\"/>\n";
+        for (const auto& [name, value] : c.extra) extra += "    <" + name + " value=\"" + attr(value) + "\"/>\n";
         text.insert(text.rfind("</configuration>"), extra);
     }
     return text;
@@ -118,4 +120,4 @@ void check_config_inputs(const fs::path& config_path) {
     }
 }
 
-} // namespace crossroads::sumo
+}  // namespace crossroads::sumo

@@ -42,4 +42,4 @@ void check_config_inputs(const std::filesystem::path& config_path);
 // Command-line arguments for sumo (or libsumo's start) equivalent to the configuration.
 std::vector<std::string> sumo_arguments(const SimulationConfig& config);
 
-} // namespace crossroads::sumo
+}  // namespace crossroads::sumo

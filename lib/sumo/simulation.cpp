@@ -54,9 +54,13 @@ void Simulation::step() {
     }
 }
 
-double Simulation::time() const { return libsumo::Simulation::getTime(); }
+double Simulation::time() const {
+    return libsumo::Simulation::getTime();
+}
 
-int Simulation::expected_vehicles() const { return libsumo::Simulation::getMinExpectedNumber(); }
+int Simulation::expected_vehicles() const {
+    return libsumo::Simulation::getMinExpectedNumber();
+}
 
 void Simulation::close() {
     if (!m_open) return;
@@ -65,4 +69,4 @@ void Simulation::close() {
     libsumo::Simulation::close();
 }
 
-} // namespace crossroads::sumo
+}  // namespace crossroads::sumo

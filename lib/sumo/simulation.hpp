@@ -20,8 +20,8 @@ public:
     Simulation(const Simulation&) = delete;
     Simulation& operator=(const Simulation&) = delete;
 
-    void step();                 // one simulation step
-    double time() const;         // current simulation time
+    void step();          // one simulation step
+    double time() const;  // current simulation time
     // Vehicles still to come: loaded but not yet inserted plus running ones (0 when done).
     int expected_vehicles() const;
     void close();
@@ -31,4 +31,4 @@ private:
     bool m_open = false;
 };
 
-} // namespace crossroads::sumo
+}  // namespace crossroads::sumo

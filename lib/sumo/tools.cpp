@@ -5,9 +5,9 @@
 #include "core/process.hpp"
 #include "core/text.hpp"
 
+#include <unistd.h>
 #include <cstdlib>
 #include <fstream>
-#include <unistd.h>
 
 namespace crossroads::sumo {
 namespace fs = std::filesystem;
@@ -64,4 +64,4 @@ const std::string& version() {
     return cached;
 }
 
-} // namespace crossroads::sumo
+}  // namespace crossroads::sumo

@@ -24,4 +24,4 @@ ToolRun run_tool(const std::string& program, const std::vector<std::string>& arg
 // "1.15.0", read once from `sumo --version`.
 const std::string& version();
 
-} // namespace crossroads::sumo
+}  // namespace crossroads::sumo

@@ -30,7 +30,7 @@ struct Seen {
 void drive(calib::MovementCounter& c, const std::string& vehicle, const std::vector<Seen>& steps) {
     for (const auto& s : steps) c.observe(vehicle, {s.road, s.index}, s.time);
 }
-} // namespace
+}  // namespace
 
 TEST(Counter, CountsWhenTheVehicleLeavesTheApproach) {
     calib::MovementCounter c({{"A", "B", 0}, {"A", "C", 0}}, {first, second});
@@ -129,9 +129,12 @@ TEST(Counter, CountsASmallSimulationExactly) {
     // next 5, all departing early enough to clear the signal inside their interval.
     auto dir = test::scratch_dir("calib_counter_sim");
     std::vector<std::pair<int, std::string>> vehicles;
-    for (int j = 0; j < 10; ++j) vehicles.emplace_back(j * 15, "<vehicle id=\"a" + std::to_string(j) + "\" route=\"sn\"");
-    for (int j = 0; j < 4; ++j) vehicles.emplace_back(5 + j * 30, "<vehicle id=\"b" + std::to_string(j) + "\" route=\"ws\"");
-    for (int j = 0; j < 6; ++j) vehicles.emplace_back(300 + j * 20, "<vehicle id=\"c" + std::to_string(j) + "\" route=\"sn\"");
+    for (int j = 0; j < 10; ++j)
+        vehicles.emplace_back(j * 15, "<vehicle id=\"a" + std::to_string(j) + "\" route=\"sn\"");
+    for (int j = 0; j < 4; ++j)
+        vehicles.emplace_back(5 + j * 30, "<vehicle id=\"b" + std::to_string(j) + "\" route=\"ws\"");
+    for (int j = 0; j < 6; ++j)
+        vehicles.emplace_back(300 + j * 20, "<vehicle id=\"c" + std::to_string(j) + "\" route=\"sn\"");
     std::sort(vehicles.begin(), vehicles.end());
     std::string routes = "<routes>\n<route id=\"sn\" edges=\"S2C C2N\"/>\n<route id=\"ws\" edges=\"W2C C2S\"/>\n";
     for (const auto& [depart, head] : vehicles) routes += head + " depart=\"" + std::to_string(depart) + "\"/>\n";

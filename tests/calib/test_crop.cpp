@@ -23,7 +23,7 @@ std::filesystem::path corridor_net() {
     std::filesystem::create_directories(test::fixture_dir() / "calib");
     return test::fixture_net("calib/corridor");
 }
-} // namespace
+}  // namespace
 
 TEST(Crop, KeepsTheCorridorSideStreetsToTheirFirstJunctionAndDrivewayStubs) {
     auto net = net::Network::load(corridor_net());

@@ -31,8 +31,9 @@ fs::path cross_scenario(const std::string& name) {
 // 08:00-08:20: 900 veh/h turning left from the south against 1400 veh/h through from the north.
 fs::path jammed_scenario(const std::string& name) {
     auto dir = cross_scenario(name);
-    write_file_atomic(dir / "movements.csv", "intersection,junction,approach,movement,from_edge,to_edge,dir,observed_total\n"
-                                             "X1,C,NB,L,S2C,C2W,l,300\nX1,C,SB,T,N2C,C2S,s,467\n");
+    write_file_atomic(dir / "movements.csv",
+                      "intersection,junction,approach,movement,from_edge,to_edge,dir,observed_total\n"
+                      "X1,C,NB,L,S2C,C2W,l,300\nX1,C,SB,T,N2C,C2S,s,467\n");
     std::string counts = "intersection,approach,movement,begin,end,count\n";
     for (const char* t : {"08:00,08:05", "08:05,08:10", "08:10,08:15", "08:15,08:20"})
         counts += std::string("X1,NB,L,") + t + ",75\nX1,SB,T," + t + ",117\n";
@@ -63,7 +64,7 @@ std::string map_svg(const std::string& html) {
     auto at = html.find("<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"map\"");
     return at == std::string::npos ? "" : html.substr(at, html.find("</svg>", at) + 6 - at);
 }
-} // namespace
+}  // namespace
 
 TEST(Diagnosis, LinksRunThroughPlainNodesToTheNextJunction) {
     std::filesystem::create_directories(test::fixture_dir() / "calib");
@@ -125,7 +126,8 @@ TEST(Diagnosis, JammedApproachSpillsBackToTheEntryAndBacksUpInsertion) {
     ASSERT_EQ(x1.unused_lanes.size(), 1u);
     EXPECT_EQ(x1.unused_lanes.front().lane, "S2C_0");
 
-    auto nb_left = std::find_if(x1.failing.begin(), x1.failing.end(), [](const auto& f) { return f.from_edge == "S2C"; });
+    auto nb_left =
+        std::find_if(x1.failing.begin(), x1.failing.end(), [](const auto& f) { return f.from_edge == "S2C"; });
     ASSERT_NE(nb_left, x1.failing.end());
     EXPECT_LT(nb_left->simulated_hourly, nb_left->observed_hourly);
     ASSERT_GE(nb_left->causes.size(), 2u);
@@ -151,7 +153,7 @@ TEST(Diagnosis, ReportMapHasOneColouredPathPerCountedApproach) {
     auto report = calib::evaluate(config);
     auto svg = map_svg(calib::report_html(report));
     ASSERT_FALSE(svg.empty());
-    EXPECT_EQ(count_nodes(svg, "//path[@class='approach']"), 4u);  // NB, EB, WB, SB of X1
+    EXPECT_EQ(count_nodes(svg, "//path[@class='approach']"), 4u);                     // NB, EB, WB, SB of X1
     EXPECT_EQ(count_nodes(svg, "//path[@class='approach'][@stroke='#2ca02c']"), 4u);  // all GEH < 5
     EXPECT_EQ(count_nodes(svg, "//path[@class='spillback']"), 0u);
     EXPECT_EQ(count_nodes(svg, "//text[@class='site-label']"), 1u);

@@ -29,13 +29,13 @@ std::vector<ComparisonRow> hand_case() {
     return {row("S", 'T', 0, 900, 100, 100), row("S", 'T', 900, 1800, 50, 75), row("S", 'L', 0, 900, 25, 20),
             row("S", 'L', 900, 1800, 0, 0)};
 }
-} // namespace
+}  // namespace
 
 TEST(Geh, Formula) {
     EXPECT_DOUBLE_EQ(calib::geh(0, 0), 0.0);
     EXPECT_NEAR(calib::geh(300, 200), std::sqrt(40.0), 1e-12);
     EXPECT_NEAR(calib::geh(200, 300), std::sqrt(40.0), 1e-12);  // symmetric
-    EXPECT_NEAR(calib::geh(0, 50), 10.0, 1e-12);                  // sqrt(2*2500/50)
+    EXPECT_NEAR(calib::geh(0, 50), 10.0, 1e-12);                // sqrt(2*2500/50)
 }
 
 TEST(Geh, RowUsesHourlyFlows) {
@@ -59,10 +59,10 @@ TEST(Geh, StatisticsOfTheHandCase) {
     EXPECT_NEAR(s.total_simulated_hourly, 390, 1e-9);
     EXPECT_NEAR(s.total_geh, 2.07950, 1e-5);
     // x = 400 200 100 0, y = 400 300 80 0: Sxx = 87500, Sxy = 91500, Syy = 104300.
-    EXPECT_NEAR(s.slope, 91500.0 / 87500.0, 1e-9);          // 1.045714
+    EXPECT_NEAR(s.slope, 91500.0 / 87500.0, 1e-9);  // 1.045714
     EXPECT_NEAR(s.intercept, 195 - 1.0457142857 * 175, 1e-6);
     EXPECT_NEAR(s.r_squared, 0.917381, 1e-6);
-    EXPECT_NEAR(s.rmse, std::sqrt(2600.0), 1e-9);           // residuals 0, 100, -20, 0 veh/h
+    EXPECT_NEAR(s.rmse, std::sqrt(2600.0), 1e-9);  // residuals 0, 100, -20, 0 veh/h
 }
 
 TEST(Geh, StatisticsIgnoreWholePeriodRowsAndFilterBySite) {

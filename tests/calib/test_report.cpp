@@ -44,7 +44,7 @@ std::vector<std::string> svgs(const std::string& html) {
         out.push_back(html.substr(at, html.find("</svg>", at) + 6 - at));
     return out;
 }
-} // namespace
+}  // namespace
 
 TEST(Report, MatchingDemandPassesAndWritesEveryFile) {
     auto dir = scenario("calib_report_pass");
@@ -59,8 +59,9 @@ TEST(Report, MatchingDemandPassesAndWritesEveryFile) {
 
     auto csv = lines(read_file(config.out / "geh.csv"));
     ASSERT_EQ(csv.size(), 1u + 8 + 4);  // header, 4 movements x 2 intervals, 4 whole-period rows
-    EXPECT_EQ(csv[0], "intersection,junction,approach,movement,from_edge,to_edge,begin,end,observed,simulated,"
-                      "observed_hourly,simulated_hourly,geh");
+    EXPECT_EQ(csv[0],
+              "intersection,junction,approach,movement,from_edge,to_edge,begin,end,observed,simulated,"
+              "observed_hourly,simulated_hourly,geh");
     EXPECT_EQ(csv[1], "X1,C,NB,T,S2C,C2N,08:00,08:05,12,12,144,144,0");
 
     auto j = nlohmann::json::parse(read_file(config.out / "summary.json"));

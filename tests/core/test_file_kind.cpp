@@ -1,9 +1,9 @@
 // What a file is, from its bytes (core/file_kind.hpp); messages that quote a value (quoted), the
 // ranges of numeric options (core/ranges.hpp) and warnings under CROSSROADS_QUIET (progress.hpp).
 #include "core/errors.hpp"
-#include "core/quote.hpp"
 #include "core/file_kind.hpp"
 #include "core/progress.hpp"
+#include "core/quote.hpp"
 #include "core/ranges.hpp"
 #include "core/text.hpp"
 
@@ -19,19 +19,23 @@ using namespace crossroads;
 namespace fs = std::filesystem;
 
 namespace {
-std::string bytes(std::initializer_list<unsigned char> list) { return std::string(list.begin(), list.end()); }
+std::string bytes(std::initializer_list<unsigned char> list) {
+    return std::string(list.begin(), list.end());
+}
 
 std::string utf16le(const std::string& ascii) {
     std::string out;
     for (char c : ascii) out += std::string{c, '\0'};
     return out;
 }
-} // namespace
+}  // namespace
 
 TEST(FileKind, TextInEveryEightBitForm) {
     EXPECT_EQ(file_kind_of("intersection,approach\na,NB\n"), FileKind::text);
     EXPECT_EQ(file_kind_of("\xEF\xBB\xBFsite,count\r\n"), FileKind::text);  // UTF-8 BOM
-    EXPECT_EQ(file_kind_of("Stra\xDF" "e,caf\xE9\n"), FileKind::text);     // Latin-1
+    EXPECT_EQ(file_kind_of("Stra\xDF"
+                           "e,caf\xE9\n"),
+              FileKind::text);  // Latin-1
     EXPECT_EQ(file_kind_of(""), FileKind::text);
 }
 
@@ -59,8 +63,9 @@ TEST(FileKind, ReadersGetAMessageThatSaysWhatToExport) {
         FAIL() << "no InputError";
     } catch (const InputError& e) {
         EXPECT_EQ(e.file(), xls.string());
-        EXPECT_EQ(e.detail(), "workbook.xls looks like an Excel 97-2003 workbook (.xls, an OLE2 compound file), not a "
-                              "CSV text file; open it in a spreadsheet and save the sheet as CSV UTF-8 (comma-separated)");
+        EXPECT_EQ(e.detail(),
+                  "workbook.xls looks like an Excel 97-2003 workbook (.xls, an OLE2 compound file), not a "
+                  "CSV text file; open it in a spreadsheet and save the sheet as CSV UTF-8 (comma-separated)");
     }
     EXPECT_NO_THROW(require_text_file(test::source_dir() / "data/fixtures/counts/good.csv"));
 }

@@ -9,13 +9,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <functional>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
 
 using namespace crossroads;
 namespace fs = std::filesystem;
@@ -24,7 +24,8 @@ namespace {
 
 // Runs `body` in a child process that handles interrupts; returns how the child ended.
 // `before` runs in the child first, before handle_interrupts (what a library or the shell did).
-int in_child(const std::function<void()>& body, const std::function<void()>& before = [] {}) {
+int in_child(
+    const std::function<void()>& body, const std::function<void()>& before = [] {}) {
     pid_t pid = ::fork();
     if (pid == 0) {
         ::alarm(60);  // a signal that is lost would leave the child waiting: SIGALRM ends it instead
@@ -56,7 +57,8 @@ void write_previous_output(const fs::path& dir) {
     staging.commit();
 }
 
-void expect_clean_after(const fs::path& dir, int signal, const std::function<void()>& before = [] {}) {
+void expect_clean_after(
+    const fs::path& dir, int signal, const std::function<void()>& before = [] {}) {
     write_previous_output(dir);
     EXPECT_EQ(in_child([&] { interrupted_replacement(dir, signal); }, before), 128 + signal);
     // The previous output is intact; no partial directory, temporary or lock file is left.
@@ -71,7 +73,7 @@ void expect_clean_after(const fs::path& dir, int signal, const std::function<voi
     EXPECT_EQ(errno, ESRCH);
 }
 
-} // namespace
+}  // namespace
 
 TEST(Interrupt, SigintRemovesThePartialOutputAndStopsChildren) {
     expect_clean_after(test::scratch_dir("interrupt_int"), SIGINT);

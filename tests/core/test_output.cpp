@@ -43,7 +43,7 @@ pid_t dead_pid() {
     ::waitpid(pid, nullptr, 0);
     return pid;
 }
-} // namespace
+}  // namespace
 
 TEST(Output, StagingDirIsRemovedWithoutCommit) {
     fs::path dir = test::scratch_dir("staging");
@@ -82,7 +82,8 @@ TEST(Output, ClaimRefusesWhatTheCommandDidNotWrite) {
     EXPECT_NE(refusal(dir / "reports", "geh-report").find("choose a new directory, or remove this one yourself"),
               std::string::npos);
     write_file_atomic(dir / "file.txt", "keep\n");
-    EXPECT_NE(refusal(dir / "file.txt", "eval").find("is an existing file, which is never replaced"), std::string::npos);
+    EXPECT_NE(refusal(dir / "file.txt", "eval").find("is an existing file, which is never replaced"),
+              std::string::npos);
     // A previous output of another command is not replaced either.
     fs::create_directories(dir / "pack");
     write_file_atomic(dir / "pack" / kMarkerFile, "crossroads reconstruct\n");
@@ -106,8 +107,10 @@ TEST(Output, ClaimRefusesInputsAndTheCurrentDirectory) {
     EXPECT_NE(refusal(dir / "networks" / "demo", "eval", inputs).find("is the input"), std::string::npos);
     EXPECT_NE(refusal(dir / "networks" / "demo/", "eval", inputs).find("is the input"), std::string::npos);
     EXPECT_NE(refusal(dir / "networks", "eval", inputs).find("contains the input"), std::string::npos);
-    EXPECT_NE(refusal(dir / "networks" / "demo" / "out", "eval", inputs).find("lies inside the input"), std::string::npos);
-    EXPECT_NE(refusal(dir / "networks" / ".." / "networks" / "demo", "eval", inputs).find("is the input"), std::string::npos);
+    EXPECT_NE(refusal(dir / "networks" / "demo" / "out", "eval", inputs).find("lies inside the input"),
+              std::string::npos);
+    EXPECT_NE(refusal(dir / "networks" / ".." / "networks" / "demo", "eval", inputs).find("is the input"),
+              std::string::npos);
     EXPECT_NE(refusal(".", "eval").find("is the current directory or contains it"), std::string::npos);
     EXPECT_NE(refusal("..", "eval").find("is the current directory or contains it"), std::string::npos);
     EXPECT_TRUE(fs::exists(dir / "networks" / "demo" / "net.net.xml"));
@@ -118,8 +121,9 @@ TEST(Output, ASecondWriterFailsAtOnce) {
     fs::path dir = test::scratch_dir("claim_lock");
     OutputClaim first(dir / "out", "eval");
     EXPECT_TRUE(fs::exists(dir / ".out.lock"));
-    EXPECT_NE(refusal(dir / "out", "eval").find("is being written by another run (process " + std::to_string(::getpid())),
-              std::string::npos);
+    EXPECT_NE(
+        refusal(dir / "out", "eval").find("is being written by another run (process " + std::to_string(::getpid())),
+        std::string::npos);
 }
 
 TEST(Output, AnUnwritableOutputIsAUsageError) {
@@ -136,12 +140,11 @@ TEST(Output, TheNextClaimRemovesWhatKilledRunsLeft) {
     fs::path dir = test::scratch_dir("claim_stale");
     const std::string dead = std::to_string(dead_pid());
     const std::string alive = std::to_string(::getppid());
-    for (const std::string& name : {"out.partial-" + dead, "out.cases-" + dead, "out.partial-" + alive, "other.partial-" + dead})
+    for (const std::string& name :
+         {"out.partial-" + dead, "out.cases-" + dead, "out.partial-" + alive, "other.partial-" + dead})
         fs::create_directories(dir / name / "sub");
     write_file_atomic(dir / (".out.tmp-" + dead), "half\n");
-    {
-        OutputClaim claim(dir / "out", "eval");
-    }
+    { OutputClaim claim(dir / "out", "eval"); }
     EXPECT_FALSE(fs::exists(dir / ("out.partial-" + dead)));
     EXPECT_FALSE(fs::exists(dir / ("out.cases-" + dead)));
     EXPECT_FALSE(fs::exists(dir / (".out.tmp-" + dead)));
@@ -154,9 +157,7 @@ TEST(Output, APreviousOutputMovedAsideGoesBackIntoPlace) {
     const std::string dead = std::to_string(dead_pid());
     fs::create_directories(dir / ("out.old-" + dead));
     write_file_atomic(dir / ("out.old-" + dead) / kMarkerFile, "crossroads eval\n");
-    {
-        OutputClaim claim(dir / "out", "eval");
-    }
+    { OutputClaim claim(dir / "out", "eval"); }
     EXPECT_EQ(read_file(dir / "out" / kMarkerFile), "crossroads eval\n");
     EXPECT_FALSE(fs::exists(dir / ("out.old-" + dead)));
 }

@@ -41,7 +41,8 @@ InputError error_of(const std::string& name, const std::string& text, const Read
     return InputError("", "none");
 }
 
-const CountRow* find(const Table& t, const std::string& site, const std::string& approach, char movement, double begin) {
+const CountRow* find(const Table& t, const std::string& site, const std::string& approach, char movement,
+                     double begin) {
     for (const auto& r : t.rows)
         if (r.intersection == site && r.approach == approach && r.movement == movement && r.begin == begin) return &r;
     return nullptr;
@@ -53,7 +54,7 @@ bool has_warning(const Table& t, const std::string& part) {
     return false;
 }
 
-} // namespace
+}  // namespace
 
 // The one CSV splitter (report::split_csv_line) that CsvFile, the eval results and UTDF use.
 TEST(Counts, SplitCsvLineTrimsUnquotesAndLocatesAnOpenQuote) {
@@ -142,23 +143,37 @@ TEST(Counts, EveryColumnAliasIsAccepted) {
 }
 
 TEST(Counts, ApproachSpellings) {
-    const std::map<std::string, std::string> cases{
-        {"NB", "NB"}, {"sb", "SB"}, {"Eb", "EB"}, {"WB", "WB"}, {"NE", "NE"}, {"nw", "NW"}, {"SE", "SE"},
-        {"SW", "SW"}, {"Northbound", "NB"}, {"SOUTHBOUND", "SB"}, {"eastbound", "EB"}, {"Westbound", "WB"},
-        {"Northeastbound", "NE"}, {"Northwestbound", "NW"}, {"southeastbound", "SE"}, {"Southwestbound", "SW"},
-        {" North-eastbound ", "NE"}};
+    const std::map<std::string, std::string> cases{{"NB", "NB"},
+                                                   {"sb", "SB"},
+                                                   {"Eb", "EB"},
+                                                   {"WB", "WB"},
+                                                   {"NE", "NE"},
+                                                   {"nw", "NW"},
+                                                   {"SE", "SE"},
+                                                   {"SW", "SW"},
+                                                   {"Northbound", "NB"},
+                                                   {"SOUTHBOUND", "SB"},
+                                                   {"eastbound", "EB"},
+                                                   {"Westbound", "WB"},
+                                                   {"Northeastbound", "NE"},
+                                                   {"Northwestbound", "NW"},
+                                                   {"southeastbound", "SE"},
+                                                   {"Southwestbound", "SW"},
+                                                   {" North-eastbound ", "NE"}};
     for (const auto& [text, canonical] : cases) {
         auto a = parse_approach(text);
         ASSERT_TRUE(a) << text;
         EXPECT_EQ(*a, canonical) << text;
     }
-    for (const char* bad : {"", "N", "North", "Nortbound", "Unassigned", "NBX"}) EXPECT_FALSE(parse_approach(bad)) << bad;
+    for (const char* bad : {"", "N", "North", "Nortbound", "Unassigned", "NBX"})
+        EXPECT_FALSE(parse_approach(bad)) << bad;
 }
 
 TEST(Counts, MovementSpellings) {
-    const std::map<std::string, char> cases{{"L", 'L'}, {"t", 'T'}, {"R", 'R'}, {"u", 'U'}, {"Left", 'L'},
-                                            {"Thru", 'T'}, {"THROUGH", 'T'}, {"Straight", 'T'}, {"right", 'R'},
-                                            {"U-turn", 'U'}, {"UTurn", 'U'}, {"U-Turn", 'U'}, {"C", 'T'}};
+    const std::map<std::string, char> cases{{"L", 'L'},     {"t", 'T'},      {"R", 'R'},       {"u", 'U'},
+                                            {"Left", 'L'},  {"Thru", 'T'},   {"THROUGH", 'T'}, {"Straight", 'T'},
+                                            {"right", 'R'}, {"U-turn", 'U'}, {"UTurn", 'U'},   {"U-Turn", 'U'},
+                                            {"C", 'T'}};
     for (const auto& [text, letter] : cases) {
         auto m = parse_movement(text);
         ASSERT_TRUE(m) << text;
@@ -240,7 +255,8 @@ TEST(Counts, UnassignedApproachIsDroppedWithAWarningPerIntersection) {
                                     "B,EB,T,08:00,08:15,3\n"));
     EXPECT_DOUBLE_EQ(t.total("A"), 10);
     EXPECT_DOUBLE_EQ(t.total("B"), 3);
-    EXPECT_TRUE(has_warning(t, "intersection 'A': dropped 525 vehicles counted under 'Unassigned'")) << t.warnings.size();
+    EXPECT_TRUE(has_warning(t, "intersection 'A': dropped 525 vehicles counted under 'Unassigned'"))
+        << t.warnings.size();
     EXPECT_TRUE(has_warning(t, "intersection 'B': dropped 9 vehicles counted under 'Unassigned'"));
     EXPECT_TRUE(has_warning(t, "intersection 'B': dropped 99 vehicles counted under 'EB Total'"));
 }
@@ -281,18 +297,21 @@ TEST(Counts, DuplicateRowsAreRefusedWithBothLines) {
                       "A,Northbound,Thru,08:00,08:15,5\n");
     EXPECT_EQ(e.line(), 4);
     EXPECT_EQ(e.field(), "count");
-    EXPECT_EQ(e.detail(), "intersection 'A': NB T 08:00-08:15 is counted twice, on lines 2 and 4; remove the duplicate "
-                          "row (rows that differ by vehicle class need a vehicle_class column)");
-    auto wide = error_of("dup-wide.csv", "intersection,begin,end,NBT,NBL\nA,08:00,08:15,1,2\nA,08:15,08:30,1,2\nA,08:00,08:15,3,4\n");
+    EXPECT_EQ(e.detail(),
+              "intersection 'A': NB T 08:00-08:15 is counted twice, on lines 2 and 4; remove the duplicate "
+              "row (rows that differ by vehicle class need a vehicle_class column)");
+    auto wide = error_of("dup-wide.csv",
+                         "intersection,begin,end,NBT,NBL\nA,08:00,08:15,1,2\nA,08:15,08:30,1,2\nA,08:00,08:15,3,4\n");
     EXPECT_EQ(wide.line(), 4);
     EXPECT_NE(wide.detail().find("on lines 2 and 4"), std::string::npos);
     auto dropped = error_of("dup-unassigned.csv",
                             "intersection,approach,movement,begin,end,count\nA,NB,T,0,900,1\nA,Unassigned,T,0,900,5\n"
                             "A,Unassigned,T,0,900,5\n");
     EXPECT_EQ(dropped.line(), 4);
-    auto classes = error_of("dup-class.csv",
-                            "intersection,approach,movement,begin,end,count,class\nA,NB,T,0,900,1,car\nA,NB,T,0,900,2,bus\n"
-                            "A,NB,T,0,900,1,Car\n");
+    auto classes =
+        error_of("dup-class.csv",
+                 "intersection,approach,movement,begin,end,count,class\nA,NB,T,0,900,1,car\nA,NB,T,0,900,2,bus\n"
+                 "A,NB,T,0,900,1,Car\n");
     EXPECT_EQ(classes.line(), 4);
     EXPECT_NE(classes.detail().find("(class 'Car') is counted twice, on lines 2 and 4"), std::string::npos);
 }
@@ -300,9 +319,10 @@ TEST(Counts, DuplicateRowsAreRefusedWithBothLines) {
 // Sites counted in 5-minute intervals among 15-minute ones are summed to 15 minutes (issue 12,
 // finding 2: mixed lengths gave duplicate vehicle ids and 57% more vehicles).
 TEST(Counts, ShorterIntervalsAreSummedToTheLongestWithAWarning) {
-    std::string text = "intersection,approach,movement,begin,end,count\n"
-                       "A,NB,T,08:00,08:15,30\n"
-                       "A,NB,T,08:15,08:30,33\n";
+    std::string text =
+        "intersection,approach,movement,begin,end,count\n"
+        "A,NB,T,08:00,08:15,30\n"
+        "A,NB,T,08:15,08:30,33\n";
     for (int m = 0; m < 30; m += 5)
         text += "B,EB,L," + format_time_of_day(28800 + m * 60) + "," + format_time_of_day(28800 + (m + 5) * 60) + "," +
                 std::to_string(m / 5 + 1) + "\n";
@@ -315,8 +335,9 @@ TEST(Counts, ShorterIntervalsAreSummedToTheLongestWithAWarning) {
     EXPECT_DOUBLE_EQ(find(t, "B", "EB", 'L', 29700)->count, 4 + 5 + 6);
     EXPECT_EQ(find(t, "B", "EB", 'L', 29700)->line, 7);
     EXPECT_DOUBLE_EQ(t.total("B"), 21);
-    EXPECT_TRUE(has_warning(t, "intersection 'B': its 6 shorter intervals are summed to the 15-minute intervals of "
-                               "intersection 'A' (08:00-08:15, line 2) (2 intervals after summing)"));
+    EXPECT_TRUE(has_warning(t,
+                            "intersection 'B': its 6 shorter intervals are summed to the 15-minute intervals of "
+                            "intersection 'A' (08:00-08:15, line 2) (2 intervals after summing)"));
 }
 
 TEST(Counts, AnIntervalOnlyPartlyCountedIsLeftOutWithAWarning) {
@@ -327,7 +348,8 @@ TEST(Counts, AnIntervalOnlyPartlyCountedIsLeftOutWithAWarning) {
                                     "B,EB,L,08:15,08:20,1\n"));
     EXPECT_DOUBLE_EQ(t.total("B"), 3);
     EXPECT_EQ(find(t, "B", "EB", 'L', 29700), nullptr);
-    EXPECT_TRUE(has_warning(t, "intersection 'B': the 15-minute interval 08:15-08:30 is counted for only 5 minutes of it; left out"));
+    EXPECT_TRUE(has_warning(
+        t, "intersection 'B': the 15-minute interval 08:15-08:30 is counted for only 5 minutes of it; left out"));
 }
 
 TEST(Counts, IntervalsWithoutACommonGridAreRefused) {
@@ -347,9 +369,10 @@ TEST(Counts, IntervalsWithoutACommonGridAreRefused) {
                             "A,NB,T,08:00,08:15,30\nA,NB,T,08:15,08:30,30\n"
                             "B,EB,L,08:05,08:20,3\nB,EB,L,08:20,08:35,3\n");
     EXPECT_EQ(shifted.line(), 4);
-    EXPECT_NE(shifted.detail().find("intersection 'B': interval 08:05-08:20 does not line up with the 15-minute intervals "
-                                    "of intersection 'A' (08:00-08:15, line 2)"),
-              std::string::npos)
+    EXPECT_NE(
+        shifted.detail().find("intersection 'B': interval 08:05-08:20 does not line up with the 15-minute intervals "
+                              "of intersection 'A' (08:00-08:15, line 2)"),
+        std::string::npos)
         << shifted.detail();
     // A 5-minute interval across the end of a 15-minute one cannot be summed into either.
     auto straddling = error_of("straddling.csv",
@@ -362,22 +385,30 @@ TEST(Counts, IntervalsWithoutACommonGridAreRefused) {
 // 1e9 grew reconstruct by 170 MB/s); one above a lane's saturation flow is warned about.
 TEST(Counts, ImpossibleCountsAreRefusedAndImplausibleOnesWarned) {
     for (const char* value : {"1e9", "1e308", "10001"}) {
-        auto e = error_of("cap.csv", std::string("intersection,approach,movement,begin,end,count\nA,NB,T,08:00,08:15,1\n"
-                                                 "A,NB,L,08:00,08:15,") + value + "\n");
+        auto e =
+            error_of("cap.csv", std::string("intersection,approach,movement,begin,end,count\nA,NB,T,08:00,08:15,1\n"
+                                            "A,NB,L,08:00,08:15,") +
+                                    value + "\n");
         EXPECT_EQ(e.line(), 3);
         EXPECT_EQ(e.field(), "count");
-        EXPECT_EQ(e.detail(), "count '" + std::string(value) + "' is impossible: more than 40000 vehicles per hour (10000 in "
-                              "this interval) on one movement; the cap is documented in docs/formats.md");
+        EXPECT_EQ(e.detail(), "count '" + std::string(value) +
+                                  "' is impossible: more than 40000 vehicles per hour (10000 in "
+                                  "this interval) on one movement; the cap is documented in docs/formats.md");
     }
     // 10000 in 15 minutes is at the cap; a whole day may hold 24 times as many per movement.
-    EXPECT_NO_THROW(read_counts(write_csv("at-cap.csv", "intersection,approach,movement,begin,end,count\nA,NB,T,08:00,08:15,10000\n")));
-    EXPECT_NO_THROW(read_counts(write_csv("day.csv", "intersection,approach,movement,begin,end,count\nA,NB,T,00:00,24:00,900000\n")));
-    Table t = read_counts(write_csv("busy.csv", "intersection,approach,movement,begin,end,count\n"
-                                                "A,NB,T,08:00,08:15,475\nA,NB,T,08:15,08:30,600\nA,NB,T,08:30,08:45,500\n"
-                                                "A,NB,L,08:00,08:15,476\n"));
-    EXPECT_TRUE(has_warning(t, "intersection 'A': NB T counts 600 vehicles in 08:15-08:30 (line 3), 2400 per hour: more than "
-                               "one lane's saturation flow (1900 veh/h), and so do 1 more of its intervals; plausible only if "
-                               "the movement has several lanes"));
+    EXPECT_NO_THROW(read_counts(
+        write_csv("at-cap.csv", "intersection,approach,movement,begin,end,count\nA,NB,T,08:00,08:15,10000\n")));
+    EXPECT_NO_THROW(read_counts(
+        write_csv("day.csv", "intersection,approach,movement,begin,end,count\nA,NB,T,00:00,24:00,900000\n")));
+    Table t = read_counts(write_csv("busy.csv",
+                                    "intersection,approach,movement,begin,end,count\n"
+                                    "A,NB,T,08:00,08:15,475\nA,NB,T,08:15,08:30,600\nA,NB,T,08:30,08:45,500\n"
+                                    "A,NB,L,08:00,08:15,476\n"));
+    EXPECT_TRUE(
+        has_warning(t,
+                    "intersection 'A': NB T counts 600 vehicles in 08:15-08:30 (line 3), 2400 per hour: more than "
+                    "one lane's saturation flow (1900 veh/h), and so do 1 more of its intervals; plausible only if "
+                    "the movement has several lanes"));
     EXPECT_TRUE(has_warning(t, "intersection 'A': NB L counts 476 vehicles in 08:00-08:15 (line 5), 1904 per hour"));
     EXPECT_EQ(t.warnings.size(), 2u);
 }
@@ -394,13 +425,15 @@ TEST(Counts, WorkbooksAndUtf16FilesAreNamedAsSuch) {
         }
         return std::string("no InputError");
     };
-    EXPECT_EQ(message(dir / "utf16.csv"),
-              "utf16.csv looks like a UTF-16 text file, not a CSV text file; save it as CSV UTF-8 (comma-separated) instead");
+    EXPECT_EQ(
+        message(dir / "utf16.csv"),
+        "utf16.csv looks like a UTF-16 text file, not a CSV text file; save it as CSV UTF-8 (comma-separated) instead");
     EXPECT_EQ(message(dir / "utf16-nobom.csv").substr(0, 47), "utf16-nobom.csv looks like a UTF-16 text file, ");
     // An OLE2 file is read as a workbook (a GRIDSMART export, counts/workbook.hpp): this one is no
     // valid compound file.
     EXPECT_NE(message(dir / "workbook.xls").find("a damaged OLE2 compound file"), std::string::npos);
-    EXPECT_NE(message(dir / "workbook.xlsx").find("looks like a zip archive such as an Excel .xlsx"), std::string::npos);
+    EXPECT_NE(message(dir / "workbook.xlsx").find("looks like a zip archive such as an Excel .xlsx"),
+              std::string::npos);
     EXPECT_NE(message(dir / "binary.csv").find("looks like binary data, not a CSV text file"), std::string::npos);
 }
 
@@ -408,7 +441,8 @@ TEST(Counts, WorkbooksAndUtf16FilesAreNamedAsSuch) {
 TEST(Counts, AHugeFieldIsNotEchoedWhole) {
     std::string huge(1 << 20, '7');
     huge[0] = 'x';
-    auto e = error_of("huge-field.csv", "intersection,approach,movement,begin,end,count\nA,NB,T,08:00,08:15," + huge + "\n");
+    auto e =
+        error_of("huge-field.csv", "intersection,approach,movement,begin,end,count\nA,NB,T,08:00,08:15," + huge + "\n");
     EXPECT_LT(std::string(e.what()).size(), 400u);
     EXPECT_NE(e.detail().find("...' (1048576 bytes)"), std::string::npos);
     auto header = error_of("huge-header.csv", "intersection,begin,end," + huge + "\nA,08:00,08:15,1\n");
@@ -416,10 +450,11 @@ TEST(Counts, AHugeFieldIsNotEchoedWhole) {
 }
 
 TEST(Counts, OptionalColumnsFillNamesAndPositions) {
-    Table t = read_counts(write_csv("optional.csv",
-                                    "intersection_id,intersection_name,date,interval_start,interval_end,approach,movement,count,lat,lon\n"
-                                    "0412,\"Shallowford Rd & Amin Dr, west\",7/11/2023,00:00,00:15,Northbound,R,3,35.0433169,-85.1581401\n"
-                                    "0413,I-75 SB,7/11/2023,00:00,00:15,Eastbound,T,4,35.0428949,-85.1569073\n"));
+    Table t = read_counts(write_csv(
+        "optional.csv",
+        "intersection_id,intersection_name,date,interval_start,interval_end,approach,movement,count,lat,lon\n"
+        "0412,\"Shallowford Rd & Amin Dr, west\",7/11/2023,00:00,00:15,Northbound,R,3,35.0433169,-85.1581401\n"
+        "0413,I-75 SB,7/11/2023,00:00,00:15,Eastbound,T,4,35.0428949,-85.1569073\n"));
     EXPECT_EQ(t.names.at("0412"), "Shallowford Rd & Amin Dr, west");
     EXPECT_EQ(t.names.at("0413"), "I-75 SB");
     ASSERT_EQ(t.positions.size(), 2u);
@@ -429,7 +464,8 @@ TEST(Counts, OptionalColumnsFillNamesAndPositions) {
 }
 
 TEST(Counts, UnknownExtraColumnsAreReportedNotSilent) {
-    Table t = read_counts(write_csv("extra.csv", "intersection,approach,movement,begin,end,count,notes\nA,NB,T,0,900,1,ok\n"));
+    Table t = read_counts(
+        write_csv("extra.csv", "intersection,approach,movement,begin,end,count,notes\nA,NB,T,0,900,1,ok\n"));
     EXPECT_TRUE(has_warning(t, "column 'notes' is not a counts column; ignored"));
 }
 
@@ -447,16 +483,18 @@ TEST(Counts, TimeForms) {
     EXPECT_EQ(iv[2], (Interval{1800, 2700}));
     EXPECT_EQ(iv[3], (Interval{85500, 86400}));
     // The hole 00:45-23:45 is a gap: allowed, reported.
-    EXPECT_TRUE(has_warning(t, "intersection 'A': no counts from 00:45 to 23:45")) << (t.warnings.empty() ? "" : t.warnings[0]);
+    EXPECT_TRUE(has_warning(t, "intersection 'A': no counts from 00:45 to 23:45"))
+        << (t.warnings.empty() ? "" : t.warnings[0]);
 }
 
 TEST(Counts, PeriodSelection) {
-    std::string text = "intersection,approach,movement,begin,end,count\n"
-                       "A,NB,T,15:45,16:00,1\n"
-                       "A,NB,T,16:00,16:15,2\n"
-                       "A,NB,T,16:15,16:30,4\n"
-                       "A,NB,T,16:30,17:00,8\n"
-                       "A,NB,T,17:00,17:15,16\n";
+    std::string text =
+        "intersection,approach,movement,begin,end,count\n"
+        "A,NB,T,15:45,16:00,1\n"
+        "A,NB,T,16:00,16:15,2\n"
+        "A,NB,T,16:15,16:30,4\n"
+        "A,NB,T,16:30,17:00,8\n"
+        "A,NB,T,17:00,17:15,16\n";
     ReadOptions o;
     o.begin = 16 * 3600;
     o.end = 16 * 3600 + 2700;  // 16:45: the half-hour interval 16:30-17:00 straddles it
@@ -468,13 +506,15 @@ TEST(Counts, PeriodSelection) {
     none.begin = 20 * 3600;
     none.end = 21 * 3600;
     auto e = error_of("period.csv", text, none);
-    EXPECT_NE(std::string(e.what()).find("no counted movement inside the period 20:00-21:00"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no counted movement inside the period 20:00-21:00"), std::string::npos)
+        << e.what();
 }
 
 TEST(Counts, SeveralDatesNeedASelection) {
-    std::string text = "intersection,date,approach,movement,begin,end,count\n"
-                       "A,7/11/2023,NB,T,08:00,08:15,1\n"
-                       "A,7/12/2023,NB,T,08:00,08:15,2\n";
+    std::string text =
+        "intersection,date,approach,movement,begin,end,count\n"
+        "A,7/11/2023,NB,T,08:00,08:15,1\n"
+        "A,7/12/2023,NB,T,08:00,08:15,2\n";
     auto e = error_of("dates.csv", text);
     EXPECT_EQ(e.field(), "date");
     ReadOptions o;
@@ -490,7 +530,8 @@ TEST(Counts, MissingOrMisspeltColumnsSuggestTheAcceptedName) {
         std::string hint;
     };
     const std::vector<Case> cases{
-        {"intersection,aproach,movement,begin,end,count", "approach", "the header has 'aproach': did you mean 'approach'?"},
+        {"intersection,aproach,movement,begin,end,count", "approach",
+         "the header has 'aproach': did you mean 'approach'?"},
         {"intersection,approach,movment,begin,end,count", "movement", "did you mean 'movement'?"},
         {"intersection,approach,movement,begin,end,cuont", "count", "did you mean 'count'?"},
         {"intersection,approach,movement,interval_strat,end,count", "begin", "did you mean 'interval_start'?"},
@@ -552,7 +593,8 @@ TEST(Counts, OverlappingIntervalsNameBothLines) {
     EXPECT_EQ(e.line(), 5);
     EXPECT_EQ(e.field(), "begin");
     std::string what = e.what();
-    EXPECT_NE(what.find("intersection 'A': interval 08:10-08:25 (line 5) overlaps 08:00-08:15 (line 2)"), std::string::npos)
+    EXPECT_NE(what.find("intersection 'A': interval 08:10-08:25 (line 5) overlaps 08:00-08:15 (line 2)"),
+              std::string::npos)
         << what;
 }
 
@@ -592,7 +634,8 @@ TEST(Counts, HeaderProblems) {
     e = error_of("long_row.csv", "intersection,approach,movement,begin,end,count\nA,NB,T,0,900,1,2\n");
     EXPECT_EQ(e.line(), 2);
     // A blank line and Windows line ends are fine; line numbers still count every line.
-    Table t = read_counts(write_csv("crlf.csv", "intersection,approach,movement,begin,end,count\r\n\r\nA,NB,T,0,900,1\r\n"));
+    Table t =
+        read_counts(write_csv("crlf.csv", "intersection,approach,movement,begin,end,count\r\n\r\nA,NB,T,0,900,1\r\n"));
     ASSERT_EQ(t.rows.size(), 1u);
     EXPECT_EQ(t.rows[0].line, 3);
 }
@@ -659,8 +702,11 @@ TEST(Counts, TheChattanoogaDayInTheWideFormReadsTheSame) {
     std::ifstream in(path);
     std::string line;
     std::getline(in, line);
-    const std::map<std::string, std::string> short_name{
-        {"Northbound", "NB"}, {"Southbound", "SB"}, {"Eastbound", "EB"}, {"Westbound", "WB"}, {"Unassigned", "Unassigned"}};
+    const std::map<std::string, std::string> short_name{{"Northbound", "NB"},
+                                                        {"Southbound", "SB"},
+                                                        {"Eastbound", "EB"},
+                                                        {"Westbound", "WB"},
+                                                        {"Unassigned", "Unassigned"}};
     std::vector<std::string> labels;
     std::map<std::tuple<std::string, std::string, std::string>, std::map<std::string, std::string>> cells;
     while (std::getline(in, line)) {
@@ -712,7 +758,9 @@ TEST(Period, HoldsWholeIntervalsInsideAndSelectsOnce) {
     EXPECT_TRUE((Period{std::nullopt, 900.0}.holds(0, 900)));
     Table t;
     t.source = "c.csv";
-    t.rows = {{"A", "NB", 'T', 56700, 57600, 5, 2}, {"A", "NB", 'T', 57600, 58500, 7, 3}, {"A", "NB", 'L', 64800, 65700, 1, 4}};
+    t.rows = {{"A", "NB", 'T', 56700, 57600, 5, 2},
+              {"A", "NB", 'T', 57600, 58500, 7, 3},
+              {"A", "NB", 'L', 64800, 65700, 1, 4}};
     Table period = select_period(t, pm);
     ASSERT_EQ(period.rows.size(), 1u);
     EXPECT_EQ(period.rows[0].count, 7);

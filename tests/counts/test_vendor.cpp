@@ -2,10 +2,10 @@
 // workbooks against the tidy CSV made from them, record for record; the Miovision TMC fixture;
 // workbooks written here (through libgsf's OLE2 writer) for the BIFF8 records and workbook kinds
 // the real files do not have; and the files that are refused with what they are.
-#include "counts/counts.hpp"
-#include "counts/workbook.hpp"
 #include "core/errors.hpp"
 #include "core/output.hpp"
+#include "counts/counts.hpp"
+#include "counts/workbook.hpp"
 #include "support/fixtures.hpp"
 
 #include <gsf/gsf-outfile-msole.h>
@@ -36,19 +36,29 @@ struct Biff {
         bytes += static_cast<char>(v >> 8);
     }
 };
-std::string u16(uint16_t v) { return {static_cast<char>(v & 0xFF), static_cast<char>(v >> 8)}; }
-std::string u32(uint32_t v) { return u16(static_cast<uint16_t>(v & 0xFFFF)) + u16(static_cast<uint16_t>(v >> 16)); }
+std::string u16(uint16_t v) {
+    return {static_cast<char>(v & 0xFF), static_cast<char>(v >> 8)};
+}
+std::string u32(uint32_t v) {
+    return u16(static_cast<uint16_t>(v & 0xFFFF)) + u16(static_cast<uint16_t>(v >> 16));
+}
 std::string f64(double v) {
     std::string s(8, '\0');
     std::memcpy(s.data(), &v, 8);
     return s;
 }
-std::string bof(uint16_t type) { return u16(0x0600) + u16(type) + std::string(12, '\0'); }
-std::string cell(int row, int col) { return u16(static_cast<uint16_t>(row)) + u16(static_cast<uint16_t>(col)) + u16(0); }
+std::string bof(uint16_t type) {
+    return u16(0x0600) + u16(type) + std::string(12, '\0');
+}
+std::string cell(int row, int col) {
+    return u16(static_cast<uint16_t>(row)) + u16(static_cast<uint16_t>(col)) + u16(0);
+}
 std::string label(int row, int col, const std::string& text) {
     return cell(row, col) + u16(static_cast<uint16_t>(text.size())) + std::string(1, '\0') + text;
 }
-std::string number(int row, int col, double v) { return cell(row, col) + f64(v); }
+std::string number(int row, int col, double v) {
+    return cell(row, col) + f64(v);
+}
 
 struct SheetSpec {
     std::string name;
@@ -56,7 +66,8 @@ struct SheetSpec {
 };
 
 // Globals (with an optional SST and its CONTINUE parts), BOUNDSHEETs pointing at each sheet.
-std::string workbook_stream(const std::vector<SheetSpec>& sheets, const std::vector<std::pair<uint16_t, std::string>>& globals = {}) {
+std::string workbook_stream(const std::vector<SheetSpec>& sheets,
+                            const std::vector<std::pair<uint16_t, std::string>>& globals = {}) {
     std::vector<std::string> bodies;
     for (const auto& s : sheets) {
         Biff b;
@@ -70,8 +81,9 @@ std::string workbook_stream(const std::vector<SheetSpec>& sheets, const std::vec
         g.record(0x0809, bof(0x05));
         for (const auto& [type, data] : globals) g.record(type, data);
         for (size_t i = 0; i < sheets.size(); ++i)
-            g.record(0x0085, u32(offsets[i]) + std::string(2, '\0') + std::string(1, static_cast<char>(sheets[i].name.size())) +
-                                 std::string(1, '\0') + sheets[i].name);
+            g.record(0x0085, u32(offsets[i]) + std::string(2, '\0') +
+                                 std::string(1, static_cast<char>(sheets[i].name.size())) + std::string(1, '\0') +
+                                 sheets[i].name);
         g.record(0x000A, "");
         return g.bytes;
     };
@@ -129,7 +141,6 @@ SheetSpec gridsmart_sheet(const std::string& intersection) {
     return s;
 }
 
-
 template <class F>
 std::string input_error(F&& f) {
     try {
@@ -140,7 +151,7 @@ std::string input_error(F&& f) {
     return "no InputError";
 }
 
-} // namespace
+}  // namespace
 
 // The done-when of the vendor files: the six raw workbooks, read together, are the tidy CSV made
 // from them, record for record; and each workbook alone is its site's part of it.
@@ -188,9 +199,10 @@ TEST(Vendor, GridsmartWorkbookWrittenHere) {
     ASSERT_EQ(t.files.size(), 1u);
     EXPECT_EQ(t.files[0].layout, "gridsmart-xls");
     EXPECT_EQ(t.names.at("0007"), "Main St & Oak Ave");
-    EXPECT_EQ(to_long_csv(t), "intersection,approach,movement,begin,end,count\n"
-                              "0007,NB,L,07:00,07:15,6\n0007,NB,R,07:00,07:15,4\n0007,WB,T,07:00,07:15,30\n"
-                              "0007,NB,L,07:15,07:30,0\n0007,NB,R,07:15,07:30,5\n0007,WB,T,07:15,07:30,28\n");
+    EXPECT_EQ(to_long_csv(t),
+              "intersection,approach,movement,begin,end,count\n"
+              "0007,NB,L,07:00,07:15,6\n0007,NB,R,07:00,07:15,4\n0007,WB,T,07:00,07:15,30\n"
+              "0007,NB,L,07:15,07:30,0\n0007,NB,R,07:15,07:30,5\n0007,WB,T,07:15,07:30,28\n");
     // Without the "<id>) " prefix the whole name is the id.
     fs::path plain = write_ole(dir / "plain.xls", "Workbook", workbook_stream({gridsmart_sheet("Main St & Oak Ave")}));
     EXPECT_EQ(read_counts(plain).intersections(), std::vector<std::string>{"Main St & Oak Ave"});
@@ -212,11 +224,12 @@ TEST(Vendor, WorkbookRecords) {
     SheetSpec s{"Counts", {}};
     s.records.emplace_back(0x00FD, cell(0, 0) + u32(0));
     s.records.emplace_back(0x00FD, cell(0, 1) + u32(1));
-    s.records.emplace_back(0x027E, cell(1, 0) + u32((123u << 2) | 2u));                    // integer RK
-    s.records.emplace_back(0x00BD, u16(2) + u16(1) + u16(0) + u32((7u << 2) | 2u) + u16(0) + u32((250u << 2) | 3u) + u16(2));
-    s.records.emplace_back(0x0006, number(3, 0, 42.5) + std::string(6, '\0'));              // formula, cached 42.5
-    fs::path xls = write_ole(dir / "records.xls", "Workbook",
-                             workbook_stream({s}, {{0x00FC, sst}, {0x003C, cont + second}}));
+    s.records.emplace_back(0x027E, cell(1, 0) + u32((123u << 2) | 2u));  // integer RK
+    s.records.emplace_back(0x00BD,
+                           u16(2) + u16(1) + u16(0) + u32((7u << 2) | 2u) + u16(0) + u32((250u << 2) | 3u) + u16(2));
+    s.records.emplace_back(0x0006, number(3, 0, 42.5) + std::string(6, '\0'));  // formula, cached 42.5
+    fs::path xls =
+        write_ole(dir / "records.xls", "Workbook", workbook_stream({s}, {{0x00FC, sst}, {0x003C, cont + second}}));
     Workbook book = read_workbook(xls);
     ASSERT_EQ(book.sheets.size(), 1u);
     const Sheet& sheet = book.sheets[0];
@@ -236,17 +249,21 @@ TEST(Vendor, OtherFilesSayWhatTheyAre) {
     fs::path dir = test::scratch_dir("vendor-kinds");
     SheetSpec other{"Sheet1", {{0x0204, label(0, 0, "hello")}}};
     fs::path workbook = write_ole(dir / "counts.csv", "Workbook", workbook_stream({other}));
-    EXPECT_NE(input_error([&] { read_counts(workbook); })
-                  .find("an Excel 97-2003 workbook (sheets 'Sheet1') but not a GRIDSMART Turning Movement Counts export; "
-                        "export the counts as CSV"),
-              std::string::npos);
+    EXPECT_NE(
+        input_error([&] { read_counts(workbook); })
+            .find("an Excel 97-2003 workbook (sheets 'Sheet1') but not a GRIDSMART Turning Movement Counts export; "
+                  "export the counts as CSV"),
+        std::string::npos);
     fs::path biff5 = write_ole(dir / "old.xls", "Book", "\x09\x08\x08\x00\x00\x05\x05\x00\x00\x00\x00\x00");
     EXPECT_NE(input_error([&] { read_counts(biff5); }).find("an Excel 5.0/95 workbook (BIFF5)"), std::string::npos);
     fs::path word = write_ole(dir / "letter.xls", "WordDocument", "not a workbook");
-    EXPECT_NE(input_error([&] { read_counts(word); }).find("an OLE2 compound file without a workbook"), std::string::npos);
+    EXPECT_NE(input_error([&] { read_counts(word); }).find("an OLE2 compound file without a workbook"),
+              std::string::npos);
 
     write_file_atomic(dir / "book.csv", std::string("PK\x03\x04", 4) + std::string(100, 'x'));
-    EXPECT_NE(input_error([&] { read_counts(dir / "book.csv"); }).find("looks like a zip archive such as an Excel .xlsx"), std::string::npos);
+    EXPECT_NE(
+        input_error([&] { read_counts(dir / "book.csv"); }).find("looks like a zip archive such as an Excel .xlsx"),
+        std::string::npos);
     std::string utf16 = "\xFF\xFE";
     for (char c : std::string("intersection,approach\n")) utf16 += std::string{c, '\0'};
     write_file_atomic(dir / "unicode.csv", utf16);
@@ -255,7 +272,8 @@ TEST(Vendor, OtherFilesSayWhatTheyAre) {
     EXPECT_NE(input_error([&] { read_counts(dir / "noise.csv"); }).find("looks like binary data, not a CSV text file"),
               std::string::npos);
     write_file_atomic(dir / "empty.csv", "");
-    EXPECT_EQ(input_error([&] { read_counts(dir / "empty.csv"); }), (dir / "empty.csv").string() + ": the file is empty; expected a header line");
+    EXPECT_EQ(input_error([&] { read_counts(dir / "empty.csv"); }),
+              (dir / "empty.csv").string() + ": the file is empty; expected a header line");
 }
 
 TEST(Vendor, MiovisionTmcCsv) {
@@ -282,7 +300,8 @@ TEST(Vendor, MiovisionTmcCsv) {
     EXPECT_EQ(read_counts(file, lights).rows.front().count, 5);  // SB L 07:00 lights
     ReadOptions day;
     day.date = "2024-05-15";
-    EXPECT_NE(input_error([&] { read_counts(file, day); }).find("the file has a header but no counts"), std::string::npos);
+    EXPECT_NE(input_error([&] { read_counts(file, day); }).find("the file has a header but no counts"),
+              std::string::npos);
 }
 
 // --counts DIR and several files: merged, a site in two files refused.
@@ -299,7 +318,8 @@ TEST(Vendor, SeveralFiles) {
               std::string::npos);
     fs::remove(again);
     fs::create_directories(dir / "none");
-    EXPECT_NE(input_error([&] { read_counts(dir / "none"); }).find("the directory holds no counts files"), std::string::npos);
+    EXPECT_NE(input_error([&] { read_counts(dir / "none"); }).find("the directory holds no counts files"),
+              std::string::npos);
 }
 
 // Sites of several files share one interval grid, as the sites of one file do (counts/grid.hpp):
@@ -317,7 +337,8 @@ TEST(Vendor, SeveralFilesShareOneIntervalGrid) {
     EXPECT_EQ(t.rows[2].end, 8 * 3600.0 + 900);
     EXPECT_EQ(t.rows[2].count, 6);
     EXPECT_TRUE(std::any_of(t.warnings.begin(), t.warnings.end(), [](const std::string& w) {
-        return w.find("intersection 'B': its 3 shorter intervals are summed to the 15-minute intervals") != std::string::npos;
+        return w.find("intersection 'B': its 3 shorter intervals are summed to the 15-minute intervals") !=
+               std::string::npos;
     }));
     write_file_atomic(dir / "c.csv", header + "C,NB,T,08:05,08:20,1\n");
     try {
@@ -325,6 +346,7 @@ TEST(Vendor, SeveralFilesShareOneIntervalGrid) {
         ADD_FAILURE() << "no InputError";
     } catch (const InputError& e) {
         EXPECT_EQ(e.file(), (dir / "c.csv").string());
-        EXPECT_NE(std::string(e.what()).find("does not line up with the 15-minute intervals"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("does not line up with the 15-minute intervals"), std::string::npos)
+            << e.what();
     }
 }

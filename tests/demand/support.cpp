@@ -38,4 +38,4 @@ size_t row_index(const movements::MovementTable& t, const std::string& from, con
     throw std::runtime_error("no movement " + from + " -> " + to);
 }
 
-} // namespace crossroads::test
+}  // namespace crossroads::test

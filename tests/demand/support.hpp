@@ -15,4 +15,4 @@ movements::MovementTable all_movements(const net::Network& net, const std::vecto
 std::vector<movements::SiteJunction> sites_of(const std::vector<std::string>& junctions);
 size_t row_index(const movements::MovementTable& t, const std::string& from, const std::string& to);
 
-} // namespace crossroads::test
+}  // namespace crossroads::test

@@ -18,9 +18,8 @@ using namespace crossroads::demand;
 namespace {
 
 bool has_endpoint(const Corridor& c, const std::string& edge, bool entry, EndpointKind kind) {
-    return std::any_of(c.endpoints.begin(), c.endpoints.end(), [&](const Endpoint& e) {
-        return e.edge == edge && e.entry == entry && e.kind == kind;
-    });
+    return std::any_of(c.endpoints.begin(), c.endpoints.end(),
+                       [&](const Endpoint& e) { return e.edge == edge && e.entry == entry && e.kind == kind; });
 }
 
 // Counts (one per movement row and interval) from known route flows.
@@ -47,7 +46,7 @@ Chain chain(const std::string& name, const std::vector<std::string>& junctions) 
     return c;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Corridor, FindsTheMainRoadAndTheEndpointRuleOnThreeInARow) {
     auto c = chain("chain3", {"A", "B", "C"});
@@ -115,8 +114,8 @@ TEST(Candidates, BoundaryEndpointsReachTheFringe) {
         const auto* first = c.net.find_edge(r.edges.front());
         EXPECT_TRUE(first->from == "W" || first->from == "E" || first->from.size() == 2) << r.id << " " << first->from;
     }
-    EXPECT_TRUE(std::any_of(set.routes.begin(), set.routes.end(),
-                            [](const Route& r) { return r.edges.front() == "AN2P"; }));
+    EXPECT_TRUE(
+        std::any_of(set.routes.begin(), set.routes.end(), [](const Route& r) { return r.edges.front() == "AN2P"; }));
 }
 
 TEST(Candidates, AMovementNoPathCarriesIsReportedWithItsReason) {
@@ -130,7 +129,8 @@ TEST(Candidates, AMovementNoPathCarriesIsReportedWithItsReason) {
     auto set = build_candidates(c.net, c.table, c.sites, {}, test::scratch_dir("demand-cand-err"));
     ASSERT_EQ(set.unserved.size(), 1u);
     EXPECT_EQ(set.unserved[0].row, c.table.rows.size() - 1);
-    EXPECT_NE(set.unserved[0].reason.find("cannot drive from BS2B to C2E"), std::string::npos) << set.unserved[0].reason;
+    EXPECT_NE(set.unserved[0].reason.find("cannot drive from BS2B to C2E"), std::string::npos)
+        << set.unserved[0].reason;
 }
 
 namespace {
@@ -183,7 +183,7 @@ void expect_exact_fit(const DemandResult& r) {
     EXPECT_NEAR(r.solution.flows.sum(), static_cast<double>(r.figures.vehicles), 1.0);
 }
 
-} // namespace
+}  // namespace
 
 TEST(Fit, TwoIntersectionsWithADrivewayGiveTheUnduplicatedAnswer) {
     auto k = known_answer("chain2", {"A", "B"}, 11);

@@ -44,7 +44,7 @@ Eigen::VectorXd brute_force(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, 
     return best;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Nnls, ReturnsTheExactSolutionWhenItIsNonNegative) {
     Eigen::MatrixXd a(3, 3);
@@ -145,7 +145,7 @@ TEST(Fit, TravelTimeShiftCreditsLaterIntervals) {
     Eigen::MatrixXd t(1, 2);
     t << 60, 90;
     auto s = solve(p, t, geh_weights(t), FitOptions{0.0, {}});
-    EXPECT_NEAR(s.flows(0, 0), 90, 1e-6);            // 2/3 of 90 = 60 in interval 0
+    EXPECT_NEAR(s.flows(0, 0), 90, 1e-6);               // 2/3 of 90 = 60 in interval 0
     EXPECT_NEAR(s.flows(0, 1), (90 - 30) * 1.5, 1e-6);  // 30 carried over; 2/3 of x1 = 60
     EXPECT_NEAR(s.fitted(0, 0), 60, 1e-6);
     EXPECT_NEAR(s.fitted(0, 1), 90, 1e-6);

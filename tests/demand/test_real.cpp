@@ -35,9 +35,12 @@ fs::path sites_file(const fs::path& dir) {
         std::vector<std::string> f(1);
         bool quoted = false;
         for (char c : line) {
-            if (c == '"') quoted = !quoted;
-            else if (c == ',' && !quoted) f.emplace_back();
-            else f.back() += c;
+            if (c == '"')
+                quoted = !quoted;
+            else if (c == ',' && !quoted)
+                f.emplace_back();
+            else
+                f.back() += c;
         }
         if (f.size() > 6) out += f[1] + "," + f[6] + "\n";
     }
@@ -45,7 +48,7 @@ fs::path sites_file(const fs::path& dir) {
     return dir / "sites.csv";
 }
 
-} // namespace
+}  // namespace
 
 // One reconstruct of the PM peak from the OSM map, shared by the tests of this file.
 struct PmRun {
@@ -115,7 +118,8 @@ TEST(DemandReal, PmPeakFitsEveryMovementButTheKnownContradiction) {
 namespace {
 
 // Vehicles of a route file as (edges, depart) with edge ids mapped by `rename`.
-std::multiset<std::pair<std::string, double>> vehicles(const fs::path& file, const std::map<std::string, std::string>& rename) {
+std::multiset<std::pair<std::string, double>> vehicles(const fs::path& file,
+                                                       const std::map<std::string, std::string>& rename) {
     auto routes = demand::read_routes(file);
     std::map<std::string, std::string> edges_of;
     for (const auto& r : routes.routes) {
@@ -128,7 +132,7 @@ std::multiset<std::pair<std::string, double>> vehicles(const fs::path& file, con
     return out;
 }
 
-} // namespace
+}  // namespace
 
 // The corridor comes from the network's topology: the same net with every street name removed
 // and every edge id renamed gives the same corridor and the same vehicles on the same roads.

@@ -35,8 +35,10 @@ TEST(Rounding, LargestRemainderGetsTheSpareVehicle) {
 }
 
 namespace {
-std::vector<Route> two_routes() { return {{"r0", {"a", "b"}}, {"r1", {"c"}}}; }
+std::vector<Route> two_routes() {
+    return {{"r0", {"a", "b"}}, {"r1", {"c"}}};
 }
+}  // namespace
 
 TEST(Departures, UniformAreInsideTheIntervalEvenlySpacedAndSeeded) {
     Eigen::MatrixXi n(2, 2);
@@ -156,7 +158,9 @@ TEST(RouteFile, HandMadeFilesKeepTypesFlowsEmbeddedRoutesAndAttributes) {
 
 TEST(RouteFile, BadFilesNameLineAndAttribute) {
     auto dir = test::scratch_dir("demand-routefile-bad");
-    write_file_atomic(dir / "a.rou.xml", "<routes>\n  <route id=\"r0\" edges=\"a\"/>\n  <vehicle id=\"v\" route=\"zz\" depart=\"1\"/>\n</routes>\n");
+    write_file_atomic(
+        dir / "a.rou.xml",
+        "<routes>\n  <route id=\"r0\" edges=\"a\"/>\n  <vehicle id=\"v\" route=\"zz\" depart=\"1\"/>\n</routes>\n");
     try {
         read_routes(dir / "a.rou.xml");
         FAIL() << "no error";
@@ -164,7 +168,9 @@ TEST(RouteFile, BadFilesNameLineAndAttribute) {
         EXPECT_EQ(e.line(), 3);
         EXPECT_EQ(e.field(), "route");
     }
-    write_file_atomic(dir / "b.rou.xml", "<routes>\n  <route id=\"r0\" edges=\"a\"/>\n  <vehicle id=\"v\" route=\"r0\" depart=\"soon\"/>\n</routes>\n");
+    write_file_atomic(
+        dir / "b.rou.xml",
+        "<routes>\n  <route id=\"r0\" edges=\"a\"/>\n  <vehicle id=\"v\" route=\"r0\" depart=\"soon\"/>\n</routes>\n");
     try {
         read_routes(dir / "b.rou.xml");
         FAIL() << "no error";

@@ -15,7 +15,9 @@ using namespace crossroads::eval;
 
 namespace {
 
-net::Network cross_net() { return net::Network::load(test::source_dir() / "tests" / "eval" / "packs" / "cross" / "net.net.xml"); }
+net::Network cross_net() {
+    return net::Network::load(test::source_dir() / "tests" / "eval" / "packs" / "cross" / "net.net.xml");
+}
 
 CollisionRow at(const std::string& lane, const std::string& a, const std::string& b) {
     CollisionRow r;
@@ -25,7 +27,7 @@ CollisionRow at(const std::string& lane, const std::string& a, const std::string
     return r;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Collisions, ClassifiesByPlaceAndLinks) {
     auto net = cross_net();

@@ -14,9 +14,9 @@ using namespace crossroads::eval;
 TEST(PassageTracker, MatchesAHandCount) {
     PassageTracker t(2);
     // speeds per step (-1: not in the zone)
-    const double a[] = {5, 0, 0, 0.05, 3, -1, -1, -1};   // slot 0: enters junction at step 5
-    const double b[] = {-1, -1, 4, 0, 0, 0, 2, 1};       // slot 1: still in the zone at the end
-    const double c[] = {-1, -1, -1, 0, 8, -1, 0, -1};    // slot 2: two passages of junction 1
+    const double a[] = {5, 0, 0, 0.05, 3, -1, -1, -1};  // slot 0: enters junction at step 5
+    const double b[] = {-1, -1, 4, 0, 0, 0, 2, 1};      // slot 1: still in the zone at the end
+    const double c[] = {-1, -1, -1, 0, 8, -1, 0, -1};   // slot 2: two passages of junction 1
     double last_a = -1;
     for (int k = 0; k < 8; ++k) {
         t.begin_step(k, k >= 2);

@@ -14,7 +14,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path pack(const std::string& name) { return test::source_dir() / "tests" / "eval" / "packs" / name; }
+fs::path pack(const std::string& name) {
+    return test::source_dir() / "tests" / "eval" / "packs" / name;
+}
 
 Results two_seed_results() {
     Results r;
@@ -47,7 +49,7 @@ Results two_seed_results() {
     return r;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Outputs, CsvFilesRoundTrip) {
     auto r = two_seed_results();
@@ -70,10 +72,11 @@ TEST(Outputs, CsvFilesRoundTrip) {
 
 TEST(Outputs, MalformedCsvNamesLineAndColumn) {
     auto dir = test::scratch_dir("eval_badcsv");
-    write_file_atomic(dir / "results.csv",
-                      "policy,rv_rate,seed,intersection,stream,vehicles,avg_waiting_time,throughput_vph,mean_speed,"
-                      "conflict_rate,collisions,teleports,collisions_foe_links,collisions_junction_other,collisions_lane\n"
-                      "go,1,42,all,all,ten,1,1,1,,0,0,0,0,0\n");
+    write_file_atomic(
+        dir / "results.csv",
+        "policy,rv_rate,seed,intersection,stream,vehicles,avg_waiting_time,throughput_vph,mean_speed,"
+        "conflict_rate,collisions,teleports,collisions_foe_links,collisions_junction_other,collisions_lane\n"
+        "go,1,42,all,all,ten,1,1,1,,0,0,0,0,0\n");
     try {
         read_results_csv(dir / "results.csv");
         FAIL();
@@ -105,7 +108,8 @@ TEST(Outputs, WritesTheDirectoryWholeAndReadsItBack) {
         StagingDir staging(claim);
         write_outputs(staging, two_seed_results(), "{}", "t");
     }
-    for (const char* f : {"results.csv", "series.csv", "summary.json", "report.html"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+    for (const char* f : {"results.csv", "series.csv", "summary.json", "report.html"})
+        EXPECT_TRUE(fs::exists(dir / f)) << f;
     auto html = read_file(dir / "report.html");
     EXPECT_NE(html.find("<svg"), std::string::npos);
     EXPECT_NE(html.find("Average waiting time against RV rate"), std::string::npos);
@@ -145,8 +149,9 @@ TEST(Pack, ARateThatIsNoWholePercentIsRefused) {
         rate_config(pack("cross"), 0.501);
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_EQ(e.detail(), "--rv-rate 0.501 is not a whole percent, so not a rate of the pack (its folders are rv-000 ... "
-                              "rv-100); the pack has the rates 0, 0.5, 1");
+        EXPECT_EQ(e.detail(),
+                  "--rv-rate 0.501 is not a whole percent, so not a rate of the pack (its folders are rv-000 ... "
+                  "rv-100); the pack has the rates 0, 0.5, 1");
     }
 }
 

@@ -37,7 +37,7 @@ const ResultRow& find(const Results& r, const std::string& intersection, const s
     throw std::runtime_error("no row " + intersection + "/" + stream);
 }
 
-} // namespace
+}  // namespace
 
 // Every case in one test: libsumo holds one simulation per process, started and closed in turn.
 TEST(Run, PoliciesOnTheCrossPack) {
@@ -118,8 +118,8 @@ TEST(Run, SnapshotMatchesTheSimulation) {
                 auto route = libsumo::Vehicle::getRoute(id);
                 size_t index = static_cast<size_t>(libsumo::Vehicle::getRouteIndex(id));
                 if (index + 1 >= route.size()) continue;
-                expected.insert({static_cast<int>(li), std::lround(distance * 1000),
-                                 libsumo::Vehicle::getTypeID(id) == "rv"});
+                expected.insert(
+                    {static_cast<int>(li), std::lround(distance * 1000), libsumo::Vehicle::getTypeID(id) == "rv"});
             }
         }
         for (const auto& zv : snap.zone) {
@@ -174,7 +174,8 @@ TEST(Run, SnapshotMatchesTheSimulation) {
 }
 
 // tl keeps the pack's program, notl and the RV policies switch it off from the start (here with
-// --notl priority: SUMO's "off" program), a blackout switches it off at its step; --demand-scale multiplies the inserted vehicles.
+// --notl priority: SUMO's "off" program), a blackout switches it off at its step; --demand-scale multiplies the
+// inserted vehicles.
 TEST(Run, SignalsBlackoutAndDemandScale) {
     auto program_log = [](const std::string& policy, std::optional<int> blackout) {
         auto c = config(policy, 0.5, 40);
@@ -247,31 +248,33 @@ TEST(Run, GoSpeedModeHeldWhileCrossing) {
         std::map<std::string, std::string> lane_before;  // vehicle -> lane at the previous step
         long crossing = 0, crossing_off = 0, away = 0, away_default = 0;
         int last_step = -1;
-        run_case(c, {policy, 1.0, 42}, [&](int step, const policy::ControlledJunction& j, const policy::JunctionSnapshot&) {
-            if (incoming.empty())
-                for (const auto& lane : j.lanes()) incoming.insert(lane.id);
-            ASSERT_NE(step, last_step);  // one controlled junction
-            last_step = step;
-            std::map<std::string, std::string> lane_now;
-            for (const auto& id : libsumo::Vehicle::getIDList()) {
-                std::string lane = libsumo::Vehicle::getLaneID(id);
-                int mode = libsumo::Vehicle::getSpeedMode(id);
-                lane_now[id] = lane;
-                int internal = j.internal_index(lane);
-                // Right turns are uncontrolled by default: they never get a Go.
-                if (internal >= 0 && j.controlled(j.internal_lanes()[size_t(internal)].stream)) {
-                    ++crossing;
-                    if (mode == 23) ++crossing_off;
-                }
-                // Neither in a zone nor inside at the previous step: given back by the end of it.
-                auto before = lane_before.find(id);
-                if (before != lane_before.end() && j.internal_index(before->second) < 0 && !incoming.count(before->second)) {
-                    ++away;
-                    if (mode == 31) ++away_default;
-                }
-            }
-            lane_before = std::move(lane_now);
-        });
+        run_case(c, {policy, 1.0, 42},
+                 [&](int step, const policy::ControlledJunction& j, const policy::JunctionSnapshot&) {
+                     if (incoming.empty())
+                         for (const auto& lane : j.lanes()) incoming.insert(lane.id);
+                     ASSERT_NE(step, last_step);  // one controlled junction
+                     last_step = step;
+                     std::map<std::string, std::string> lane_now;
+                     for (const auto& id : libsumo::Vehicle::getIDList()) {
+                         std::string lane = libsumo::Vehicle::getLaneID(id);
+                         int mode = libsumo::Vehicle::getSpeedMode(id);
+                         lane_now[id] = lane;
+                         int internal = j.internal_index(lane);
+                         // Right turns are uncontrolled by default: they never get a Go.
+                         if (internal >= 0 && j.controlled(j.internal_lanes()[size_t(internal)].stream)) {
+                             ++crossing;
+                             if (mode == 23) ++crossing_off;
+                         }
+                         // Neither in a zone nor inside at the previous step: given back by the end of it.
+                         auto before = lane_before.find(id);
+                         if (before != lane_before.end() && j.internal_index(before->second) < 0 &&
+                             !incoming.count(before->second)) {
+                             ++away;
+                             if (mode == 31) ++away_default;
+                         }
+                     }
+                     lane_before = std::move(lane_now);
+                 });
         ASSERT_GT(crossing, 50) << policy;
         ASSERT_GT(away, 200) << policy;
         EXPECT_EQ(away_default, away) << policy;
@@ -295,14 +298,15 @@ TEST(Run, LightsOffModes) {
         auto c = config("notl", 0.0, 300);
         c.demand_scale = scale;
         c.notl = mode;
-        return run_case(c, {"notl", 0.0, 42}, [&](int step, const policy::ControlledJunction& j, const policy::JunctionSnapshot& snap) {
-            states.insert(libsumo::TrafficLight::getRedYellowGreenState(j.id()));
-            for (const auto& zv : snap.zone) {
-                Seen& s = seen[zv.id_rank];
-                s.last_step = step;
-                if (zv.distance <= 5.0 && zv.speed < 0.1) s.halted = true;
-            }
-        });
+        return run_case(c, {"notl", 0.0, 42},
+                        [&](int step, const policy::ControlledJunction& j, const policy::JunctionSnapshot& snap) {
+                            states.insert(libsumo::TrafficLight::getRedYellowGreenState(j.id()));
+                            for (const auto& zv : snap.zone) {
+                                Seen& s = seen[zv.id_rank];
+                                s.last_step = step;
+                                if (zv.distance <= 5.0 && zv.speed < 0.1) s.halted = true;
+                            }
+                        });
     };
     auto passed_halted = [](const std::map<long, Seen>& seen) {  // of the vehicles that left the zone
         long passed = 0, halted = 0;

@@ -34,7 +34,7 @@ double number(const std::map<std::string, std::string>& row, const std::string& 
     return std::stod(row.at(column));
 }
 
-} // namespace
+}  // namespace
 
 TEST(PaperQuick, WritesEveryTableAndPlotWithTheirFigures) {
     auto dir = test::scratch_dir("paper-quick");
@@ -71,7 +71,8 @@ TEST(PaperQuick, WritesEveryTableAndPlotWithTheirFigures) {
     // Blackout: with 50% RVs under go the zones stay faster than without RVs.
     std::map<std::string, double> after;
     for (const auto& r : read_rows(c.out / "events.csv"))
-        if (r.at("experiment") == "blackout" && r.at("policy") == "go") after[r.at("rv_rate")] = number(r, "mean_speed_zone_after");
+        if (r.at("experiment") == "blackout" && r.at("policy") == "go")
+            after[r.at("rv_rate")] = number(r, "mean_speed_zone_after");
     ASSERT_EQ(after.size(), 2u);
     EXPECT_GT(after.at("0.5"), after.at("0"));
 

@@ -67,7 +67,7 @@ TEST(Plan, CellsNeedingTheCongestedDemandWaitForIt) {
     EXPECT_EQ(before, 6u + 4u);  // map-rv for 3 modes x 2 demands, V2V 2 ranges x 2 PERs
     in.congested_scale["cross"] = 2;
     auto cells = main_cells(in);
-    EXPECT_EQ(cells.size(), before + 5u);  // table3, table3-notl, blackout, one drop, drop-notl
+    EXPECT_EQ(cells.size(), before + 5u);                // table3, table3-notl, blackout, one drop, drop-notl
     EXPECT_EQ(cells[0].experiment, Experiment::table3);  // the tables first, the map grid last
     EXPECT_EQ(cells.back().experiment, Experiment::map_rv);
     EXPECT_EQ(cells[0].config.policies, (std::vector<std::string>{"tl", "go"}));

@@ -38,12 +38,12 @@ CellResults cell(Experiment e, double scale, eval::LightsOff mode, std::vector<e
     return c;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Tables, MapPointsAverageSeedsPerJunction) {
-    auto points = map_points({cell(Experiment::map_notl, 0.5, eval::LightsOff::allway,
-                                   {row("notl", 0, 42, "J1", 10, 2.0), row("notl", 0, 43, "J1", 20, 0.5),
-                                    row("notl", 0, 42, "all", 99, 9)})});
+    auto points = map_points({cell(
+        Experiment::map_notl, 0.5, eval::LightsOff::allway,
+        {row("notl", 0, 42, "J1", 10, 2.0), row("notl", 0, 43, "J1", 20, 0.5), row("notl", 0, 42, "all", 99, 9)})});
     ASSERT_EQ(points.size(), 1u);  // the scenario-wide row is not a junction
     EXPECT_EQ(points[0].mode, "allway");
     EXPECT_DOUBLE_EQ(points[0].speed, 1.25);
@@ -70,9 +70,9 @@ TEST(Tables, OnsetIsTheLowestCongestedScaleAtTheReferenceJunction) {
     EXPECT_DOUBLE_EQ(cd.scale, 0.5);
     EXPECT_EQ(p.demand_at(cd.scale), 500.0);
     auto free = free_rates(points, p);
-    ASSERT_EQ(free.size(), 3u);  // scales 0.25, 0.5, 1 for go under allway
-    EXPECT_EQ(free[0].rate, 0.0);   // notl is free there already
-    EXPECT_EQ(free[1].rate, 0.2);   // 5% is not enough, 20% is
+    ASSERT_EQ(free.size(), 3u);    // scales 0.25, 0.5, 1 for go under allway
+    EXPECT_EQ(free[0].rate, 0.0);  // notl is free there already
+    EXPECT_EQ(free[1].rate, 0.2);  // 5% is not enough, 20% is
     EXPECT_EQ(free[2].rate, std::nullopt);
 }
 
@@ -81,7 +81,8 @@ TEST(Tables, Table3ReducesAgainstTlAtTheSameRateAndNotlAtFull) {
         cell(Experiment::table3, 1, eval::LightsOff::allway,
              {row("tl", 1, 42, "J1", 20, 1), row("tl", 1, 43, "J1", 40, 1), row("go", 1, 42, "J1", 10, 1),
               row("go", 1, 43, "J1", 30, 1), row("tl", 0.5, 42, "J1", 20, 1), row("go", 0.5, 42, "J1", 30, 1)}),
-        cell(Experiment::table3_notl, 1, eval::LightsOff::allway, {row("notl", 1, 42, "J1", 100, 1), row("notl", 1, 43, "J1", 60, 1)})};
+        cell(Experiment::table3_notl, 1, eval::LightsOff::allway,
+             {row("notl", 1, 42, "J1", 100, 1), row("notl", 1, 43, "J1", 60, 1)})};
     auto t = table3(cells, {pack()});
     ASSERT_EQ(t.size(), 3u);
     // Sorted by (pack, junction, policy, baseline, rate).

@@ -15,7 +15,7 @@ Observation obs(float tag) {
     return o;
 }
 
-} // namespace
+}  // namespace
 
 TEST(NStep, OneStepTransitionsBootstrapFromTheNextDecision) {
     NStepBuilder b(1, 0.9);

@@ -19,7 +19,7 @@ Transition tagged(float tag) {
     return t;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Replay, NewTransitionsGetTheLargestPrioritySeen) {
     PrioritizedReplay r(8, 0.5);
@@ -47,8 +47,7 @@ TEST(Replay, SamplesInProportionToPriorityToTheAlphaWithMatchingWeights) {
             EXPECT_GT(s.weights[k], 0.0f);
         }
     }
-    for (size_t i = 0; i < 4; ++i)
-        EXPECT_NEAR(counts[i] / (4.0 * batches), (i + 1) / 10.0, 0.01) << "index " << i;
+    for (size_t i = 0; i < 4; ++i) EXPECT_NEAR(counts[i] / (4.0 * batches), (i + 1) / 10.0, 0.01) << "index " << i;
 }
 
 TEST(Replay, ImportanceWeightsAreNormalizedByTheirMaximum) {

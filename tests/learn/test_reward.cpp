@@ -16,14 +16,14 @@ policy::ZoneVehicle vehicle(int stream, double waiting, bool rv = true) {
     return v;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Reward, StreamWaitingIsTheMeanOverEveryVehicleOfTheStream) {
     policy::JunctionSnapshot snap;
     snap.zone = {vehicle(3, 40), vehicle(3, 20, false), vehicle(3, 0), vehicle(0, 100)};
     EXPECT_DOUBLE_EQ(learn::stream_waiting(snap, 3), 20.0);  // (40 + 20 + 0) / 3, HVs included
     EXPECT_DOUBLE_EQ(learn::stream_waiting(snap, 0), 100.0);
-    EXPECT_DOUBLE_EQ(learn::stream_waiting(snap, 7), 0.0);   // nobody on it
+    EXPECT_DOUBLE_EQ(learn::stream_waiting(snap, 7), 0.0);  // nobody on it
 }
 
 TEST(Reward, StopIsPunishedAndGoRewardedByTheNormalizedWaitingTime) {

@@ -26,7 +26,7 @@ learn::EpisodeSpec spec() {
 
 const learn::QFunction always_go = [](const float*) { return std::array<float, 2>{0.f, 1.f}; };
 
-} // namespace
+}  // namespace
 
 TEST(Rollout, DecidesAsEvalsGoPolicyWithTheSameMechanism) {
     std::vector<learn::Transition> transitions;

@@ -19,7 +19,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fixture(const std::string& name) { return test::source_dir() / "data" / "fixtures" / name; }
+fs::path fixture(const std::string& name) {
+    return test::source_dir() / "data" / "fixtures" / name;
+}
 
 // The junction of the crossing: the one with four incoming legs.
 const net::Junction* centre(const net::Network& net) {
@@ -64,7 +66,7 @@ void check_crossing(const net::Network& net) {
     EXPECT_EQ(normal, 10);
 }
 
-} // namespace
+}  // namespace
 
 TEST(MapBuild, DetectsFormats) {
     EXPECT_EQ(detect_format("a/b.osm.xml"), MapFormat::osm);
@@ -124,8 +126,8 @@ TEST(MapBuild, GeoPackageAndShapefileInAnotherCrs) {
 
 TEST(MapBuild, UserOptionReplacesDefault) {
     fs::path dir = test::scratch_dir("mapbuild_override");
-    auto result = build_network({fixture("crossing.osm.xml"), {"--tls.default-type", "static"}, 0.5},
-                                dir / "net.net.xml");
+    auto result =
+        build_network({fixture("crossing.osm.xml"), {"--tls.default-type", "static"}, 0.5}, dir / "net.net.xml");
     net::Network net = net::Network::load(dir / "net.net.xml");
     ASSERT_FALSE(net.tl_logics().empty());
     EXPECT_EQ(net.tl_logics().front().type, "static");

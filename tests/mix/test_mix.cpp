@@ -46,8 +46,9 @@ fs::path make_pack(const std::string& name) {
               << f.route << "\" depart=\"" << depart << "\" departLane=\"best\" departSpeed=\"max\"/>\n";
             vehicles.emplace(depart, v.str());
         }
-    std::string xml = "<routes>\n    <route id=\"S_N\" edges=\"S2C C2N\"/>\n    <route id=\"E_S\" edges=\"E2C C2S\"/>\n"
-                      "    <route id=\"W_S\" edges=\"W2C C2S\"/>\n";
+    std::string xml =
+        "<routes>\n    <route id=\"S_N\" edges=\"S2C C2N\"/>\n    <route id=\"E_S\" edges=\"E2C C2S\"/>\n"
+        "    <route id=\"W_S\" edges=\"W2C C2S\"/>\n";
     for (const auto& [t, v] : vehicles) xml += v;
     write_file_atomic(dir / "routes.rou.xml", xml + "</routes>\n");
     return dir;
@@ -64,7 +65,8 @@ Typed read_flows(const fs::path& file) {
     Typed t;
     for (auto vt : doc.child("routes").children("vType"))
         for (auto a : vt.attributes()) t.vtypes[vt.attribute("id").value()][a.name()] = a.value();
-    for (auto v : doc.child("routes").children("vehicle")) t.type_of[v.attribute("id").value()] = v.attribute("type").value();
+    for (auto v : doc.child("routes").children("vehicle"))
+        t.type_of[v.attribute("id").value()] = v.attribute("type").value();
     return t;
 }
 
@@ -78,7 +80,7 @@ std::map<std::string, std::pair<int, int>> per_group(const Typed& t) {
     }
     return g;
 }
-} // namespace
+}  // namespace
 
 TEST(Mix, WritesExactSharesPerRouteInterval) {
     auto dir = make_pack("mix_exact");
@@ -147,8 +149,8 @@ TEST(Mix, SumoInsertsTheWrittenTypes) {
     fs::rename(written, dir);
     auto rdir = dir / "rv-030";
     // Plain `sumo -c`, as a user would run the pack; tripinfo names each vehicle's type.
-    sumo::run_tool("sumo", {"-c", (rdir / "scenario.sumocfg").string(), "--tripinfo-output",
-                            (dir / "tripinfo.xml").string()});
+    sumo::run_tool("sumo",
+                   {"-c", (rdir / "scenario.sumocfg").string(), "--tripinfo-output", (dir / "tripinfo.xml").string()});
     pugi::xml_document doc;
     ASSERT_TRUE(doc.load_file((dir / "tripinfo.xml").c_str()));
     auto typed = read_flows(rdir / "flows.rou.xml");
@@ -175,8 +177,9 @@ TEST(Mix, TheCalibratedDefaultDriversStayAndOtherTypesAreRefused) {
     auto dir = make_pack("mix_default_vtype");
     std::string routes = read_file(dir / "routes.rou.xml");
     auto at = routes.find("<routes>") + std::string("<routes>").size();
-    write_file_atomic(dir / "routes.rou.xml",
-                      routes.substr(0, at) + "\n    <vType id=\"DEFAULT_VEHTYPE\" sigma=\"0.342\"/>" + routes.substr(at));
+    write_file_atomic(
+        dir / "routes.rou.xml",
+        routes.substr(0, at) + "\n    <vType id=\"DEFAULT_VEHTYPE\" sigma=\"0.342\"/>" + routes.substr(at));
     mix::run({dir, {0.5}, 1, {}, {}});
     auto typed = read_flows(dir / "rv-050" / "flows.rou.xml");
     EXPECT_EQ(typed.vtypes["DEFAULT_VEHTYPE"]["sigma"], "0.342");
@@ -187,7 +190,8 @@ TEST(Mix, TheCalibratedDefaultDriversStayAndOtherTypesAreRefused) {
         mix::run({dir, {0.5}, 1, {}, {}});
         FAIL() << "expected an InputError";
     } catch (const InputError& e) {
-        long routes_line = 1 + static_cast<long>(std::count(routes.begin(), routes.begin() + static_cast<long>(at), '\n'));
+        long routes_line =
+            1 + static_cast<long>(std::count(routes.begin(), routes.begin() + static_cast<long>(at), '\n'));
         EXPECT_EQ(e.line(), routes_line + 1);
         EXPECT_NE(std::string(e.what()).find("vType"), std::string::npos);
     }
@@ -211,9 +215,10 @@ TEST(Mix, BadOptionsAndInputsWriteNothing) {
     EXPECT_FALSE(fs::exists(dir / "rv-010"));
 
     // A route file with a flow: mix needs individual vehicles. Named by file, line and field.
-    write_file_atomic(dir / "routes.rou.xml", "<routes>\n<route id=\"r\" edges=\"S2C C2N\"/>\n"
-                                              "<vehicle id=\"a\" route=\"r\" depart=\"25200\"/>\n"
-                                              "<vehicle id=\"b\" route=\"x\" depart=\"25201\"/>\n</routes>\n");
+    write_file_atomic(dir / "routes.rou.xml",
+                      "<routes>\n<route id=\"r\" edges=\"S2C C2N\"/>\n"
+                      "<vehicle id=\"a\" route=\"r\" depart=\"25200\"/>\n"
+                      "<vehicle id=\"b\" route=\"x\" depart=\"25201\"/>\n</routes>\n");
     try {
         mix::run({dir, {0.1}, 1, {}, {}});
         FAIL() << "expected an InputError";
@@ -222,8 +227,9 @@ TEST(Mix, BadOptionsAndInputsWriteNothing) {
         EXPECT_EQ(e.field(), "route");
         EXPECT_NE(e.file().find("routes.rou.xml"), std::string::npos);
     }
-    write_file_atomic(dir / "routes.rou.xml", "<routes>\n<route id=\"r\" edges=\"S2C C2N\"/>\n"
-                                              "<flow id=\"f\" route=\"r\" begin=\"0\" end=\"9\" number=\"3\"/>\n</routes>\n");
+    write_file_atomic(dir / "routes.rou.xml",
+                      "<routes>\n<route id=\"r\" edges=\"S2C C2N\"/>\n"
+                      "<flow id=\"f\" route=\"r\" begin=\"0\" end=\"9\" number=\"3\"/>\n</routes>\n");
     EXPECT_THROW(mix::run({dir, {0.1}, 1, {}, {}}), InputError);
     fs::remove(dir / "counts.csv");
     EXPECT_THROW(mix::run({dir, {0.1}, 1, {}, {}}), InputError);

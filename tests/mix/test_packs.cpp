@@ -27,7 +27,7 @@ double volume(const counts::Table& t, const std::string& site, const std::string
         if (r.intersection == site && r.approach == approach && r.movement == movement) sum += r.count;
     return sum;
 }
-} // namespace
+}  // namespace
 
 TEST(DemoData, CountsAreFlowConsistentAlongTheCorridor) {
     auto t = counts::read_counts(test::source_dir() / "data/demo/counts.csv");

@@ -12,8 +12,10 @@
 using namespace crossroads;
 
 namespace {
-long sum(const std::vector<long>& v) { return std::accumulate(v.begin(), v.end(), 0L); }
+long sum(const std::vector<long>& v) {
+    return std::accumulate(v.begin(), v.end(), 0L);
 }
+}  // namespace
 
 TEST(Shares, TotalIsExactAndEachGroupWithinOne) {
     std::mt19937 engine(7);

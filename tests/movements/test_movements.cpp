@@ -39,7 +39,7 @@ std::map<std::string, std::string> by_key(const std::vector<MappedMovement>& all
     return out;
 }
 
-} // namespace
+}  // namespace
 
 TEST(ClassifySite, FourWayHasTwelveTurnsAndFourUTurns) {
     net::Network net = net::Network::load(test::fixture_net("cross"));
@@ -92,8 +92,12 @@ TEST(ClassifySite, DividedRoadPathsCrossBothJunctions) {
     EXPECT_EQ(keys["SBL"], "NB>AE1");
     EXPECT_EQ(keys["WBL"], "E2B>AS");
     for (const auto& m : all) {
-        if (m.from_edge == "W1A" && m.to_edge == "BN") { EXPECT_EQ(m.dir, 'l'); }
-        if (m.from_edge == "W1A" && m.to_edge == "BW2") { EXPECT_EQ(m.dir, 't'); }
+        if (m.from_edge == "W1A" && m.to_edge == "BN") {
+            EXPECT_EQ(m.dir, 'l');
+        }
+        if (m.from_edge == "W1A" && m.to_edge == "BW2") {
+            EXPECT_EQ(m.dir, 't');
+        }
     }
     // Without the extra junction the same site only sees A's own legs (AB/BA are legs then).
     auto single = by_key(classify_site(net, {"X", "A", {}, ""}));
@@ -128,11 +132,11 @@ TEST(MapMovements, MapsCountsAndListsWhatIsLeft) {
     auto counts = make_counts({{"T1", "NB", 'L', 10},
                                {"T1", "NB", 'R', 5},
                                {"T1", "EB", 'T', 100},
-                               {"T1", "EB", 'L', 3},   // the tee has no east-bound left
-                               {"T1", "SB", 'T', 7},   // nothing enters travelling south
+                               {"T1", "EB", 'L', 3},  // the tee has no east-bound left
+                               {"T1", "SB", 'T', 7},  // nothing enters travelling south
                                {"T1", "WB", 'T', 80},
-                               {"T1", "WB", 'T', 20},  // a second interval of the same movement
-                               {"T9", "NB", 'T', 4}}); // a site that was not resolved
+                               {"T1", "WB", 'T', 20},   // a second interval of the same movement
+                               {"T9", "NB", 'T', 4}});  // a site that was not resolved
     auto table = map_movements(net, counts, {{"T1", "T", {}, ""}});
     ASSERT_EQ(table.rows.size(), 4u);
     const MappedMovement* wbt = table.find({"T1", "WB", 'T'});
@@ -186,9 +190,9 @@ TEST(MapMovements, UTurnTheNetLacksIsUnmatched) {
     // The four-way crossing built without turnarounds.
     fs::path dir = test::scratch_dir("movements_no_uturn");
     fs::path src = test::source_dir() / "data" / "fixtures";
-    sumo::run_tool("netconvert", {"--node-files", (src / "cross.nod.xml").string(), "--edge-files",
-                                  (src / "cross.edg.xml").string(), "--no-turnarounds", "true", "-o",
-                                  (dir / "net.net.xml").string(), "--no-warnings", "true"});
+    sumo::run_tool("netconvert",
+                   {"--node-files", (src / "cross.nod.xml").string(), "--edge-files", (src / "cross.edg.xml").string(),
+                    "--no-turnarounds", "true", "-o", (dir / "net.net.xml").string(), "--no-warnings", "true"});
     net::Network net = net::Network::load(dir / "net.net.xml");
     auto counts = make_counts({{"X", "NB", 'U', 4}, {"X", "NB", 'T', 40}});
     auto table = map_movements(net, counts, {{"X", "C", {}, ""}});
@@ -210,9 +214,9 @@ TEST(MapMovements, OneWayLegIsNamed) {
     ASSERT_NE(pos, std::string::npos);
     edges.erase(pos, edges.find('\n', pos) - pos);
     write_file_atomic(dir / "oneway.edg.xml", edges);
-    sumo::run_tool("netconvert", {"--node-files", (src / "cross.nod.xml").string(), "--edge-files",
-                                  (dir / "oneway.edg.xml").string(), "-o", (dir / "net.net.xml").string(),
-                                  "--no-warnings", "true"});
+    sumo::run_tool("netconvert",
+                   {"--node-files", (src / "cross.nod.xml").string(), "--edge-files", (dir / "oneway.edg.xml").string(),
+                    "-o", (dir / "net.net.xml").string(), "--no-warnings", "true"});
     net::Network net = net::Network::load(dir / "net.net.xml");
     auto table = map_movements(net, make_counts({{"X", "NB", 'T', 9}, {"X", "SB", 'T', 11}}), {{"X", "C", {}, ""}});
     ASSERT_EQ(table.unmatched.size(), 1u);

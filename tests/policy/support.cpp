@@ -39,4 +39,4 @@ ZoneVehicle vehicle(const ControlledJunction& junction, const char* stream, doub
     return v;
 }
 
-} // namespace crossroads::policy::test
+}  // namespace crossroads::policy::test

@@ -15,7 +15,7 @@ const net::Network& fixture(const std::string& name);
 int S(const char* name);  // stream index by name, fails the test on a typo
 
 // A zone vehicle on stream `stream` on the first lane of that stream that carries it.
-ZoneVehicle vehicle(const ControlledJunction& junction, const char* stream, double distance, bool rv,
-                    double speed = 0, double waiting = 0, long rank = 0);
+ZoneVehicle vehicle(const ControlledJunction& junction, const char* stream, double distance, bool rv, double speed = 0,
+                    double waiting = 0, long rank = 0);
 
-} // namespace crossroads::policy::test
+}  // namespace crossroads::policy::test

@@ -26,14 +26,30 @@ void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
     ++g_allocations;
     return std::malloc(size ? size : 1);
 }
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void* operator new[](std::size_t size) {
+    return operator new(size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
+    return operator new(size, tag);
+}
+void operator delete(void* p) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept {
+    std::free(p);
+}
 
 using namespace crossroads::policy;
 using crossroads::policy::test::fixture;
@@ -53,8 +69,7 @@ TEST(Allocation, NoAllocationPerStep) {
             const char* streams[] = {"S-C", "S-L", "N-C", "E-C", "W-L", "E-R"};
             long rank = 0;
             for (const char* s : streams)
-                for (double d : {1.0, 8.0, 15.0, 22.0})
-                {
+                for (double d : {1.0, 8.0, 15.0, 22.0}) {
                     snap.zone.push_back(vehicle(j, s, d, rank % 3 != 0, rank % 2 ? 0.0 : 3.0, double(rank), rank));
                     ++rank;
                 }
@@ -63,7 +78,7 @@ TEST(Allocation, NoAllocationPerStep) {
             std::vector<Action> actions;
             std::vector<uint8_t> controlled;
             long start = g_allocations.load();
-            c.step(snap, actions, controlled);  // the buffers grow here
+            c.step(snap, actions, controlled);           // the buffers grow here
             EXPECT_GT(g_allocations.load() - start, 0);  // the counter sees them
             long before = g_allocations.load();
             for (int k = 0; k < 100; ++k) {

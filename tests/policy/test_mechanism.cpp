@@ -35,7 +35,7 @@ struct Case {
     }
 };
 
-} // namespace
+}  // namespace
 
 TEST(Mechanism, NoEntryAcrossAnOccupiedConflictingStream) {
     Case c;
@@ -88,10 +88,10 @@ TEST(Mechanism, TiesGoToTheLowerVehicleId) {
 
 TEST(Mechanism, CompatibleStreamsEnterTogether) {
     Case c;
-    c.add(vehicle(c.junction, "S-C", 1, true, 0, 80, 4), Action::go);  // highest score
-    c.add(vehicle(c.junction, "N-C", 1, true, 0, 20, 3), Action::go);  // compatible with S-C
-    c.add(vehicle(c.junction, "E-C", 1, true, 0, 40, 2), Action::go);  // conflicts with both
-    c.add(vehicle(c.junction, "W-L", 1, true, 0, 0, 1), Action::stop); // decided Stop: untouched
+    c.add(vehicle(c.junction, "S-C", 1, true, 0, 80, 4), Action::go);   // highest score
+    c.add(vehicle(c.junction, "N-C", 1, true, 0, 20, 3), Action::go);   // compatible with S-C
+    c.add(vehicle(c.junction, "E-C", 1, true, 0, 40, 2), Action::go);   // conflicts with both
+    c.add(vehicle(c.junction, "W-L", 1, true, 0, 0, 1), Action::stop);  // decided Stop: untouched
     c.run();
     EXPECT_EQ(c.actions[0], Action::go);
     EXPECT_EQ(c.actions[1], Action::go);

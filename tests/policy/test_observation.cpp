@@ -19,12 +19,9 @@ TEST(Observation, StreamOrderIsRelativeToTheEgosLeg) {
         for (int s : observation_streams(leg)) out.push_back(stream_name(s));
         return out;
     };
-    EXPECT_EQ(order(int(LegId::S)),
-              (std::vector<std::string>{"S-C", "S-L", "W-C", "W-L", "N-C", "N-L", "E-C", "E-L"}));
-    EXPECT_EQ(order(int(LegId::N)),
-              (std::vector<std::string>{"N-C", "N-L", "E-C", "E-L", "S-C", "S-L", "W-C", "W-L"}));
-    EXPECT_EQ(order(int(LegId::W)),
-              (std::vector<std::string>{"W-C", "W-L", "N-C", "N-L", "E-C", "E-L", "S-C", "S-L"}));
+    EXPECT_EQ(order(int(LegId::S)), (std::vector<std::string>{"S-C", "S-L", "W-C", "W-L", "N-C", "N-L", "E-C", "E-L"}));
+    EXPECT_EQ(order(int(LegId::N)), (std::vector<std::string>{"N-C", "N-L", "E-C", "E-L", "S-C", "S-L", "W-C", "W-L"}));
+    EXPECT_EQ(order(int(LegId::W)), (std::vector<std::string>{"W-C", "W-L", "N-C", "N-L", "E-C", "E-L", "S-C", "S-L"}));
     EXPECT_EQ(kObservationSize, 97);
 }
 
@@ -64,21 +61,21 @@ TEST(Observation, TruthValuesOnAHandMadeSituation) {
     o.fill(-1);
     build_observation(snap, stats, int(LegId::S), 8.0, 30, o.data());
     const float tol = 1e-6f;
-    EXPECT_NEAR(o[0], 0.5f, tol);            // l S-C
-    EXPECT_NEAR(o[1], 0.035f, tol);          // w S-C
-    EXPECT_NEAR(o[2], 0.0f, tol);            // l S-L
-    EXPECT_NEAR(o[4], 1.0f, tol);            // l W-C
-    EXPECT_NEAR(o[5], 0.5f, tol);            // w W-C
-    EXPECT_NEAR(o[8], 0.0f, tol);            // l N-C (HVs only)
-    EXPECT_NEAR(o[15], 1.0f, tol);           // w E-L, clipped
+    EXPECT_NEAR(o[0], 0.5f, tol);    // l S-C
+    EXPECT_NEAR(o[1], 0.035f, tol);  // w S-C
+    EXPECT_NEAR(o[2], 0.0f, tol);    // l S-L
+    EXPECT_NEAR(o[4], 1.0f, tol);    // l W-C
+    EXPECT_NEAR(o[5], 0.5f, tol);    // w W-C
+    EXPECT_NEAR(o[8], 0.0f, tol);    // l N-C (HVs only)
+    EXPECT_NEAR(o[15], 1.0f, tol);   // w E-L, clipped
     // Occupancy maps start at 16: m of slot k at 16 + 10 k.
-    EXPECT_EQ(o[16 + 9], 1.0f);              // S-C segment 9
-    EXPECT_EQ(o[16 + 10 * 3 + 3], 1.0f);     // W-L (slot 3) segment 3
-    EXPECT_EQ(o[16 + 10 * 4 + 0], 1.0f);     // N-C (slot 4) segment 0
+    EXPECT_EQ(o[16 + 9], 1.0f);           // S-C segment 9
+    EXPECT_EQ(o[16 + 10 * 3 + 3], 1.0f);  // W-L (slot 3) segment 3
+    EXPECT_EQ(o[16 + 10 * 4 + 0], 1.0f);  // N-C (slot 4) segment 0
     float ones = 0;
     for (int k = 16; k < 96; ++k) ones += o[size_t(k)];
     EXPECT_EQ(ones, 3.0f);
-    EXPECT_NEAR(o[96], 8.0f / 30.0f, tol);   // d
+    EXPECT_NEAR(o[96], 8.0f / 30.0f, tol);  // d
     for (float v : o) {
         EXPECT_GE(v, 0.0f);
         EXPECT_LE(v, 1.0f);
@@ -86,9 +83,9 @@ TEST(Observation, TruthValuesOnAHandMadeSituation) {
 
     // The same situation seen from the E-L RV: its own leg first.
     build_observation(snap, stats, int(LegId::E), 0.5, 30, o.data());
-    EXPECT_NEAR(o[3], 1.0f, tol);                 // w E-L is slot 1
-    EXPECT_NEAR(o[4], 0.5f, tol);                 // S-C is slot 2 (E, S, W, N)
-    EXPECT_EQ(o[16 + 10 * 2 + 9], 1.0f);          // S-C occupancy in slot 2
+    EXPECT_NEAR(o[3], 1.0f, tol);         // w E-L is slot 1
+    EXPECT_NEAR(o[4], 0.5f, tol);         // S-C is slot 2 (E, S, W, N)
+    EXPECT_EQ(o[16 + 10 * 2 + 9], 1.0f);  // S-C occupancy in slot 2
     EXPECT_NEAR(o[96], 0.5f / 30.0f, tol);
 }
 
@@ -101,7 +98,7 @@ JunctionSnapshot two_rvs(const ControlledJunction& j, double d_sender, double d_
     return snap;
 }
 
-} // namespace
+}  // namespace
 
 TEST(V2V, HopsByRange) {
     auto j = ControlledJunction::build(fixture("cross"), "C");
@@ -176,7 +173,7 @@ TEST(V2V, OnlyStoppedRvsBroadcastAndEstimatesAggregate) {
     V2VEstimator perfect(false, 0.0, 1);
     StreamStats est;
     perfect.estimate(j, snap, leads, 4, 30, est);
-    EXPECT_NEAR(est.queue[size_t(S("N-C"))], (14.0 / 5) / 6, 1e-12);   // the largest d_i / 5 m
+    EXPECT_NEAR(est.queue[size_t(S("N-C"))], (14.0 / 5) / 6, 1e-12);  // the largest d_i / 5 m
     EXPECT_NEAR(est.waiting[size_t(S("N-C"))], (20.0 + 10.0) / 2 / 200, 1e-12);
     EXPECT_EQ(est.queue[size_t(S("S-C"))], 0.0);  // the receiver moves: it does not report itself
     // PER 1: nothing arrives, only what the receiver knows of itself.

@@ -19,7 +19,9 @@ using crossroads::policy::test::vehicle;
 
 namespace {
 
-std::filesystem::path tiny_mlp() { return crossroads::test::source_dir() / "data/fixtures/policy/tiny-mlp.json"; }
+std::filesystem::path tiny_mlp() {
+    return crossroads::test::source_dir() / "data/fixtures/policy/tiny-mlp.json";
+}
 
 std::string read(const std::filesystem::path& p) {
     std::ifstream in(p);
@@ -49,7 +51,7 @@ void expect_input_error(const std::filesystem::path& file, const std::string& fi
     }
 }
 
-} // namespace
+}  // namespace
 
 TEST(Mlp, QValuesOfTheTinyNetworkByHand) {
     MlpNetwork net = MlpNetwork::load(tiny_mlp());
@@ -58,7 +60,10 @@ TEST(Mlp, QValuesOfTheTinyNetworkByHand) {
     // h0 = relu(l_1 - 0.5 d + 0.1), h1 = relu(2 w_1 + m_1[0] - 0.2);
     // Q_stop = h0 - h1, Q_go = -h0 + 2 h1 + 0.5.
     std::array<float, 97> o{};
-    o[0] = 0.5f; o[1] = 0.25f; o[16] = 1.0f; o[96] = 0.4f;
+    o[0] = 0.5f;
+    o[1] = 0.25f;
+    o[16] = 1.0f;
+    o[96] = 0.4f;
     o[50] = 1.0f;  // a zero weight: no effect
     auto q = net.q_values(o.data());
     // h0 = relu(0.5 - 0.2 + 0.1) = 0.4, h1 = relu(0.5 + 1 - 0.2) = 1.3
@@ -112,12 +117,11 @@ TEST(Mlp, RefusesMismatchedFiles) {
     expect_input_error(variant("float-range", "[1.0, 0.0", "[1e39, 0.0"), "layers[0].weights[0]",
                        "out of the range of a float weight: 1e+39");
     expect_input_error(variant("act", "\"linear\"", "\"tanh\""), "layers[1].activation", "relu");
-    expect_input_error(variant("rows", "[[1.0, -1.0], [-1.0, 2.0]]", "[[1.0, -1.0]]"), "layers[1].weights",
-                       "2 rows");
-    expect_input_error(variant("cols", "[[1.0, -1.0], [-1.0, 2.0]]", "[[1.0, -1.0], [-1.0]]"),
-                       "layers[1].weights[1]", "2 values");
-    expect_input_error(variant("outs", "\"in\": 2,\n      \"out\": 2", "\"in\": 2,\n      \"out\": 3"), "layers[1].weights",
-                       "3 rows");
+    expect_input_error(variant("rows", "[[1.0, -1.0], [-1.0, 2.0]]", "[[1.0, -1.0]]"), "layers[1].weights", "2 rows");
+    expect_input_error(variant("cols", "[[1.0, -1.0], [-1.0, 2.0]]", "[[1.0, -1.0], [-1.0]]"), "layers[1].weights[1]",
+                       "2 values");
+    expect_input_error(variant("outs", "\"in\": 2,\n      \"out\": 2", "\"in\": 2,\n      \"out\": 3"),
+                       "layers[1].weights", "3 rows");
     expect_input_error(variant("missing", "\"bias\": [0.0, 0.5]", "\"bias_\": [0.0, 0.5]"), "layers[1].bias",
                        "missing");
     // Not JSON: the error names the line.
@@ -200,7 +204,7 @@ TEST(Policies, QueueServesTheBusiestCompatiblePairWithClearance) {
     snap.time = 118;
     q.begin_step(in);
     EXPECT_FALSE(q.in_clearance(118));
-    EXPECT_EQ(q.active().first, S("N-C"));   // the pair (N-C, S-C), lower index first
+    EXPECT_EQ(q.active().first, S("N-C"));  // the pair (N-C, S-C), lower index first
     EXPECT_EQ(q.active().second, S("S-C"));
     EXPECT_EQ(q.decide_one(in, 4, nullptr), Action::go);
     EXPECT_EQ(q.decide_one(in, 0, nullptr), Action::stop);

@@ -27,7 +27,7 @@ std::vector<int> links(const ControlledJunction& j, int stream) {
     return v;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Streams, NamesAndTurns) {
     EXPECT_STREQ(stream_name(0), "N-C");
@@ -116,8 +116,10 @@ TEST(Streams, OccupancyFollowsTheInternalChain) {
     // Half way along the chain is segment 5 (floor of 0.5 * 10).
     JunctionSnapshot half;
     double mid = 0.5 * (a + b);
-    if (mid >= a) j.occupy(half, second, mid - a + 1e-6);
-    else j.occupy(half, first, mid + 1e-6);
+    if (mid >= a)
+        j.occupy(half, second, mid - a + 1e-6);
+    else
+        j.occupy(half, first, mid + 1e-6);
     EXPECT_EQ(half.occupancy[size_t(S("N-L"))][5], 1);
     EXPECT_TRUE(half.inside[size_t(S("N-L"))]);
     EXPECT_FALSE(half.inside[size_t(S("N-C"))]);
@@ -137,11 +139,11 @@ TEST(Streams, ThreeWaySkewedTee) {
         EXPECT_FALSE(j.stream(S(name)).present) << name;
         EXPECT_FALSE(j.controlled(S(name))) << name;
     }
-    EXPECT_TRUE(j.controlled(S("S-L")));   // S2T -> T2W
+    EXPECT_TRUE(j.controlled(S("S-L")));  // S2T -> T2W
     EXPECT_TRUE(j.stream(S("S-R")).present);
     EXPECT_FALSE(j.controlled(S("S-R")));
     EXPECT_TRUE(j.controlled(S("E-C")));
-    EXPECT_TRUE(j.controlled(S("E-L")));   // E2T -> T2S
+    EXPECT_TRUE(j.controlled(S("E-L")));  // E2T -> T2S
     EXPECT_TRUE(j.controlled(S("W-C")));
     EXPECT_EQ(j.stream_of(j.lane_index("S2T_0"), "T2W"), S("S-L"));
     EXPECT_EQ(j.stream_of(j.lane_index("W2T_0"), "T2S"), S("W-R"));

@@ -44,7 +44,8 @@ std::vector<learn::Transition> batch_of(int n) {
     std::vector<learn::Transition> out(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
         auto& t = out[static_cast<size_t>(i)];
-        for (size_t k = 0; k < t.obs.size(); ++k) t.obs[k] = static_cast<float>((i * 31 + static_cast<int>(k) * 7) % 11) / 11.0f;
+        for (size_t k = 0; k < t.obs.size(); ++k)
+            t.obs[k] = static_cast<float>((i * 31 + static_cast<int>(k) * 7) % 11) / 11.0f;
         t.action = static_cast<uint8_t>(i % 2);
         t.reward = i % 2 ? 0.5f : -0.5f;
         t.discount = 0;  // terminal: the targets are the rewards, so the loss can go to zero
@@ -74,7 +75,7 @@ double mean_abs(const std::vector<float>& v) {
     return s / static_cast<double>(v.size());
 }
 
-} // namespace
+}  // namespace
 
 TEST(Dqn, TrainingIsDeterministicAndFitsAFixedBatch) {
     std::vector<float> first;

@@ -15,7 +15,9 @@ using namespace crossroads::qnet;
 
 namespace {
 
-std::filesystem::path scratch(const std::string& name) { return test::scratch_dir("qnet-" + name); }
+std::filesystem::path scratch(const std::string& name) {
+    return test::scratch_dir("qnet-" + name);
+}
 
 std::array<float, 97> observation(float x) {
     std::array<float, 97> o{};
@@ -23,7 +25,7 @@ std::array<float, 97> observation(float x) {
     return o;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Network, DuelingHeadIsValuePlusCentredAdvantage) {
     NetShape shape;
@@ -121,8 +123,9 @@ TEST(Network, AModuleThatComputesSomethingElseWithOurNamesHasNoEigenCopy) {
         m.register_parameter("b0", torch::zeros({4}), false);
         m.register_parameter("wa", torch::ones({2, 4}), false);
         m.register_parameter("ba", torch::tensor({0.5f, -0.5f}), false);
-        m.define("def forward(self, x):\n    h = torch.relu(torch.matmul(x, self.w0.t()) + self.b0)\n"
-                 "    return 2.0 * (torch.matmul(h, self.wa.t()) + self.ba)\n");
+        m.define(
+            "def forward(self, x):\n    h = torch.relu(torch.matmul(x, self.w0.t()) + self.b0)\n"
+            "    return 2.0 * (torch.matmul(h, self.wa.t()) + self.ba)\n");
         m.save(file.string());
     }
     Net other = Net::load(file);

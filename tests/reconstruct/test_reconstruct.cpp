@@ -1,8 +1,8 @@
 #include "reconstruct/reconstruct.hpp"
 
+#include "calib/report.hpp"
 #include "core/errors.hpp"
 #include "core/output.hpp"
-#include "calib/report.hpp"
 #include "core/text.hpp"
 #include "demand/vehicles.hpp"
 #include "sumo/tools.hpp"
@@ -23,7 +23,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fixture(const std::string& name) { return test::source_dir() / "data" / "fixtures" / name; }
+fs::path fixture(const std::string& name) {
+    return test::source_dir() / "data" / "fixtures" / name;
+}
 
 ReconstructConfig crossing_config(const fs::path& out) {
     ReconstructConfig config;
@@ -34,9 +36,11 @@ ReconstructConfig crossing_config(const fs::path& out) {
     return config;
 }
 
-nlohmann::json read_json(const fs::path& path) { return nlohmann::json::parse(read_file(path)); }
+nlohmann::json read_json(const fs::path& path) {
+    return nlohmann::json::parse(read_file(path));
+}
 
-} // namespace
+}  // namespace
 
 TEST(Reconstruct, ValidateRejectsBadCombinations) {
     fs::path dir = test::scratch_dir("reconstruct_validate");
@@ -79,8 +83,9 @@ TEST(Reconstruct, ValidateRejectsBadCombinations) {
     EXPECT_EQ(message(penalty), "--fit-penalty: expected a number from 0 to 100, got -1");
     auto saturation = config;
     saturation.saturation_flow = -100;
-    EXPECT_EQ(message(saturation),
-              "--saturation-flow: expected 0 (SUMO's default drivers) or a number from 300 to 3600 veh/h per lane, got -100");
+    EXPECT_EQ(
+        message(saturation),
+        "--saturation-flow: expected 0 (SUMO's default drivers) or a number from 300 to 3600 veh/h per lane, got -100");
     saturation.saturation_flow = 0;
     EXPECT_EQ(message(saturation), "accepted");
     saturation.saturation_flow = 1900;
@@ -108,7 +113,8 @@ TEST(Reconstruct, AWarmupAddsDemandBeforeThePeriodButNoCounts) {
     ASSERT_FALSE(counts.rows.empty());
     for (const auto& r : counts.rows) EXPECT_GE(r.begin, 8 * 3600 + 900) << r.line;
     auto routes = demand::read_routes(result.paths.routes());
-    long warmup = routes.vehicles_between(8 * 3600, 8 * 3600 + 900), period = routes.vehicles_between(8 * 3600 + 900, 8 * 3600 + 1800);
+    long warmup = routes.vehicles_between(8 * 3600, 8 * 3600 + 900),
+         period = routes.vehicles_between(8 * 3600 + 900, 8 * 3600 + 1800);
     EXPECT_GT(warmup, 0);
     EXPECT_GT(period, 0);
     EXPECT_EQ(static_cast<size_t>(warmup + period), routes.vehicles.size());

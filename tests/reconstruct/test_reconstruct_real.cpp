@@ -96,12 +96,12 @@ void check_shares(const Result& result, double min_share, const std::string& lab
         for (const auto& u : result.movements.unmatched)
             if (u.intersection == s.intersection) unmatched += u.total;
         EXPECT_DOUBLE_EQ(s.mapped + unmatched, s.counted) << s.intersection;
-        std::cout << "[ share    ] " << label << " " << s.intersection << " junction " << s.junction << ": "
-                  << s.mapped << " of " << s.counted << " = " << 100.0 * s.share() << "%\n";
+        std::cout << "[ share    ] " << label << " " << s.intersection << " junction " << s.junction << ": " << s.mapped
+                  << " of " << s.counted << " = " << 100.0 * s.share() << "%\n";
     }
 }
 
-} // namespace
+}  // namespace
 
 TEST(ReconstructReal, OsmByNodeAndByLatLon) {
     CROSSROADS_REQUIRE_REAL_DATA();
@@ -119,7 +119,8 @@ TEST(ReconstructReal, OsmByNodeAndByLatLon) {
     for (const auto& s : by_node.movements.summary) {
         const net::Junction* j = net.find_junction(s.junction);
         ASSERT_NE(j, nullptr);
-        EXPECT_NE(std::find(j->original_ids.begin(), j->original_ids.end(), node_of[s.intersection]), j->original_ids.end())
+        EXPECT_NE(std::find(j->original_ids.begin(), j->original_ids.end(), node_of[s.intersection]),
+                  j->original_ids.end())
             << s.intersection;
     }
 

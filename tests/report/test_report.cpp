@@ -47,7 +47,7 @@ pugi::xml_document parse_svg(const std::string& svg) {
     EXPECT_TRUE(result) << result.description();
     return doc;
 }
-} // namespace
+}  // namespace
 
 TEST(Svg, ScatterIsWellFormedWithOnePointEachAndTheIdentityLine) {
     std::vector<ScatterPoint> points{{10, 12, "a <1>"}, {50, 40, "b & c"}, {0, 3, "d"}};

@@ -7,9 +7,9 @@
 
 #include "core/output.hpp"
 #include "core/text.hpp"
-#include "reconstruct/reconstruct.hpp"
 #include "movements/movements.hpp"
 #include "net/network.hpp"
+#include "reconstruct/reconstruct.hpp"
 #include "sumo/tools.hpp"
 #include "support/fixtures.hpp"
 
@@ -107,7 +107,7 @@ bool serves(const signals::LaneGroup& g, const std::vector<int>& running) {
     return false;
 }
 
-} // namespace
+}  // namespace
 
 TEST(ChattanoogaSignals, AllSixIntersectionsGetTheirSynchroPrograms) {
     CROSSROADS_REQUIRE_REAL_DATA();
@@ -132,8 +132,8 @@ TEST(ChattanoogaSignals, AllSixIntersectionsGetTheirSynchroPrograms) {
         ASSERT_EQ(p.links.size(), n_links) << p.intersection;
         for (const auto& l : p.links) {
             EXPECT_FALSE(l.movement.empty()) << p.intersection << " link " << l.link_index;
-            EXPECT_EQ(l.movement.find('/'), std::string::npos) << p.intersection << " link " << l.link_index << " "
-                                                               << l.movement;
+            EXPECT_EQ(l.movement.find('/'), std::string::npos)
+                << p.intersection << " link " << l.link_index << " " << l.movement;
         }
     }
 }
@@ -224,9 +224,8 @@ TEST(ChattanoogaSignals, SumoLoadsTheCorridorWithTheProgramsActive) {
         events += "  <timedEvent type=\"SaveTLSStates\" source=\"" + p.tl_id + "\" dest=\"states.xml\"/>\n";
     events += "</additional>\n";
     std::ofstream(c.dir / "states.add.xml") << events;
-    auto run = sumo::run_tool("sumo", {"-n", "net.net.xml", "-a", "tls.add.xml,states.add.xml", "-e", "240",
-                                       "--no-step-log"},
-                              c.dir);
+    auto run = sumo::run_tool(
+        "sumo", {"-n", "net.net.xml", "-a", "tls.add.xml,states.add.xml", "-e", "240", "--no-step-log"}, c.dir);
     for (const auto& line : run.output) EXPECT_EQ(line.rfind("Error", 0), std::string::npos) << line;
     std::string states = read_file(c.dir / "states.xml");
     for (const auto& p : set.programs) {

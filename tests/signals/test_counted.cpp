@@ -37,7 +37,7 @@ const signals::GroupVolumes kFlows{{"EBL", 300}, {"EBT", 600}, {"EBR", 100}, {"W
 
 const movements::SiteJunction kSite{"site-c", "C", {}, ""};
 
-} // namespace
+}  // namespace
 
 TEST(Webster, OptimumCycleByHand) {
     // C0 = (1.5 L + 5) / (1 - Y)
@@ -62,9 +62,9 @@ TEST(Webster, OptimumCycleByHand) {
 
 TEST(Webster, IteClearances) {
     // y = 1 + v / (2 * 3.05); r = (W + 6.1) / v
-    EXPECT_NEAR(signals::ite_yellow(13.89), 1 + 13.89 / 6.1, 1e-9);  // 3.277 s at 50 km/h
-    EXPECT_NEAR(signals::ite_yellow(25.0), 1 + 25.0 / 6.1, 1e-9);    // 5.098 s at 90 km/h
-    EXPECT_DOUBLE_EQ(signals::ite_yellow(5.0), 3.0);                 // 1.82 s -> the 3 s minimum
+    EXPECT_NEAR(signals::ite_yellow(13.89), 1 + 13.89 / 6.1, 1e-9);    // 3.277 s at 50 km/h
+    EXPECT_NEAR(signals::ite_yellow(25.0), 1 + 25.0 / 6.1, 1e-9);      // 5.098 s at 90 km/h
+    EXPECT_DOUBLE_EQ(signals::ite_yellow(5.0), 3.0);                   // 1.82 s -> the 3 s minimum
     EXPECT_NEAR(signals::ite_all_red(20, 13.89), 26.1 / 13.89, 1e-9);  // 1.879 s
     EXPECT_DOUBLE_EQ(signals::ite_all_red(60, 13.89), 3.0);            // 4.76 s -> 3 s
     EXPECT_DOUBLE_EQ(signals::ite_all_red(2, 20), 1.0);                // 0.41 s -> 1 s
@@ -75,7 +75,8 @@ TEST(Webster, CriticalPathOfTheCrossPlan) {
     // 0.05 + 0.40) beats ring 2 (D5 + D6: 0.10 + 0.30); barrier 2 ring 2 (D8: 0.10) beats ring 1
     // (D4: 0.05). L: D1 3 + 1, D2 4 + 2, D8 3 + 3 = 16 s.
     auto timing = signals::read_utdf(signals_fixture("cross.utdf.csv"));
-    signals::GroupVolumes flows{{"EBL", 180}, {"EBT", 720}, {"WBL", 90}, {"WBT", 540}, {"NBL", 60}, {"NBT", 120}, {"SBT", 90}};
+    signals::GroupVolumes flows{{"EBL", 180}, {"EBT", 720}, {"WBL", 90}, {"WBT", 540},
+                                {"NBL", 60},  {"NBT", 120}, {"SBT", 90}};
     auto path = signals::critical_path(*timing.find("7"), flows, {});
     EXPECT_NEAR(path.flow_ratio, 0.55, 1e-9);
     EXPECT_NEAR(path.lost_time, 16, 1e-9);

@@ -12,7 +12,9 @@ using namespace crossroads;
 
 namespace {
 
-net::Network cross_net() { return net::Network::load(test::source_dir() / "tests" / "eval" / "packs" / "cross" / "net.net.xml"); }
+net::Network cross_net() {
+    return net::Network::load(test::source_dir() / "tests" / "eval" / "packs" / "cross" / "net.net.xml");
+}
 
 std::string state_with(std::initializer_list<std::pair<int, char>> links) {
     std::string s(20, 'r');
@@ -31,7 +33,7 @@ signals::ProgramSet one_program(const std::string& state) {
     return set;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Greens, CrossingGreensAreFoundUnlessOneYields) {
     auto net = cross_net();

@@ -19,7 +19,9 @@ using namespace crossroads;
 
 namespace {
 
-fs::path fixture(const std::string& name) { return test::source_dir() / "data" / "fixtures" / "signals" / name; }
+fs::path fixture(const std::string& name) {
+    return test::source_dir() / "data" / "fixtures" / "signals" / name;
+}
 
 // cross-lanes.utdf.csv, INTID 7:
 //   NB: L 0, T 1 shared with the left, R 1  -> 2 lanes (as the map): unchanged
@@ -30,7 +32,9 @@ struct Cross {
     net::Network net = net::Network::load(test::fixture_net("cross"));
     signals::Timing timing = signals::read_utdf(fixture("cross-lanes.utdf.csv"));
     std::vector<movements::SiteJunction> sites{{"site-c", "C", {}, "7"}};
-    signals::LanePlan plan() const { return signals::plan_stop_bar_lanes(net, sites, timing, movements::classify_site); }
+    signals::LanePlan plan() const {
+        return signals::plan_stop_bar_lanes(net, sites, timing, movements::classify_site);
+    }
 };
 
 const signals::WidenedApproach* find(const signals::LanePlan& plan, const std::string& approach) {
@@ -47,7 +51,7 @@ std::set<std::pair<int, int>> lane_pairs(const net::Network& net, const std::str
     return out;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Lanes, ReadsLanesSharedAndStorageWithTheirOrigin) {
     Cross cross;
@@ -135,7 +139,8 @@ TEST(Lanes, AShortExitStubGetsTheThroughLanesItLeadsOn) {
     // A stub as long as a lane drop needs is a bottleneck of the map's, and stays.
     fs::path long_dir = test::scratch_dir("signals_lanes_long_exit");
     fs::path sources = test::source_dir() / "data" / "fixtures";
-    fs::path nodes = test::write_edited(sources / "cross-stub.nod.xml", long_dir / "n.nod.xml", {{"x=\"10\"", "x=\"60\""}});
+    fs::path nodes =
+        test::write_edited(sources / "cross-stub.nod.xml", long_dir / "n.nod.xml", {{"x=\"10\"", "x=\"60\""}});
     sumo::run_tool("netconvert", {"-n", nodes.string(), "-e", (sources / "cross-stub.edg.xml").string(), "-o",
                                   (long_dir / "net.net.xml").string(), "--no-warnings", "true"});
     cross.net = net::Network::load(long_dir / "net.net.xml");

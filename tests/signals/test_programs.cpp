@@ -20,7 +20,9 @@ using namespace crossroads;
 
 namespace {
 
-fs::path fixture(const std::string& name) { return test::source_dir() / "data" / "fixtures" / "signals" / name; }
+fs::path fixture(const std::string& name) {
+    return test::source_dir() / "data" / "fixtures" / "signals" / name;
+}
 
 // The tl link indices of the connections from `from` to `to`, read straight from the net.
 std::set<int> links(const net::Network& net, const std::string& from, const std::string& to) {
@@ -52,7 +54,7 @@ const signals::ProgramPhase* green_phase(const signals::TlProgram& p, const std:
     return nullptr;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Programs, EveryPhaseOpensExactlyTheLinksOfItsMovements) {
     Cross cross;
@@ -139,8 +141,10 @@ TEST(Programs, TheCycleIsThePlansAndTheSequenceStartsAtTheCoordinatedPhases) {
     const std::string& main = p.phases[0].state;
     const std::string& yellow = p.phases[1].state;
     for (size_t i = 0; i < main.size(); ++i) {
-        if (main[i] == 'G' || main[i] == 'g') EXPECT_EQ(yellow[i], 'y') << i;
-        else EXPECT_EQ(yellow[i], main[i]) << i;
+        if (main[i] == 'G' || main[i] == 'g')
+            EXPECT_EQ(yellow[i], 'y') << i;
+        else
+            EXPECT_EQ(yellow[i], main[i]) << i;
     }
     // Vehicle extension becomes SUMO's per-lane max-gap, plus 2 s of detector occupancy: EB
     // through lanes serve phase 2 (VehExt 3 s).
@@ -181,8 +185,9 @@ TEST(Programs, SumoLoadsTheProgramAndRunsIt) {
            "</routes>\n";
     std::ofstream(dir / "states.add.xml")
         << "<additional><timedEvent type=\"SaveTLSStates\" source=\"C\" dest=\"states.xml\"/></additional>\n";
-    auto run = sumo::run_tool("sumo", {"-n", test::fixture_net("cross").string(), "-r", "routes.rou.xml",
-                                       "-a", "tls.add.xml,states.add.xml", "-e", "200", "--no-step-log"},
+    auto run = sumo::run_tool("sumo",
+                              {"-n", test::fixture_net("cross").string(), "-r", "routes.rou.xml", "-a",
+                               "tls.add.xml,states.add.xml", "-e", "200", "--no-step-log"},
                               dir);
     for (const auto& line : run.output) EXPECT_EQ(line.rfind("Error", 0), std::string::npos) << line;
     // The new program is the active one: every state written names it.
@@ -216,8 +221,9 @@ TEST(Programs, AnUnsignalisedJunctionCannotBeMapped) {
 TEST(Programs, TimingWhoseMovementsTheJunctionLacksCannotBeMapped) {
     // Only diagonal approaches: nothing on the cross carries them.
     fs::path dir = test::scratch_dir("signals_diagonal");
-    test::write_edited(fixture("cross.utdf.csv"), dir / "timing.csv",
-                       {{"NBL,NBT,NBR,SBL,SBT,SBR,EBL,EBT,EBR,WBL,WBT,WBR", "NEL,NET,NER,SWL,SWT,SWR,SEL,SET,SER,NWL,NWT,NWR"}});
+    test::write_edited(
+        fixture("cross.utdf.csv"), dir / "timing.csv",
+        {{"NBL,NBT,NBR,SBL,SBT,SBR,EBL,EBT,EBR,WBL,WBT,WBR", "NEL,NET,NER,SWL,SWT,SWR,SEL,SET,SER,NWL,NWT,NWR"}});
     Cross cross;
     cross.timing = signals::read_utdf(dir / "timing.csv");
     signals::ProgramSet set = cross.build();
@@ -270,12 +276,13 @@ TEST(Programs, OfTwoThroughLanesMergingBehindTheJunctionOneYields) {
     // notice each other inside the junction and brake at 9 m/s^2).
     fs::path dir = test::scratch_dir("signals_merge");
     signals::write_tls(set, dir / "tls.add.xml");
-    std::ofstream(dir / "routes.rou.xml")
-        << "<routes>\n"
-           "  <flow id=\"we\" from=\"W2C\" to=\"C2E\" begin=\"0\" end=\"600\" vehsPerHour=\"1400\" departLane=\"random\"/>\n"
-           "</routes>\n";
-    auto run = sumo::run_tool("sumo", {"-n", test::fixture_net("cross-merge").string(), "-r", "routes.rou.xml",
-                                       "-a", "tls.add.xml", "-e", "700", "--no-step-log", "--seed", "1"},
+    std::ofstream(dir / "routes.rou.xml") << "<routes>\n"
+                                             "  <flow id=\"we\" from=\"W2C\" to=\"C2E\" begin=\"0\" end=\"600\" "
+                                             "vehsPerHour=\"1400\" departLane=\"random\"/>\n"
+                                             "</routes>\n";
+    auto run = sumo::run_tool("sumo",
+                              {"-n", test::fixture_net("cross-merge").string(), "-r", "routes.rou.xml", "-a",
+                               "tls.add.xml", "-e", "700", "--no-step-log", "--seed", "1"},
                               dir);
     for (const auto& line : run.output) {
         EXPECT_EQ(line.find("emergency braking"), std::string::npos) << line;

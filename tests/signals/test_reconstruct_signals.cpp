@@ -17,7 +17,9 @@ using namespace crossroads;
 
 namespace {
 
-fs::path fixture(const std::string& name) { return test::source_dir() / "data" / "fixtures" / name; }
+fs::path fixture(const std::string& name) {
+    return test::source_dir() / "data" / "fixtures" / name;
+}
 
 reconstruct::ReconstructConfig crossing_config(const fs::path& out, const fs::path& signals) {
     reconstruct::ReconstructConfig config;
@@ -29,7 +31,7 @@ reconstruct::ReconstructConfig crossing_config(const fs::path& out, const fs::pa
     return config;
 }
 
-} // namespace
+}  // namespace
 
 TEST(ReconstructSignals, WritesTheProgramsIntoTheScenario) {
     fs::path dir = test::scratch_dir("reconstruct_signals");
@@ -74,7 +76,8 @@ TEST(ReconstructSignals, LanesDriversAndSplitsFromTheTimingAreRecorded) {
     // direction on that road, plus the left lane) and Synchro's IdealFlow.
     test::write_edited(fixture("signals/crossing.utdf.csv"), dir / "timing.csv",
                        {{"Lanes,X1,0,1,0,0,1,0,1,1,0,1,1,0",
-                         "Lanes,X1,0,1,0,0,1,0,1,2,0,1,2,0\nIdealFlow,X1,1900,1900,1900,1900,1900,1900,1900,1900,1900,1900,1900,1900"}});
+                         "Lanes,X1,0,1,0,0,1,0,1,2,0,1,2,0\nIdealFlow,X1,1900,1900,1900,1900,1900,1900,1900,1900,1900,"
+                         "1900,1900,1900"}});
     auto config = crossing_config(dir / "out", dir / "timing.csv");
     config.resplit = true;
     auto result = reconstruct::run(config);

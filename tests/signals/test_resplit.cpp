@@ -13,8 +13,10 @@ namespace fs = std::filesystem;
 using namespace crossroads;
 
 namespace {
-fs::path fixture(const std::string& name) { return test::source_dir() / "data" / "fixtures" / "signals" / name; }
+fs::path fixture(const std::string& name) {
+    return test::source_dir() / "data" / "fixtures" / "signals" / name;
 }
+}  // namespace
 
 TEST(Resplit, SharesTheCycleByFlowRatiosAboveTheMinimums) {
     auto timing = signals::read_utdf(fixture("cross.utdf.csv"));
@@ -22,7 +24,8 @@ TEST(Resplit, SharesTheCycleByFlowRatiosAboveTheMinimums) {
     // Flow ratios at 1800 veh/h per lane (one lane per group; NB's left has no lane of its own
     // and joins the through): EBL 0.1 (D5), EBT 0.4 (D2), WBL 0.05 (D1), WBT 0.3 (D6),
     // NBT 0.1 (D8), SBT 0.05 (D4).
-    signals::GroupVolumes flows{{"EBL", 180}, {"EBT", 720}, {"WBL", 90}, {"WBT", 540}, {"NBL", 60}, {"NBT", 120}, {"SBT", 90}};
+    signals::GroupVolumes flows{{"EBL", 180}, {"EBT", 720}, {"WBL", 90}, {"WBT", 540},
+                                {"NBL", 60},  {"NBT", 120}, {"SBT", 90}};
     std::vector<std::string> notes;
     auto out = signals::resplit(in, flows, {}, notes);
     // Minimums (MinGreen + Yellow + AllRed): barrier 1 24 s in each ring, barrier 2 12 s; the

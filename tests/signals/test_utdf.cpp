@@ -14,7 +14,9 @@ using namespace crossroads;
 
 namespace {
 
-fs::path fixture(const std::string& name) { return test::source_dir() / "data" / "fixtures" / "signals" / name; }
+fs::path fixture(const std::string& name) {
+    return test::source_dir() / "data" / "fixtures" / "signals" / name;
+}
 
 // The cross fixture with one line replaced (1-based line number), written to a scratch file.
 fs::path variant(const std::string& test_name, int line, const std::string& replacement) {
@@ -44,7 +46,7 @@ InputError expect_input_error(F&& f) {
     return InputError("", "none");
 }
 
-} // namespace
+}  // namespace
 
 TEST(Utdf, ReadsTheCombinedFile) {
     signals::Timing t = signals::read_utdf(fixture("cross.utdf.csv"));
@@ -158,7 +160,8 @@ TEST(Utdf, ACodeOutOfRangeIsLocated) {
     InputError e = expect_input_error([&] { signals::read_utdf(file); });
     EXPECT_EQ(e.line(), 29);
     EXPECT_EQ(e.field(), "D5");
-    EXPECT_NE(std::string(e.what()).find("Recall must be a whole number from 0 to 9999"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("Recall must be a whole number from 0 to 9999"), std::string::npos)
+        << e.what();
     file = variant("utdf_huge_reference", 17, "Reference Phase,7,1e300,,,,,,,,,,,");
     e = expect_input_error([&] { signals::read_utdf(file); });
     EXPECT_EQ(e.line(), 17);

@@ -27,13 +27,13 @@ const net::Network& corridor() {
 struct LatLon {
     double lat, lon;
 };
-const LatLon at_A{35.03252147, -85.28108326};          // UTM 656800,3878000: junction A
-const LatLon at_B1{35.03249195, -85.27900122};         // UTM 656990,3878000: junction B1
-const LatLon between_B1_B2{35.03249040, -85.27889164}; // UTM 657000,3878000: 10 m from B1 and from B2
-const LatLon at_P{35.03245928, -85.27670003};          // UTM 657200,3878000: junction P
-const LatLon between_P_Q{35.03245617, -85.27648087};   // UTM 657220,3878000: 20 m from P and from Q
-const LatLon at_K{35.03242766, -85.27447554};          // UTM 657403,3878000: the cluster of K1 and K2
-const LatLon nowhere{35.03519439, -85.27883493};       // UTM 657000,3878300: 150 m from anything
+const LatLon at_A{35.03252147, -85.28108326};           // UTM 656800,3878000: junction A
+const LatLon at_B1{35.03249195, -85.27900122};          // UTM 656990,3878000: junction B1
+const LatLon between_B1_B2{35.03249040, -85.27889164};  // UTM 657000,3878000: 10 m from B1 and from B2
+const LatLon at_P{35.03245928, -85.27670003};           // UTM 657200,3878000: junction P
+const LatLon between_P_Q{35.03245617, -85.27648087};    // UTM 657220,3878000: 20 m from P and from Q
+const LatLon at_K{35.03242766, -85.27447554};           // UTM 657403,3878000: the cluster of K1 and K2
+const LatLon nowhere{35.03519439, -85.27883493};        // UTM 657000,3878300: 150 m from anything
 
 fs::path write_file(const std::string& name, const std::string& text) {
     static fs::path dir = test::scratch_dir("sites");
@@ -78,7 +78,7 @@ InputError read_error(const std::string& name, const std::string& text) {
     return InputError("", "none");
 }
 
-} // namespace
+}  // namespace
 
 TEST(Projection, MatchesTheNetworkOffsetAndPROJ) {
     // Tolerance 0.05 m: the reference positions have 8 decimals (about 1 mm).
@@ -197,8 +197,8 @@ TEST(Resolve, UnknownJunctionOrNode) {
 }
 
 TEST(Resolve, ByLatLon) {
-    SitesFile s = read_sites(write_file("latlon.csv", "intersection,lat,lon\n" + row("a", at_A) + row("p", at_P) +
-                                                          row("k", at_K) + row("b", at_B1)));
+    SitesFile s = read_sites(write_file(
+        "latlon.csv", "intersection,lat,lon\n" + row("a", at_A) + row("p", at_P) + row("k", at_K) + row("b", at_B1)));
     auto r = resolve(corridor(), s, counts_for({"a", "b", "k", "p"}));
     ASSERT_EQ(r.size(), 4u);
     EXPECT_EQ(r[0].junction, "A");
@@ -329,7 +329,8 @@ void check_chattanooga_by_latlon(const fs::path& net_path, size_t expected_colum
         EXPECT_EQ(sj.signal_id, intid);
         auto [lat, lon] = position[sj.intersection];
         net::Point p = project_to_network(net, lat, lon);
-        EXPECT_NEAR(std::hypot(p.x - j->position.x, p.y - j->position.y), offset[sj.intersection], 0.1) << sj.intersection;
+        EXPECT_NEAR(std::hypot(p.x - j->position.x, p.y - j->position.y), offset[sj.intersection], 0.1)
+            << sj.intersection;
     }
 }
 

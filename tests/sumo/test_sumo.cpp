@@ -24,7 +24,9 @@ TEST(Tools, ReportsExitCodeAndLastLines) {
     EXPECT_THROW(sumo::run_tool("no-such-program-crossroads", {}), ToolError);
 }
 
-TEST(Tools, KnowsTheSumoVersion) { EXPECT_EQ(sumo::version().substr(0, 4), "1.15"); }
+TEST(Tools, KnowsTheSumoVersion) {
+    EXPECT_EQ(sumo::version().substr(0, 4), "1.15");
+}
 
 TEST(Config, RunsWithPlainSumoAndInProcess) {
     auto dir = test::scratch_dir("sumo_config");

@@ -13,9 +13,15 @@
 namespace crossroads::test {
 namespace fs = std::filesystem;
 
-fs::path source_dir() { return CROSSROADS_SOURCE_DIR; }
-fs::path shared_dir() { return fs::weakly_canonical(fs::path(CROSSROADS_SHARED_DIR)); }
-fs::path fixture_dir() { return CROSSROADS_FIXTURE_DIR; }
+fs::path source_dir() {
+    return CROSSROADS_SOURCE_DIR;
+}
+fs::path shared_dir() {
+    return fs::weakly_canonical(fs::path(CROSSROADS_SHARED_DIR));
+}
+fs::path fixture_dir() {
+    return CROSSROADS_FIXTURE_DIR;
+}
 
 fs::path fixture_net(const std::string& name) {
     fs::create_directories(fixture_dir());
@@ -69,7 +75,9 @@ fs::path write_edited(const fs::path& source, const fs::path& out, const Edits& 
     return out;
 }
 
-fs::path chattanooga_dir() { return shared_dir() / "data" / "chattanooga_shallowford"; }
+fs::path chattanooga_dir() {
+    return shared_dir() / "data" / "chattanooga_shallowford";
+}
 
 std::vector<std::string> naive_csv_fields(const std::string& line) {
     std::vector<std::string> fields;
@@ -89,6 +97,8 @@ std::vector<std::string> naive_csv_fields(const std::string& line) {
     return fields;
 }
 
-bool real_data_available() { return fs::exists(chattanooga_dir() / "tmc_15min_long.csv"); }
+bool real_data_available() {
+    return fs::exists(chattanooga_dir() / "tmc_15min_long.csv");
+}
 
-} // namespace crossroads::test
+}  // namespace crossroads::test

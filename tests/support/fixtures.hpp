@@ -37,14 +37,14 @@ bool real_data_available();
 // that tests can compute expected figures from raw files independently of the readers under test.
 std::vector<std::string> naive_csv_fields(const std::string& line);
 
-} // namespace crossroads::test
+}  // namespace crossroads::test
 
 // Use at the start of a test that needs ../shared/data: skips locally, fails in CI.
-#define CROSSROADS_REQUIRE_REAL_DATA()                                                             \
-    do {                                                                                           \
-        if (!::crossroads::test::real_data_available()) {                                       \
-            if (std::getenv("CI") && std::string(std::getenv("CI")) == "true")                     \
-                FAIL() << "real data missing: " << ::crossroads::test::chattanooga_dir();       \
-            GTEST_SKIP() << "real data not found in ../shared/data";                               \
-        }                                                                                          \
+#define CROSSROADS_REQUIRE_REAL_DATA()                                                    \
+    do {                                                                                  \
+        if (!::crossroads::test::real_data_available()) {                                 \
+            if (std::getenv("CI") && std::string(std::getenv("CI")) == "true")            \
+                FAIL() << "real data missing: " << ::crossroads::test::chattanooga_dir(); \
+            GTEST_SKIP() << "real data not found in ../shared/data";                      \
+        }                                                                                 \
     } while (0)
