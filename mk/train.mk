@@ -3,7 +3,7 @@
 # `eval --policy torch:data/policies/$(TRAIN_NAME)/policy.pt`, train.json with the command, seed
 # and time, curve.csv, report.html). A policy in data/policies/ comes from this target only.
 # The network is 97-128-128-128-2, not the paper's 3 x 512: acting through Eigen (Net::to_mlp) it
-# runs at 0.96 of go's vehicle-steps per second, 3 x 512 at 0.68 (bench/policy.sh); --hidden
+# runs at 0.93-0.97 of go's vehicle-steps per second, 3 x 512 at 0.62-0.70 (bench/policy.sh); --hidden
 # 512,512,512 trains the paper's size.
 # Demands: 1, 1.5 and 2x the packs' flows, the congested demands `make paper` finds (demo 1x,
 # 3-lane 1.5x, 4- and 7-lane 2x: reports/paper/congested_demand.csv), each drawn for every pack.

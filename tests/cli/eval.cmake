@@ -60,10 +60,10 @@ crossroads_cli_test(NAME eval.missing-out EXIT 2
 # pack at 50% RVs, 3 seeds of 1000 steps after 300: with SUMO's IDM default stepping (0.25 s)
 # left turners waiting inside the junction rolled into the oncoming stream 3 times; mix writes
 # stepping 0.05 (lib/mix/vtypes.cpp). The awk prints the foe-link collisions of the three runs.
-set(tl_foe_links "awk -F, 'NR > 1 && $4 == \"all\" && $5 == \"all\" { n += $13 } END { print \"foe-link collisions: \" n }' @TMP@/tl/results.csv")
+set(tl_foe_links "awk -F, -f @SRC@/tests/cli/foe_link_collisions.awk @TMP@/tl/results.csv")
 crossroads_cli_test(NAME eval.demo-tl-no-foe-link-collisions
   COMMAND sh -c "@BIN@/reconstruct --map @SRC@/data/demo/demo.osm.xml --counts @SRC@/data/demo/counts.csv --sites @SRC@/data/demo/sites.csv -b 16:00 -e 17:00 --out @TMP@/pack > /dev/null && @BIN@/mix --scenario @TMP@/pack --rv-rates 0.5 > /dev/null && @BIN@/eval --scenario @TMP@/pack --policy tl --rv-rate 0.5 --seeds 3 --steps 1000 --warmup 300 --jobs 2 --out @TMP@/tl && ${tl_foe_links}"
-  STDOUT "foe-link collisions: 0\n"
+  STDOUT "foe-link collisions: 0 in 3 runs\n"
   FILES @TMP@/tl/collisions.csv)
 
 # The same on the Chattanooga pack as make packs builds it (timing file, 3 calibration rounds):
@@ -71,7 +71,7 @@ crossroads_cli_test(NAME eval.demo-tl-no-foe-link-collisions
 # skips, when it is missing).
 crossroads_cli_test(NAME eval.chattanooga-tl-no-foe-link-collisions
   COMMAND sh -c "python3 @SRC@/scripts/chattanooga_sites.py @SHARED@/data/chattanooga_shallowford/intersections.csv @TMP@/sites.csv && @BIN@/reconstruct --map @SHARED@/data/chattanooga_shallowford/osm/shallowford.osm.xml --counts @SHARED@/data/chattanooga_shallowford/tmc_15min_long.csv --sites @TMP@/sites.csv --signals @SHARED@/data/chattanooga_shallowford/signal/Synchro_signal.csv --resplit --warmup 1800 --calibrate 3 -b 16:00 -e 18:00 --out @TMP@/pack > /dev/null 2>&1 && @BIN@/mix --scenario @TMP@/pack --rv-rates 0.5 > /dev/null && @BIN@/eval --scenario @TMP@/pack --policy tl --rv-rate 0.5 --seeds 3 --steps 1000 --warmup 300 --jobs 2 --out @TMP@/tl && ${tl_foe_links}"
-  STDOUT "foe-link collisions: 0\n"
+  STDOUT "foe-link collisions: 0 in 3 runs\n"
   FILES @TMP@/tl/collisions.csv
   LABELS real
   TIMEOUT 900)
