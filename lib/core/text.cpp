@@ -110,6 +110,12 @@ std::string format_significant(double value, int digits) {
     return buffer;
 }
 
+std::string format_exact(double value) {
+    char buffer[64];
+    auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, result.ptr);
+}
+
 std::string format_percent(double share, int decimals) {
     return format_fixed(100 * share, decimals) + "%";
 }

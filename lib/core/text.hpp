@@ -28,6 +28,9 @@ std::optional<double> parse_time_of_day(std::string_view text);
 std::string format_fixed(double value, int decimals);
 std::string format_significant(double value, int digits);
 std::string format_percent(double share, int decimals);
+// The shortest text that reads back as exactly `value` (0.1 -> "0.1", 30 -> "30"): for numbers
+// one program passes to another, where rounding would change what the other runs.
+std::string format_exact(double value);
 // Seconds to "HH:MM" (or "HH:MM:SS" when seconds are not whole minutes).
 std::string format_time_of_day(double seconds);
 // Hex SHA-256 of a file's bytes.

@@ -4,6 +4,7 @@
 #include "core/output.hpp"
 #include "core/process.hpp"
 #include "core/progress.hpp"
+#include "eval/command_line.hpp"
 #include "eval/results.hpp"
 #include "eval/runner.hpp"
 #include "report/csv.hpp"

@@ -140,36 +140,4 @@ void validate(const EvalConfig& c) {
     if (c.out.empty() && c.emit_jobs.empty()) throw UsageError("--out DIR is required");
 }
 
-std::vector<std::string> case_arguments(const EvalConfig& c, const CaseSpec& spec, const std::filesystem::path& out) {
-    auto num = [](double v) { return report::csv_number(v, 6); };
-    std::vector<std::string> a{"--scenario",     c.scenario.string(),
-                               "--policy",       spec.policy,
-                               "--rv-rate",      num(spec.rv_rate),
-                               "--seed",         std::to_string(spec.seed),
-                               "--seeds",        "1",
-                               "--steps",        std::to_string(c.steps),
-                               "--warmup",       std::to_string(c.warmup),
-                               "--obs",          c.obs,
-                               "--v2v",          c.v2v,
-                               "--per",          num(c.per),
-                               "--mechanism",    c.mechanism ? "on" : "off",
-                               "--conflicts",    c.conflicts,
-                               "--zone",         num(c.zone),
-                               "--demand-scale", num(c.demand_scale),
-                               "--junctions",    c.junctions,
-                               "--notl",         lights_off_name(c.notl)};
-    if (c.control_right) a.push_back("--control-right");
-    if (c.blackout_at) {
-        a.push_back("--blackout-at");
-        a.push_back(std::to_string(*c.blackout_at));
-    }
-    if (c.rv_drop) {
-        a.push_back("--rv-drop");
-        a.push_back(num(c.rv_drop->from) + ":" + num(c.rv_drop->to) + "@" + std::to_string(c.rv_drop->at_step));
-    }
-    a.push_back("--out");
-    a.push_back(out.string());
-    return a;
-}
-
 }  // namespace crossroads::eval

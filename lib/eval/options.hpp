@@ -15,6 +15,7 @@ struct RvDrop {
     double from = 0;
     double to = 0;
     int at_step = 0;
+    bool operator==(const RvDrop&) const = default;
 };
 
 struct EvalConfig {
@@ -43,6 +44,8 @@ struct EvalConfig {
     std::vector<std::filesystem::path> merge;  // join these output directories into `out`
     std::filesystem::path self;                // this program (for the child processes)
     std::string bench;                         // plain | runner: one timed run, no outputs (bench/eval.sh)
+    // Every field compared, so that a test can check a command line round trip (command_line.hpp).
+    bool operator==(const EvalConfig&) const = default;
 };
 
 // One run: a policy at an RV rate with a seed.
@@ -64,11 +67,6 @@ std::vector<double> parse_rates(const std::string& text, const std::string& opti
 RvDrop parse_rv_drop(const std::string& text);
 // Checks combinations and values (policies known, shares in range, ...). Throws UsageError.
 void validate(const EvalConfig& config);
-
-// The command-line arguments (without the program) that run exactly one case of `config`
-// into `out`: what a child process (--jobs) and a line of --emit-jobs run.
-std::vector<std::string> case_arguments(const EvalConfig& config, const CaseSpec& spec,
-                                        const std::filesystem::path& out);
 
 // Percent of a rate as the pack folders spell it (0.5 -> 50).
 int rate_percent(double rate);

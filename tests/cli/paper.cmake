@@ -9,7 +9,7 @@ crossroads_cli_test(NAME paper.no-pack EXIT 2
   NO_FILES @TMP@/out)
 
 crossroads_cli_test(NAME paper.emit-jobs-first-stage
-  COMMAND sh -c "@BIN@/paper --pack ${PAPER_PACK} --quick --out @TMP@/paper --emit-jobs @TMP@/jobs.txt && test $(wc -l < @TMP@/jobs.txt) -eq 38 && grep -q -- '--demand-scale 2 --junctions signals --notl priority' @TMP@/jobs.txt"
+  COMMAND sh -c "@BIN@/paper --pack ${PAPER_PACK} --quick --out @TMP@/paper --emit-jobs @TMP@/jobs.txt && test $(wc -l < @TMP@/jobs.txt) -eq 38 && grep -- '--demand-scale 2 ' @TMP@/jobs.txt | grep -q -- '--notl priority'"
   STDERR "38 runs written to .*jobs.txt; run them .*then run this command again: it merges them and writes the runs that need the congested demand"
   FILES @TMP@/jobs.txt
   NO_FILES @TMP@/paper/report.html)

@@ -67,4 +67,7 @@ TEST(Text, NumbersAreFormattedOneWay) {
     EXPECT_EQ(format_significant(1234567, 6), "1.23457e+06");
     EXPECT_EQ(format_percent(0.5, 1), "50.0%");
     EXPECT_EQ(format_percent(0.96875, 2), "96.88%");
+    EXPECT_EQ(format_exact(0.1), "0.1");
+    EXPECT_EQ(format_exact(30), "30");
+    EXPECT_EQ(parse_double(format_exact(1.0 / 3)), 1.0 / 3);  // reads back exactly
 }

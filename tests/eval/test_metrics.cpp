@@ -1,10 +1,13 @@
+#include "eval/command_line.hpp"
 #include "eval/control.hpp"
 #include "eval/metrics.hpp"
 #include "eval/options.hpp"
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 
 #include <gtest/gtest.h>
+#include <CLI/CLI.hpp>
 
 using namespace crossroads;
 using namespace crossroads::eval;
@@ -149,6 +152,52 @@ TEST(Options, ExpandsTheSweepAndItsCommandLines) {
     EXPECT_EQ(at("--seed"), "8");
     EXPECT_EQ(at("--seeds"), "1");
     EXPECT_EQ(at("--out"), "out/cases/x");
+}
+
+// A child process runs exactly the case it was given: every option a case carries, set away from
+// its default, survives case_arguments and a parse through the same definitions.
+TEST(Options, ACaseCommandLineParsesBackToTheCase) {
+    EvalConfig c;
+    c.scenario = "networks/demo";
+    c.policies = {"go", "mlp:w.json"};
+    c.rv_rates = {0.3, 0.6};
+    c.steps = 123;
+    c.warmup = 45;
+    c.seeds = 3;
+    c.seed = 9;
+    c.obs = "v2v";
+    c.v2v = "short";
+    c.per = 0.123456789;  // more digits than a rounded formatter would keep
+    c.notl = LightsOff::all_green;
+    c.blackout_at = 77;
+    c.rv_drop = RvDrop{0.6, 0.2, 88};
+    c.mechanism = false;
+    c.control_right = true;
+    c.conflicts = "net";
+    c.zone = 42.5;
+    c.junctions = "J1,J2";
+    c.demand_scale = 1.0 / 3;
+    c.jobs = 4;
+    c.out = "out";
+    auto spec = expand_cases(c)[4];
+    auto args = case_arguments(c, spec, "out/cases/one");
+
+    EvalConfig parsed;
+    CLI::App app;
+    define_options(app, parsed);
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
+    app.parse(reversed);
+
+    EvalConfig expected = c;
+    expected.policies = {spec.policy};
+    expected.rv_rates = {spec.rv_rate};
+    expected.seed = spec.seed;
+    expected.seeds = 1;
+    expected.out = "out/cases/one";
+    expected.jobs = 1;  // the parent's own options stay with the parent
+    EXPECT_TRUE(parsed == expected) << join(args, " ");
+    EXPECT_EQ(parsed.per, c.per);
+    EXPECT_EQ(parsed.demand_scale, c.demand_scale);
 }
 
 // The same case twice would be reported as two samples (issue 12, finding 5); every number has
