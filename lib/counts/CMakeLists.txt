@@ -2,5 +2,5 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GSF REQUIRED IMPORTED_TARGET libgsf-1)
 crossroads_module(counts
-  SOURCES counts.cpp csv_file.cpp grid.cpp workbook.cpp gridsmart.cpp miovision.cpp sources.cpp
-  DEPS crossroads_core crossroads_report fccp::fccp PkgConfig::GSF)
+  SOURCES counts.cpp fields.cpp grid.cpp workbook.cpp gridsmart.cpp miovision.cpp sources.cpp
+  DEPS crossroads_csv crossroads_core crossroads_report PkgConfig::GSF)

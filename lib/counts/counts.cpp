@@ -3,10 +3,11 @@
 #include "core/errors.hpp"
 #include "core/quote.hpp"
 #include "core/text.hpp"
-#include "counts/csv_file.hpp"
+#include "counts/fields.hpp"
 #include "counts/grid.hpp"
 #include "counts/limits.hpp"
 #include "counts/readers.hpp"
+#include "csv/reader.hpp"
 #include "report/csv.hpp"
 
 #include <algorithm>
@@ -33,8 +34,8 @@ enum Column {
     c_columns
 };
 
-const std::vector<ColumnSpec>& column_specs() {
-    static const std::vector<ColumnSpec> specs{
+const std::vector<csv::ColumnSpec>& column_specs() {
+    static const std::vector<csv::ColumnSpec> specs{
         {"intersection", {"intersection", "intersection_id", "site", "site_id"}},
         {"approach", {"approach"}},
         {"movement", {"movement"}},
@@ -243,8 +244,8 @@ void warn_implausible(Table& table) {
             "; plausible only if the movement has several lanes");
 }
 
-[[noreturn]] void missing_column(const CsvFile& csv, const HeaderColumns& map, Column column) {
-    const ColumnSpec& spec = column_specs()[column];
+[[noreturn]] void missing_column(const csv::File& csv, const csv::HeaderColumns& map, Column column) {
+    const csv::ColumnSpec& spec = column_specs()[column];
     std::vector<std::string> unknown;
     for (size_t i : map.unknown) unknown.push_back(csv.header()[i]);
     // Which unknown header is closest to one of this column's names?
@@ -268,7 +269,7 @@ void warn_implausible(Table& table) {
     throw InputError(csv.file(), csv.header_line(), spec.canonical, message);
 }
 
-const std::string& field(const std::vector<std::string>& fields, const HeaderColumns& map, Column column) {
+const std::string& field(const std::vector<std::string>& fields, const csv::HeaderColumns& map, Column column) {
     static const std::string empty;
     int i = map.index[column];
     return i >= 0 && static_cast<size_t>(i) < fields.size() ? fields[static_cast<size_t>(i)] : empty;
@@ -465,7 +466,7 @@ struct WideColumn {
 // The header checked: the form (long or wide: table.wide), the required columns, the wide
 // form's movement columns (returned); unknown columns are an error in the wide form, a warning
 // in the long one.
-std::vector<WideColumn> check_header(const CsvFile& csv, const HeaderColumns& map, const ReadOptions& options,
+std::vector<WideColumn> check_header(const csv::File& csv, const csv::HeaderColumns& map, const ReadOptions& options,
                                      Table& table) {
     const std::string& file = csv.file();
     table.wide = !map.has(c_approach) && !map.has(c_movement);
@@ -506,7 +507,7 @@ std::vector<WideColumn> check_header(const CsvFile& csv, const HeaderColumns& ma
 }
 
 // A row with as many fields as the header (a short row names the first column it lacks).
-void check_row_width(const CsvFile& csv, const std::vector<std::string>& fields) {
+void check_row_width(const csv::File& csv, const std::vector<std::string>& fields) {
     const size_t n = csv.header().size();
     if (fields.size() < n)
         throw InputError(csv.file(), csv.line(), csv.header()[fields.size()],
@@ -518,7 +519,7 @@ void check_row_width(const CsvFile& csv, const std::vector<std::string>& fields)
 }
 
 // The row's lat/lon into table.positions: both columns or neither, one place per site.
-void read_position(const CsvFile& csv, const HeaderColumns& map, const std::vector<std::string>& fields,
+void read_position(const csv::File& csv, const csv::HeaderColumns& map, const std::vector<std::string>& fields,
                    const std::string& site, Table& table) {
     if (!map.has(c_lat) && !map.has(c_lon)) return;
     const std::string& file = csv.file();
@@ -536,7 +537,7 @@ void read_position(const CsvFile& csv, const HeaderColumns& map, const std::vect
 }
 
 // The counts of one row: its one count (long form) or one per movement column (wide form).
-void add_row_counts(const CsvFile& csv, const HeaderColumns& map, const std::vector<WideColumn>& wide_columns,
+void add_row_counts(const csv::File& csv, const csv::HeaderColumns& map, const std::vector<WideColumn>& wide_columns,
                     const std::vector<std::string>& fields, const Labelled& row, double hours, bool wide,
                     Accumulator& acc) {
     const std::string& file = csv.file();
@@ -567,12 +568,12 @@ void add_row_counts(const CsvFile& csv, const HeaderColumns& map, const std::vec
 }  // namespace
 
 Table read_csv_counts(const fs::path& path, const ReadOptions& options) {
-    CsvFile csv(path);
+    csv::File csv(path);
     const std::string& file = csv.file();
     if (csv.header().size() == 1 && csv.header()[0].find(';') != std::string::npos)
         throw InputError(file, csv.header_line(), "",
                          "the fields are separated by ';'; expected a comma-separated file");
-    HeaderColumns map = match_header(csv, column_specs());
+    csv::HeaderColumns map = csv::match_header(csv, column_specs());
     Table table;
     table.source = file;
     const std::vector<WideColumn> wide_columns = check_header(csv, map, options, table);

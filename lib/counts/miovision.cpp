@@ -10,7 +10,8 @@
 
 #include "core/errors.hpp"
 #include "core/text.hpp"
-#include "counts/csv_file.hpp"
+#include "counts/fields.hpp"
+#include "csv/reader.hpp"
 
 #include <map>
 #include <optional>
@@ -26,7 +27,7 @@ struct Line {
 };
 
 std::vector<Line> read_lines(const fs::path& path, size_t limit) {
-    CsvFile csv(path);
+    csv::File csv(path);
     std::vector<Line> out{{csv.header_line(), csv.header()}};
     std::vector<std::string> fields;
     while (out.size() < limit && csv.next(fields)) out.push_back({csv.line(), fields});

@@ -3,6 +3,7 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/text.hpp"
+#include "csv/reader.hpp"
 #include "eval/options.hpp"
 #include "report/csv.hpp"
 #include "report/svg.hpp"
@@ -71,21 +72,11 @@ std::string num(double v, int decimals = 3) {
 // Reads a CSV with exactly `columns` as header and calls `row` with a field getter per line.
 template <typename F>
 void read_csv(const fs::path& path, const std::vector<std::string>& columns, F&& row) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path.string(), "cannot be read");
-    std::string line;
-    if (!std::getline(in, line) || report::split_csv_line(line, path.string(), 1) != columns)
-        throw InputError(
-            path.string(), 1, "", "expected the header '" + [&] {
-                std::string h;
-                for (const auto& c : columns) h += (h.empty() ? "" : ",") + c;
-                return h;
-            }() + "'");
-    long number = 1;
-    while (std::getline(in, line)) {
-        ++number;
-        if (trim(line).empty()) continue;
-        auto fields = report::split_csv_line(line, path.string(), number);
+    csv::File file(path);
+    if (file.header() != columns)
+        throw InputError(path.string(), file.header_line(), "", "expected the header '" + join(columns, ",") + "'");
+    for (std::vector<std::string> fields; file.next(fields);) {
+        long number = file.line();
         if (fields.size() != columns.size())
             throw InputError(
                 path.string(), number, "",

@@ -1,5 +1,6 @@
 #include "experiments/report.hpp"
 
+#include "csv/reader.hpp"
 #include "experiments/paper_numbers.hpp"
 #include "report/csv.hpp"
 #include "report/svg.hpp"
@@ -193,7 +194,7 @@ std::string html_table(const std::string& csv) {
     while (start < csv.size()) {
         size_t end = csv.find('\n', start);
         if (end == std::string::npos) end = csv.size();
-        auto fields = report::split_csv_line(csv.substr(start, end - start), "table", 0);
+        auto fields = csv::split_line(csv.substr(start, end - start), "table", 0);
         out += "<tr>";
         for (const auto& f : fields)
             out += (header ? "<th>" : "<td>") + report::xml_escape(f) + (header ? "</th>" : "</td>");

@@ -2,7 +2,8 @@
 
 #include "core/errors.hpp"
 #include "core/text.hpp"
-#include "counts/csv_file.hpp"
+#include "counts/fields.hpp"
+#include "csv/reader.hpp"
 #include "report/csv.hpp"
 
 #include <algorithm>
@@ -413,9 +414,9 @@ std::string to_csv(const MovementTable& table) {
 
 namespace {
 // movements.csv's columns (to_csv), in that order; extra columns are ignored.
-const std::vector<counts::ColumnSpec>& movement_columns() {
-    static const std::vector<counts::ColumnSpec> specs = [] {
-        std::vector<counts::ColumnSpec> out;
+const std::vector<csv::ColumnSpec>& movement_columns() {
+    static const std::vector<csv::ColumnSpec> specs = [] {
+        std::vector<csv::ColumnSpec> out;
         for (const char* name :
              {"intersection", "junction", "approach", "movement", "from_edge", "to_edge", "dir", "observed_total"})
             out.push_back({name, {name}});
@@ -449,9 +450,9 @@ MappedMovement movement_row(const std::vector<std::string>& field, const std::st
 }  // namespace
 
 MovementTable read_csv(const fs::path& path) {
-    counts::CsvFile csv(path);
+    csv::File csv(path);
     const auto& specs = movement_columns();
-    counts::HeaderColumns columns = counts::match_header(csv, specs);
+    csv::HeaderColumns columns = csv::match_header(csv, specs);
     for (size_t c = 0; c < specs.size(); ++c)
         if (!columns.has(c))
             throw InputError(csv.file(), csv.header_line(), specs[c].canonical,

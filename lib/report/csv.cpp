@@ -3,12 +3,6 @@
 #include "core/errors.hpp"
 #include "core/text.hpp"
 
-// The library's own strncpy of file names into a fixed buffer trips GCC's truncation warning.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
-
 #include <cmath>
 #include <cstdio>
 
@@ -33,27 +27,6 @@ std::string csv_number(double value, int decimals) {
     }
     if (s == "-0") s = "0";
     return s;
-}
-
-std::vector<std::string> split_csv_line(const std::string& line, const std::string& file, long line_number) {
-    using quote = io::double_quote_escape<',', '"'>;
-    using trimming = io::trim_chars<' ', '\t'>;
-    std::string buffer = line;  // fccp splits and unescapes in place
-    if (!buffer.empty() && buffer.back() == '\r') buffer.pop_back();
-    std::vector<std::string> fields;
-    try {
-        char* rest = buffer.data();
-        while (rest) {
-            char *begin = nullptr, *end = nullptr;
-            io::detail::chop_next_column<quote>(rest, begin, end);
-            trimming::trim(begin, end);
-            quote::unescape(begin, end);
-            fields.emplace_back(begin, end);
-        }
-    } catch (const io::error::escaped_string_not_closed&) {
-        throw InputError(file, line_number, "", "a quoted field is not closed (a '\"' is missing)");
-    }
-    return fields;
 }
 
 void CsvWriter::row(const std::vector<std::string>& fields) {

@@ -1,6 +1,5 @@
 #pragma once
-// CSV writing with RFC 4180 quoting, shared by every command's outputs, and the one splitter of
-// CSV lines every reader uses.
+// CSV writing with RFC 4180 quoting, shared by every command's outputs (reading is csv/reader.hpp).
 #include <sstream>
 #include <string>
 #include <vector>
@@ -9,12 +8,6 @@ namespace crossroads::report {
 
 std::string csv_field(const std::string& value);
 std::string csv_number(double value, int decimals = 3);
-
-// The fields of one CSV line by fast-cpp-csv-parser's RFC 4180 policy ("a,b" keeps its comma,
-// "" is a quote), each trimmed of blanks outside its quotes; a trailing '\r' (a CRLF file read
-// with getline) is dropped. An empty line gives one empty field. Throws InputError(file, line)
-// when a quoted field is not closed. No multi-line fields.
-std::vector<std::string> split_csv_line(const std::string& line, const std::string& file, long line_number);
 
 class CsvWriter {
 public:

@@ -1,11 +1,9 @@
 #include "signals/utdf.hpp"
 
 #include "core/errors.hpp"
-#include "core/file_kind.hpp"
-#include "core/output.hpp"
 #include "core/quote.hpp"
 #include "core/text.hpp"
-#include "report/csv.hpp"
+#include "csv/reader.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -52,8 +50,7 @@ std::string section_key(std::string name) {
 // Reads the sections of one file. `default_section` names the section of a separate file
 // that has no [..] line of its own (empty for the combined file).
 void read_sections(const fs::path& path, const std::string& default_section, std::map<std::string, Section>& out) {
-    require_text_file(path);
-    std::string text = read_file(path);
+    csv::Records records(path);
     std::string current = default_section;
     Section* section = nullptr;
     if (!current.empty()) {
@@ -61,16 +58,8 @@ void read_sections(const fs::path& path, const std::string& default_section, std
         section->file = path.string();
         section->line = 1;
     }
-    long line_number = 0;
-    size_t pos = 0;
-    while (pos <= text.size()) {
-        size_t end = text.find('\n', pos);
-        std::string line = text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-        pos = end == std::string::npos ? text.size() + 1 : end + 1;
-        ++line_number;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        if (line_number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 BOM
-        auto fields = report::split_csv_line(line, path.string(), line_number);
+    for (std::vector<std::string> fields; records.next(fields);) {
+        long line_number = records.line();
         if (blank(fields)) continue;
         const std::string& first = fields[0];
         if (first.size() >= 2 && first.front() == '[' && first.back() == ']') {

@@ -2,7 +2,8 @@
 
 #include "core/errors.hpp"
 #include "core/text.hpp"
-#include "counts/csv_file.hpp"
+#include "counts/fields.hpp"
+#include "csv/reader.hpp"
 #include "report/csv.hpp"
 
 #include <proj.h>
@@ -19,8 +20,8 @@ namespace {
 
 enum Column { c_intersection, c_junction, c_osm_node, c_lat, c_lon, c_signal, c_name, c_columns };
 
-const std::vector<counts::ColumnSpec>& column_specs() {
-    static const std::vector<counts::ColumnSpec> specs{
+const std::vector<csv::ColumnSpec>& column_specs() {
+    static const std::vector<csv::ColumnSpec> specs{
         {"intersection", {"intersection", "intersection_id", "site", "site_id"}},
         {"junction", {"junction", "junction_id", "sumo_junction", "sumo_junction_id"}},
         {"osm_node", {"osm_node", "osm_node_id", "node", "node_id"}},
@@ -53,7 +54,7 @@ namespace {
 // The header must name an intersection column and a way to locate it; a misspelt column name is
 // an error when the column it resembles is absent (else the file's locator or signal id would be
 // silently ignored); other extra columns are ignored.
-void check_sites_header(const counts::CsvFile& csv, const counts::HeaderColumns& columns) {
+void check_sites_header(const csv::File& csv, const csv::HeaderColumns& columns) {
     const std::string& file = csv.file();
     const std::vector<int>& index = columns.index;
     std::vector<std::string> unknown;
@@ -89,9 +90,9 @@ void check_sites_header(const counts::CsvFile& csv, const counts::HeaderColumns&
 }  // namespace
 
 SitesFile read_sites(const fs::path& path) {
-    counts::CsvFile csv(path);
+    csv::File csv(path);
     const std::string& file = csv.file();
-    counts::HeaderColumns columns = counts::match_header(csv, column_specs());
+    csv::HeaderColumns columns = csv::match_header(csv, column_specs());
     const std::vector<int>& index = columns.index;
     auto has = [&](Column c) { return index[c] >= 0; };
     check_sites_header(csv, columns);

@@ -1,5 +1,5 @@
 #include "counts/counts.hpp"
-#include "counts/csv_file.hpp"
+#include "counts/fields.hpp"
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
@@ -55,21 +55,6 @@ bool has_warning(const Table& t, const std::string& part) {
 }
 
 }  // namespace
-
-// The one CSV splitter (report::split_csv_line) that CsvFile, the eval results and UTDF use.
-TEST(Counts, SplitCsvLineTrimsUnquotesAndLocatesAnOpenQuote) {
-    using V = std::vector<std::string>;
-    EXPECT_EQ(crossroads::report::split_csv_line(" a , \"b,c\" ,\"say \"\"hi\"\"\",,\r", "f.csv", 3),
-              (V{"a", "b,c", "say \"hi\"", "", ""}));
-    EXPECT_EQ(crossroads::report::split_csv_line("", "f.csv", 3), (V{""}));
-    try {
-        crossroads::report::split_csv_line("a,\"b", "f.csv", 7);
-        FAIL() << "no error";
-    } catch (const crossroads::InputError& e) {
-        EXPECT_EQ(e.file(), "f.csv");
-        EXPECT_EQ(e.line(), 7);
-    }
-}
 
 TEST(Counts, ReadsTheLongForm) {
     auto p = write_csv("long.csv",

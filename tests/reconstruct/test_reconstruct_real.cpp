@@ -6,7 +6,7 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/text.hpp"
-#include "report/csv.hpp"
+#include "csv/reader.hpp"
 #include "sumo/tools.hpp"
 
 #include "support/fixtures.hpp"
@@ -25,18 +25,11 @@ namespace fs = std::filesystem;
 namespace {
 
 std::vector<std::map<std::string, std::string>> read_table(const fs::path& path) {
-    std::ifstream in(path);
-    std::string line;
-    std::getline(in, line);
-    long number = 1;
-    auto header = report::split_csv_line(line, path.string(), number);
+    csv::File file(path);
     std::vector<std::map<std::string, std::string>> rows;
-    while (std::getline(in, line)) {
-        ++number;
-        if (trim(line).empty()) continue;
-        auto fields = report::split_csv_line(line, path.string(), number);
+    for (std::vector<std::string> fields; file.next(fields);) {
         std::map<std::string, std::string> row;
-        for (size_t i = 0; i < header.size() && i < fields.size(); ++i) row[header[i]] = fields[i];
+        for (size_t i = 0; i < file.header().size() && i < fields.size(); ++i) row[file.header()[i]] = fields[i];
         rows.push_back(std::move(row));
     }
     return rows;

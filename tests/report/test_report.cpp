@@ -27,19 +27,6 @@ TEST(Csv, NumbersLoseTrailingZeros) {
     EXPECT_EQ(csv_number(-0.0001, 2), "0");
 }
 
-TEST(Csv, WrittenFieldsSplitBack) {
-    CsvWriter w({"name", "value"});
-    w.row({"Shallowford Rd, Amin Dr", "say \"hi\""});
-    std::string text = w.str();
-    std::string second = text.substr(text.find('\n') + 1);
-    second.pop_back();  // the newline
-    auto fields = split_csv_line(second, "x.csv", 2);
-    ASSERT_EQ(fields.size(), 2u);
-    EXPECT_EQ(fields[0], "Shallowford Rd, Amin Dr");
-    EXPECT_EQ(fields[1], "say \"hi\"");
-    EXPECT_THROW(split_csv_line("\"open,quote", "x.csv", 7), InputError);
-}
-
 namespace {
 pugi::xml_document parse_svg(const std::string& svg) {
     pugi::xml_document doc;

@@ -1,0 +1,57 @@
+#include "counts/fields.hpp"
+
+#include "core/errors.hpp"
+#include "core/quote.hpp"
+#include "core/text.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace crossroads::counts {
+
+double parse_degrees(const std::string& file, long line, const std::string& column, const std::string& text,
+                     double limit) {
+    auto value = parse_double(text);
+    if (!value || std::fabs(*value) > limit) {
+        std::string bound = std::to_string(static_cast<int>(limit));
+        throw InputError(file, line, column,
+                         "expected a WGS 84 " + std::string(limit <= 90 ? "latitude" : "longitude") + " in degrees (-" +
+                             bound + " to " + bound + "), got " + quoted_value(text));
+    }
+    return *value;
+}
+
+size_t edit_distance(const std::string& a_in, const std::string& b_in) {
+    std::string a = to_lower(a_in), b = to_lower(b_in);
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diagonal = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string closest_name(const std::string& text, const std::vector<std::string>& candidates) {
+    std::string best;
+    size_t best_distance = std::max<size_t>(2, text.size() / 3) + 1;
+    for (const auto& c : candidates) {
+        // The distance is at least the difference in length: a 1 MB field is no misspelling, and
+        // comparing it letter by letter would take seconds.
+        size_t length_gap = text.size() > c.size() ? text.size() - c.size() : c.size() - text.size();
+        if (length_gap >= best_distance) continue;
+        size_t d = edit_distance(text, c);
+        if (d < best_distance) {
+            best_distance = d;
+            best = c;
+        }
+    }
+    return best;
+}
+
+}  // namespace crossroads::counts

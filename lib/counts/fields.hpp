@@ -1,0 +1,20 @@
+#pragma once
+// Field helpers the count and site readers share: coordinates in degrees and "did you mean"
+// hints for misspelt names.
+#include <string>
+#include <vector>
+
+namespace crossroads::counts {
+
+// A WGS 84 coordinate in degrees, at most `limit` (90 for a latitude, 180 for a longitude) in
+// magnitude; otherwise an InputError at file:line, column.
+double parse_degrees(const std::string& file, long line, const std::string& column, const std::string& text,
+                     double limit);
+
+// Levenshtein distance, case-insensitive (for "did you mean" hints).
+size_t edit_distance(const std::string& a, const std::string& b);
+// The candidate closest to `text` if it is close enough to be a plausible misspelling
+// (distance at most max(2, length / 3)), else empty.
+std::string closest_name(const std::string& text, const std::vector<std::string>& candidates);
+
+}  // namespace crossroads::counts

@@ -1,0 +1,3 @@
+crossroads_module(csv
+  SOURCES reader.cpp
+  DEPS crossroads_core fccp::fccp)

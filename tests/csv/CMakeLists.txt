@@ -1,0 +1,1 @@
+crossroads_unit_test(csv SOURCES test_reader.cpp LIBS crossroads_csv crossroads_report crossroads_test_support)
