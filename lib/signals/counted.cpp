@@ -49,20 +49,39 @@ void map_layout(const net::Network& net, Approach& a) {
     }
 }
 
-// The warrants: more own turn lanes where the counted turn needs them. Returns the changes.
-std::vector<LaneChange> warrant_lanes(Approach& a, int edge_lanes, const CountedTimingOptions& o) {
+// The bound facing `bound` (EB-WB, NB-SB, NE-SW, NW-SE); empty for any other.
+std::string opposite_bound(const std::string& bound) {
+    static const std::map<std::string, std::string> facing{{"EB", "WB"}, {"WB", "EB"}, {"NB", "SB"}, {"SB", "NB"},
+                                                           {"NE", "SW"}, {"SW", "NE"}, {"NW", "SE"}, {"SE", "NW"}};
+    auto it = facing.find(bound);
+    return it == facing.end() ? std::string() : it->second;
+}
+
+// The warrants: more own turn lanes where the counted turn needs them. `opposing_flow` is the
+// opposing approach's through and right flow (veh/h), against which a permitted left yields.
+// Returns the changes.
+std::vector<LaneChange> warrant_lanes(Approach& a, int edge_lanes, double opposing_flow,
+                                      const CountedTimingOptions& o) {
     std::vector<LaneChange> changes;
     auto want = [&](char turn, bool on_edge, double volume, LaneCount& count, int needed, const std::string& why) {
         if (!on_edge || needed <= count.lanes) return;
         changes.push_back({a.bound, a.edge, turn, count.lanes, needed, volume, why});
     };
-    int left = a.flow_l >= o.dual_left_flow ? 2 : a.flow_l >= o.left_bay_flow ? 1 : 0;
-    int right = a.flow_r >= o.right_bay_flow ? 1 : 0;
     auto rule = [](const char* what, double threshold) {
         return std::string(what) + " >= " + report::csv_number(threshold, 0) + " veh/h";
     };
-    want('L', a.turn_on_edge_l, a.flow_l, a.left, left,
-         left == 2 ? rule("left turn", o.dual_left_flow) : rule("left turn", o.left_bay_flow));
+    // A left that waits for gaps in a lane it shares with the through traffic holds the throughs
+    // behind it: it weighs as left_turn_equivalent through vehicles against the bay threshold.
+    double equivalent = left_turn_equivalent(opposing_flow, o);
+    double weighed_left = a.flow_l * equivalent;
+    int left = a.flow_l >= o.dual_left_flow ? 2 : weighed_left >= o.left_bay_flow ? 1 : 0;
+    int right = a.flow_r >= o.right_bay_flow ? 1 : 0;
+    std::string left_rule = left == 2 ? rule("left turn", o.dual_left_flow) : rule("left turn", o.left_bay_flow);
+    if (left == 1 && a.flow_l < o.left_bay_flow)
+        left_rule = "left turn " + report::csv_number(a.flow_l, 0) + " veh/h x " + report::csv_number(equivalent, 2) +
+                    " through vehicles each against " + report::csv_number(opposing_flow, 0) +
+                    " veh/h opposing >= " + report::csv_number(o.left_bay_flow, 0) + " veh/h";
+    want('L', a.turn_on_edge_l, a.flow_l, a.left, left, left_rule);
     want('R', a.turn_on_edge_r, a.flow_r, a.right, right, rule("right turn", o.right_bay_flow));
     if (changes.empty()) return changes;
     // The layout after the change must hold at least the map's lanes (lanes.hpp widens, never
@@ -189,6 +208,13 @@ double ite_all_red(double width, double speed, const CountedTimingOptions& o) {
     return std::clamp((width + o.vehicle_length) / speed, 1.0, 3.0);
 }
 
+double left_turn_equivalent(double opposing_flow, const CountedTimingOptions& o) {
+    if (opposing_flow <= 0) return 1.0;
+    double permitted = opposing_flow * std::exp(-opposing_flow * o.left_critical_headway / 3600) /
+                       (1 - std::exp(-opposing_flow * o.left_follow_up_headway / 3600));
+    return std::max(1.0, o.saturation_per_lane / permitted);
+}
+
 WebsterCycle webster_cycle(double flow_ratio, double lost_time, const CountedTimingOptions& o) {
     WebsterCycle w;
     w.flow_ratio = flow_ratio;
@@ -232,7 +258,8 @@ CountedSite counted_plan(const net::Network& net, const movements::SiteJunction&
         a.flow_r = flow(flows, bound + "R");
         map_layout(net, a);
         if (o.add_lanes) {
-            auto changes = warrant_lanes(a, static_cast<int>(edge->lanes.size()), o);
+            double opposing = flow(flows, opposite_bound(bound) + "T") + flow(flows, opposite_bound(bound) + "R");
+            auto changes = warrant_lanes(a, static_cast<int>(edge->lanes.size()), opposing, o);
             out.lanes.insert(out.lanes.end(), changes.begin(), changes.end());
         }
         in.lane_counts[bound + "L"] = a.left;

@@ -58,7 +58,16 @@ struct CountedTimingOptions {
     // exclusive right-turn lane from 300 veh/h).
     bool add_lanes = true;
     double left_bay_flow = 100, dual_left_flow = 300, right_bay_flow = 300;
+    // A permitted left turn's gap acceptance (HCM 6th ed., ch. 31, permitted left-turn
+    // saturation flow): critical headway and follow-up headway, s.
+    double left_critical_headway = 4.5, left_follow_up_headway = 2.5;
 };
+
+// Through vehicles one permitted left turn is worth in a lane it shares with throughs, against
+// `opposing_flow` veh/h: the lane's saturation flow over the left's permitted saturation flow
+// s_p = v_o exp(-v_o t_c / 3600) / (1 - exp(-v_o t_f / 3600)) (HCM 6th ed., ch. 31); 1 when
+// nothing opposes it. 700 veh/h opposing: 2.37.
+double left_turn_equivalent(double opposing_flow, const CountedTimingOptions& options = {});
 
 // ITE yellow change interval for an approach speed (m/s), clamped to [3, 6] s.
 double ite_yellow(double speed, const CountedTimingOptions& options = {});

@@ -108,20 +108,32 @@ TEST(CountedTiming, PhasesOfTheCross) {
     EXPECT_TRUE(group(in, "SB", 'R')->allow_rtor);
     EXPECT_EQ(group(in, "NB", 'L')->permitted_phases, std::vector<int>{4});
 
-    // Lanes: EBL 300 veh/h warrants two left-turn lanes (dual from 300); nothing else does.
-    ASSERT_EQ(site.lanes.size(), 1u);
+    // Lanes: EBL 300 veh/h warrants two left-turn lanes (dual from 300). WBL 50 veh/h shares a
+    // through lane and waits for gaps in EB's 700 veh/h: each is worth 2.37 throughs (HCM's
+    // permitted left, s_p = 700 e^(-700 x 4.5 / 3600) / (1 - e^(-700 x 2.5 / 3600)) = 758 veh/h),
+    // 119 >= 100 veh/h: a bay. NBL 60 against 200 veh/h (x 1.50) and SBL 30 against 240 do not.
+    EXPECT_NEAR(signals::left_turn_equivalent(700), 1800 / 757.957460952919, 1e-9);
+    EXPECT_EQ(signals::left_turn_equivalent(0), 1.0);
+    ASSERT_EQ(site.lanes.size(), 2u);
     EXPECT_EQ(site.lanes[0].approach, "EB");
     EXPECT_EQ(site.lanes[0].turn, 'L');
     EXPECT_EQ(site.lanes[0].lanes_before, 0);
     EXPECT_EQ(site.lanes[0].lanes_after, 2);
+    EXPECT_EQ(site.lanes[1].approach, "WB");
+    EXPECT_EQ(site.lanes[1].turn, 'L');
+    EXPECT_EQ(site.lanes[1].lanes_after, 1);
+    EXPECT_NE(site.lanes[1].reason.find("x 2.37 through vehicles each against 700 veh/h opposing"), std::string::npos)
+        << site.lanes[1].reason;
     EXPECT_EQ(in.lane_counts.at("EBL").lanes, 2);
     EXPECT_EQ(in.lane_counts.at("EBT").lanes, 2);
-    EXPECT_EQ(in.lane_counts.at("WBL").lanes, 0);
+    EXPECT_EQ(in.lane_counts.at("WBL").lanes, 1);
+    EXPECT_EQ(in.lane_counts.at("NBL").lanes, 0);
 
-    // Flow ratios at 1,800 veh/h per lane: EBL 300 / 3600; EBT with EBR 700 / 3600; WB all on its
-    // through lanes 630 / 3600; NB 300 / 3600; SB 230 / 3600. Critical: barrier 1 ring 2 (D5 +
-    // D6 = 0.08333 + 0.175), barrier 2 ring 1 (D4 = 0.08333). L = the three phases' clearances.
-    double y = 300.0 / 3600 + 630.0 / 3600 + 300.0 / 3600;
+    // Flow ratios at 1,800 veh/h per lane: EBL 300 / 3600; EBT with EBR 700 / 3600; WBT with WBR
+    // 580 / 3600 (WBL 50 / 1800 in its bay is less); NB 300 / 3600; SB 230 / 3600. Critical:
+    // barrier 1 ring 2 (D5 + D6 = 0.08333 + 0.16111), barrier 2 ring 1 (D4 = 0.08333). L = the
+    // three phases' clearances.
+    double y = 300.0 / 3600 + 580.0 / 3600 + 300.0 / 3600;
     EXPECT_NEAR(site.webster.flow_ratio, y, 1e-9);
     double clearance = in.phases.at(5).yellow + in.phases.at(5).all_red;
     EXPECT_NEAR(in.phases.at(5).yellow, 1 + 13.89 / 6.1, 1e-9);
