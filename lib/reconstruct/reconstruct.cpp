@@ -421,9 +421,10 @@ void add_counted_turn_lanes(Work& w, const signals::CountedTimingOptions& option
         signals::apply_lane_plan(w.net, lanes, w.staged.net());
         reload_network(w, true);
     }
-    size_t added = 0;
-    for (const auto& site : counted.sites) added += site.lanes.size();
-    stage("turn lanes for the counted flows: " + std::to_string(added) + " added, " +
+    int added = 0;
+    for (const auto& site : counted.sites)
+        for (const auto& change : site.lanes) added += change.lanes_after - change.lanes_before;
+    stage("lanes for the counted flows: " + std::to_string(added) + " added, " +
           std::to_string(lanes.approaches.size()) + " approaches widened");
     result.widened = std::move(lanes.approaches);
     result.counted_timing = std::move(counted.sites);

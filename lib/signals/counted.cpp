@@ -20,6 +20,7 @@ struct Approach {
     std::set<char> turns;  // the movements it has (L T R U; a U-turn follows the left, programs.hpp)
     bool turn_on_edge_l = false, turn_on_edge_r = false;  // the turn leaves from the approach edge
     LaneCount left, through, right;                       // the lane groups' own lanes (Synchro's layout)
+    int map_through = 0;                                  // the map's through lanes (before any change)
     double flow_l = 0, flow_t = 0, flow_r = 0;            // veh/h, U-turns with the left
 };
 
@@ -173,6 +174,70 @@ void barrier_phases(Intersection& in, int barrier, const Approach* p, const Appr
     add(q, p, base + 6, base + 1);
 }
 
+LaneCount& lanes_of(Approach& a, char turn) {
+    return turn == 'L' ? a.left : turn == 'R' ? a.right : a.through;
+}
+
+// Whether one more lane may serve `turn` of `a`: a turn that leaves from the approach edge up to
+// dual turn lanes, the through one lane over the map's (a flare at the stop line).
+bool can_widen(const Approach& a, char turn, const CountedTimingOptions& o) {
+    if (turn == 'L') return a.turn_on_edge_l && a.flow_l > 0 && a.left.lanes < o.max_turn_lanes;
+    if (turn == 'R') return a.turn_on_edge_r && a.flow_r > 0 && a.right.lanes < o.max_turn_lanes;
+    return a.flow_t > 0 && a.through.lanes > 0 && a.through.lanes < a.map_through + o.max_added_through_lanes;
+}
+
+// One more lane for `turn` of `a` (a turn that shared the through lane gets a lane of its own),
+// written into the plan's lane counts.
+void add_lane(Intersection& in, Approach& a, char turn) {
+    ++lanes_of(a, turn).lanes;
+    if (turn == 'L') a.through.shared &= ~1;
+    if (turn == 'R') a.through.shared &= ~2;
+    in.lane_counts[a.bound + "L"] = a.left;
+    in.lane_counts[a.bound + "T"] = a.through;
+    in.lane_counts[a.bound + "R"] = a.right;
+}
+
+// The capacity the counted flows need: while Webster's optimum cycle for the lanes is over the
+// longest cycle (the critical flow ratios leave too little of it to the lost time), the lane
+// group whose one more lane lowers the critical flow ratio Y most gets it, one lane at a time.
+// Each change joins the warrants' in `changes` (one entry per approach and turn).
+void widen_for_cycle(Intersection& in, std::map<std::string, Approach>& approaches, const GroupVolumes& flows,
+                     const CountedTimingOptions& o, std::vector<LaneChange>& changes) {
+    ResplitOptions resplit_options;
+    resplit_options.saturation_per_lane = o.saturation_per_lane;
+    for (int added = 0; added < o.max_capacity_lanes; ++added) {
+        CriticalPath path = critical_path(in, flows, resplit_options);
+        WebsterCycle now = webster_cycle(path.flow_ratio, path.lost_time, o);
+        if (now.optimum <= o.max_cycle) return;
+        Approach* best = nullptr;
+        char best_turn = 0;
+        double best_ratio = path.flow_ratio;
+        for (auto& [bound, a] : approaches)
+            for (char turn : {'L', 'T', 'R'}) {
+                if (!can_widen(a, turn, o)) continue;
+                Approach trial_approach = a;
+                Intersection trial = in;
+                add_lane(trial, trial_approach, turn);
+                double ratio = critical_path(trial, flows, resplit_options).flow_ratio;
+                if (ratio < best_ratio - 1e-9) best = &a, best_turn = turn, best_ratio = ratio;
+            }
+        if (!best) return;
+        int before = lanes_of(*best, best_turn).lanes;
+        add_lane(in, *best, best_turn);
+        std::string why = "Webster's optimum cycle " +
+                          (std::isfinite(now.optimum) ? report::csv_number(now.optimum, 0) + " s" : "unbounded") +
+                          " > " + report::csv_number(o.max_cycle, 0) + " s: critical flow ratio " +
+                          report::csv_number(path.flow_ratio, 2) + " -> " + report::csv_number(best_ratio, 2);
+        double volume = best_turn == 'L' ? best->flow_l : best_turn == 'R' ? best->flow_r : best->flow_t;
+        auto same = std::find_if(changes.begin(), changes.end(),
+                                 [&](const LaneChange& c) { return c.approach == best->bound && c.turn == best_turn; });
+        if (same == changes.end())
+            changes.push_back({best->bound, best->edge, best_turn, before, before + 1, volume, why});
+        else
+            same->lanes_after = before + 1, same->reason += "; " + why;
+    }
+}
+
 // `in` with MaxGreen = `factor` x the green of `webster` (at least MinGreen), the shorter rings
 // of a barrier given the difference on their last phase (so the rings end together, as the
 // stages of programs.hpp need). Returns the nominal cycle: the barriers' lengths added up.
@@ -257,6 +322,7 @@ CountedSite counted_plan(const net::Network& net, const movements::SiteJunction&
         a.flow_t = flow(flows, bound + "T");
         a.flow_r = flow(flows, bound + "R");
         map_layout(net, a);
+        a.map_through = a.through.lanes;
         if (o.add_lanes) {
             double opposing = flow(flows, opposite_bound(bound) + "T") + flow(flows, opposite_bound(bound) + "R");
             auto changes = warrant_lanes(a, static_cast<int>(edge->lanes.size()), opposing, o);
@@ -283,6 +349,7 @@ CountedSite counted_plan(const net::Network& net, const movements::SiteJunction&
     double width = junction ? crossing_width(net, *junction) : 20.0;
     barrier_phases(in, east_west_first ? 1 : 2, find("EB"), find("WB"), width, o, out.notes);
     barrier_phases(in, east_west_first ? 2 : 1, find("NB"), find("SB"), width, o, out.notes);
+    if (o.add_lanes) widen_for_cycle(in, approaches, flows, o, out.lanes);
 
     // The cycle (Webster) and the greens (resplit), then the actuated maxima.
     ResplitOptions resplit_options;

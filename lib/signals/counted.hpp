@@ -61,6 +61,10 @@ struct CountedTimingOptions {
     // A permitted left turn's gap acceptance (HCM 6th ed., ch. 31, permitted left-turn
     // saturation flow): critical headway and follow-up headway, s.
     double left_critical_headway = 4.5, left_follow_up_headway = 2.5;
+    // Capacity: where Webster's optimum cycle for the map's lanes (and the warrants') exceeds
+    // max_cycle, lanes are added one at a time (at most this many per junction), each where it
+    // lowers the critical flow ratio most: turns up to dual lanes, throughs one over the map.
+    int max_capacity_lanes = 4, max_turn_lanes = 2, max_added_through_lanes = 1;
 };
 
 // Through vehicles one permitted left turn is worth in a lane it shares with throughs, against

@@ -242,6 +242,9 @@ TEST(Reconstruct, ExistingNetFromNewerSumoLoadsAfterwards) {
     config.counts = fixture("crossing_counts.csv");
     config.sites = fixture("cross_sites.csv");
     config.out = dir / "out";
+    // The map's lanes as given (the counts warrant left bays on EB and WB, signals/counted.hpp),
+    // so that the vehicle classes are all that may differ.
+    config.keep_map_lanes = true;
     // SUMO 1.15 refuses the given file ...
     EXPECT_THROW(sumo::run_tool("sumo", {"-n", config.net_file.string(), "-e", "1"}), ToolError);
     Result result = run(config);

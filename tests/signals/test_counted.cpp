@@ -282,3 +282,33 @@ TEST(Lights, RightTurnsOnRedYieldWhereTheJunctionHasRightOnRedLogic) {
     EXPECT_EQ(rtor.find_junction("C")->type, "traffic_light_right_on_red");
     EXPECT_EQ(sbr_in_main_street_phase(rtor), 's');
 }
+
+// Flows the map's lanes cannot carry within the longest cycle: lanes are added one at a time
+// where they lower the critical flow ratio most, until Webster's optimum fits 150 s.
+TEST(CountedTiming, LanesAreAddedUntilWebstersCycleFits) {
+    auto net = net::Network::load(test::fixture_net("cross"));
+    signals::GroupVolumes heavy;
+    for (const auto& [column, flow] : kFlows) heavy[column] = 2.8 * flow;
+    signals::CountedTimingOptions no_capacity;
+    no_capacity.max_capacity_lanes = 0;
+    auto before = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), heavy, no_capacity);
+    auto after = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), heavy);
+    // 2.8 times the test's flows: with the warrants' bays the critical flow ratio is 0.87 and
+    // Webster's optimum 226 s. A third westbound through lane lowers Y most (0.81), then a third
+    // eastbound one (0.72): the optimum is 104 s and no more lanes are added.
+    EXPECT_GT(before.webster.optimum, 150);
+    EXPECT_LE(after.webster.optimum, 150);
+    std::map<std::string, std::pair<int, int>> through;
+    for (const auto& c : after.lanes)
+        if (c.turn == 'T') through[c.approach] = {c.lanes_before, c.lanes_after};
+    EXPECT_EQ(through, (std::map<std::string, std::pair<int, int>>{{"EB", {2, 3}}, {"WB", {2, 3}}}));
+    for (const auto& c : before.lanes) EXPECT_NE(c.turn, 'T');
+    EXPECT_EQ(after.plan.lane_counts.at("EBT").lanes, 3);
+    EXPECT_EQ(after.plan.lane_counts.at("WBT").lanes, 3);
+    auto wb = std::find_if(after.lanes.begin(), after.lanes.end(),
+                           [](const signals::LaneChange& c) { return c.approach == "WB" && c.turn == 'T'; });
+    ASSERT_NE(wb, after.lanes.end());
+    EXPECT_NE(wb->reason.find("Webster's optimum cycle 226 s > 150 s: critical flow ratio 0.87 -> 0.81"),
+              std::string::npos)
+        << wb->reason;
+}
