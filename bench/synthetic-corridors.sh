@@ -2,9 +2,10 @@
 # Synthetic corridors with a known answer (bench/synthetic_corridor.py): netgenerate rows of
 # 3-8 signals, two-way and one-way, 4-leg and 3-leg, counts simulated from random route flows;
 # prints per case the simulated GEH of the reconstructed scenario and the reconstruction's wall
-# seconds (calibration excluded), then the time of 6-, 12-, 24- and 48-signal corridors (the
-# candidate routes grow linearly with the corridor: CandidateOptions::max_turn_span). No
-# pass/fail: the 3-signal case is a test (cli.reconstruct.synthetic_corridor_known_answer).
+# seconds (calibration excluded), then the time and peak memory of reconstructing a day of counts
+# on 6-, 12-, 24- and 48-signal corridors and a 10 x 10 grid (the candidate routes grow linearly
+# with the corridor: CandidateOptions::max_turn_span). No pass/fail: the 3-signal case is a test
+# (cli.reconstruct.synthetic_corridor_known_answer).
 # Usage: BIN=build/bin bash bench/synthetic-corridors.sh   (SYNTHETIC_SEEDS="1 2")
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,8 +19,12 @@ for seed in ${SYNTHETIC_SEEDS:-1}; do
       --reconstruct-option=--travel-time-shift
   done
 done
-for n in 6 12 24 48; do
-  python3 bench/synthetic_corridor.py --bin "$BIN" --out "$WORK/scale" --signals "$n" --reconstruct-option=--travel-time-shift
-  python3 -c "import json,sys; f=json.load(open(sys.argv[1])); print('  %d signals: %d candidate routes' % (int(sys.argv[2]), f['routes']['candidates']))" \
-    "$WORK/scale/scenario/fit.json" "$n"
+# Scale: a day of random counts on 6-, 12-, 24- and 48-signal corridors and a 10 x 10 grid;
+# reconstruct's wall seconds and peak memory (its own or its tools', the larger), and both per
+# signal, which stay about flat when they grow linearly.
+for shape in "6" "12" "24" "48" "10 --grid"; do
+  set -- $shape
+  python3 bench/synthetic_corridor.py --bin "$BIN" --out "$WORK/scale" --signals "$@" --scale --hours 24
+  python3 -c "import json,sys; r=json.load(open(sys.argv[1])); n=r['signals']; \
+print('  per signal: %.2f s, %.1f MiB' % (r['reconstruct_seconds'] / n, r['peak_mib'] / n))" "$WORK/scale/result.json"
 done

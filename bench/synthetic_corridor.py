@@ -13,8 +13,14 @@ of the reconstruction, calibration excluded) and writes them to OUT/result.json.
 exits 5 when the issue's targets are missed (GEH < 5 on at least 99% of movement-intervals, mean
 GEH at most 0.6, every vehicle inserted, no teleport).
 
+With --scale it only times the reconstruction (calibration excluded) of such a net, or of an
+N x N grid of signals (--grid), against random counts for every movement of every interval
+(--hours 24: a day), and prints its wall seconds and peak memory: no known answer, no
+simulation.
+
 Usage: python3 bench/synthetic_corridor.py --bin build/bin --out /tmp/syn --signals 6 [--one-way]
        [--three-leg] [--seed 1] [--hours 1] [--seeds 1] [--check] [--reconstruct-option=--travel-time-shift]
+       python3 bench/synthetic_corridor.py --bin build/bin --out /tmp/syn --signals 10 --grid --scale --hours 24
 """
 import argparse
 import csv
@@ -43,10 +49,24 @@ def hhmm(seconds):
     return "%02d:%02d" % (seconds // 3600, seconds % 3600 // 60)
 
 
+def timed(cmd, log):
+    """Runs cmd like run(); returns its wall seconds and its own peak resident memory (MiB)."""
+    t0 = time.monotonic()
+    with open(log, "w") as out:
+        child = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT)
+        _, status, usage = os.wait4(child.pid, 0)
+    seconds = time.monotonic() - t0
+    rc = os.waitstatus_to_exitcode(status)
+    if rc != 0:
+        sys.exit(f"synthetic_corridor: {' '.join(cmd)} failed with exit code {rc} (see {log})")
+    return seconds, usage.ru_maxrss / 1024.0  # ru_maxrss is in KiB on Linux
+
+
 def build_net(args, out):
     base = os.path.join(out, "generated.net.xml")
-    run(["netgenerate", "--grid", "--grid.x-number", str(args.signals), "--grid.y-number", "1",
-         "--grid.x-length", "250", "--grid.attach-length", "250", "--default-junction-type", "traffic_light",
+    rows = str(args.signals) if args.grid else "1"
+    run(["netgenerate", "--grid", "--grid.x-number", str(args.signals), "--grid.y-number", rows,
+         "--grid.x-length", "250", "--grid.y-length", "250", "--grid.attach-length", "250", "--default-junction-type", "traffic_light",
          "--no-turnarounds", "true", "--seed", str(args.seed), "-o", base], os.path.join(out, "netgenerate.log"))
     root = ET.parse(base).getroot()
     signals = sorted((j for j in root.iter("junction") if j.get("type") == "traffic_light"),
@@ -129,6 +149,42 @@ def dummy_counts(ids, hours, path):
                         f.write(f"{s},{a},{m},{hhmm(b)},{hhmm(b + INTERVAL)},1\n")
 
 
+def random_counts(ids, hours, seed, path, begin):
+    """Counts for every approach and movement of every site and interval (no known answer)."""
+    rnd = random.Random(seed)
+    with open(path, "w") as f:
+        f.write("intersection,approach,movement,begin,end,count\n")
+        for s in ids:
+            for k in range(hours * 4):
+                b = begin + k * INTERVAL
+                for a in ("NB", "SB", "EB", "WB"):
+                    for m in "LTR":
+                        heavy = m == "T" and a in ("EB", "WB")
+                        f.write(f"{s},{a},{m},{hhmm(b)},{hhmm(b + INTERVAL)},"
+                                f"{rnd.randint(40, 120) if heavy else rnd.randint(0, 25)}\n")
+
+
+def scale(args, out, rec):
+    """--scale: the reconstruction alone, timed, on random counts."""
+    net, ids = build_net(args, out)
+    sites = os.path.join(out, "sites.csv")
+    with open(sites, "w") as f:
+        f.write("intersection,junction\n" + "".join(f"S{k + 1},{j}\n" for k, j in enumerate(ids)))
+    begin = PERIOD_BEGIN if args.hours < 24 else 0
+    counts = os.path.join(out, "counts.csv")
+    random_counts([f"S{k + 1}" for k in range(len(ids))], args.hours, args.seed, counts, begin)
+    period = ["-b", hhmm(begin), "-e", "24:00" if args.hours >= 24 else hhmm(begin + args.hours * 3600)]
+    seconds, peak = timed([rec, "--net", net, "--counts", counts, "--sites", sites, *period, *args.reconstruct_option,
+                           "--out", os.path.join(out, "scenario")], os.path.join(out, "reconstruct.log"))
+    fit = json.load(open(os.path.join(out, "scenario", "fit.json")))
+    shape = f"{args.signals} x {args.signals} grid" if args.grid else f"{args.signals}-signal corridor"
+    print(f"scale: {shape} ({len(ids)} signals), {args.hours} h of counts: reconstruct {seconds:.1f} s, "
+          f"peak memory {peak:.0f} MiB, {fit['routes']['candidates']} candidate routes, {fit['vehicles']} vehicles")
+    json.dump({"signals": len(ids), "grid": args.grid, "hours": args.hours, "reconstruct_seconds": round(seconds, 2),
+               "peak_mib": round(peak, 1), "candidates": fit["routes"]["candidates"]},
+              open(os.path.join(out, "result.json"), "w"), indent=2)
+
+
 def counts_from_report(report, path):
     rows = list(csv.DictReader(open(os.path.join(report, "geh.csv"))))
     with open(path, "w") as f:
@@ -152,6 +208,8 @@ def main():
     p.add_argument("--seeds", type=int, default=1, help="simulation seeds of the final comparison")
     p.add_argument("--check", action="store_true")
     p.add_argument("--reconstruct-option", action="append", default=[], help="passed on to reconstruct (repeatable)")
+    p.add_argument("--grid", action="store_true", help="an N x N grid of signals instead of a row (with --scale)")
+    p.add_argument("--scale", action="store_true", help="only time the reconstruction, on random counts")
     args = p.parse_args()
     out = os.path.abspath(args.out)
     shutil.rmtree(out, ignore_errors=True)
@@ -160,6 +218,8 @@ def main():
     os.environ["CROSSROADS_QUIET"] = "1"
     rec, geh = os.path.join(args.bin, "reconstruct"), os.path.join(args.bin, "geh-report")
     period = ["-b", hhmm(PERIOD_BEGIN), "-e", hhmm(PERIOD_BEGIN + args.hours * 3600)]
+    if args.scale:
+        return scale(args, out, rec)
 
     net, ids = build_net(args, out)
     sites = os.path.join(out, "sites.csv")

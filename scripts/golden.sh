@@ -102,7 +102,8 @@ compare() {
   while IFS= read -r f; do
     if [ ! -f "$a/$f" ] || [ ! -f "$b/$f" ]; then echo "only in one set: $f"; bad=1; continue; fi
     if ! cmp -s <(normalise "$a/$f") <(normalise "$b/$f"); then
-      echo "differs: $f"; diff <(normalise "$a/$f") <(normalise "$b/$f") | head -20; bad=1
+      # (head may close the pipe before diff is done: no SIGPIPE exit under pipefail)
+      echo "differs: $f"; { diff <(normalise "$a/$f") <(normalise "$b/$f") || true; } | head -20 || true; bad=1
     fi
   done < <( (cd "$a" && find . -type f; cd "$b" && find . -type f) | sort -u)
   local n; n=$(cd "$a" && find . -type f | wc -l)

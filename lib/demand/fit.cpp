@@ -1,5 +1,7 @@
 #include "demand/fit.hpp"
 
+#include <Eigen/Sparse>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,6 +10,9 @@
 namespace crossroads::demand {
 
 namespace {
+
+// Problems up to this many routes are solved with dense matrices, larger ones with sparse ones.
+constexpr Eigen::Index kDenseColumns = 1024;
 
 std::vector<Eigen::Index> passive_indices(const std::vector<char>& passive) {
     std::vector<Eigen::Index> p;
@@ -61,48 +66,21 @@ bool inner_loop(Eigen::VectorXd& x, std::vector<char>& passive, SolvePassive&& s
     return moved;
 }
 
-}  // namespace
-
-NnlsResult nnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& w, double penalty,
-                const NnlsOptions& options) {
-    const Eigen::Index n = a.cols();
+// Lawson-Hanson's outer loop on the row-scaled problem: `as` (dense or sparse), `bs`; each
+// passive-set system (As_P' As_P + ridge) z = As_P' bs - penalty/2 is solved by `solve_passive`.
+template <class Matrix, class SolvePassive>
+NnlsResult active_set(const Matrix& as, const Eigen::VectorXd& bs, const Eigen::VectorXd& atb, double penalty,
+                      const NnlsOptions& options, SolvePassive&& solve_passive) {
+    const Eigen::Index n = as.cols();
     NnlsResult result;
     result.x = Eigen::VectorXd::Zero(n);
-    if (n == 0) {
-        result.converged = true;
-        return result;
-    }
-    // Scale rows by sqrt(w) so the weighted problem is an ordinary one.
-    Eigen::VectorXd sw = w.cwiseMax(0).cwiseSqrt();
-    Eigen::MatrixXd as = sw.asDiagonal() * a;
-    Eigen::VectorXd bs = sw.cwiseProduct(b);
     const double half_penalty = 0.5 * penalty;
-    Eigen::VectorXd atb = as.transpose() * bs;
     const double tol = 1e-10 * std::max(1.0, atb.cwiseAbs().maxCoeff());
     const int max_iterations = options.max_iterations > 0 ? options.max_iterations : static_cast<int>(3 * n + 10);
-
     std::vector<char> passive(n, 0);
     std::vector<char> blocked(n, 0);  // just added and immediately dropped: skip until x moves
     Eigen::VectorXd& x = result.x;
     Eigen::VectorXd residual = bs;  // bs - as x
-
-    // The unconstrained minimiser on the passive set P: (As_P' As_P + ridge) z = As_P' bs - penalty/2.
-    // As' As is formed once: each solve takes its P rows and columns instead of multiplying
-    // again (on a 48-signal corridor the products were nearly all of the fit's time).
-    const Eigen::MatrixXd gram_all = as.transpose() * as;
-    auto solve_passive = [&](const std::vector<Eigen::Index>& p) {
-        const auto np = static_cast<Eigen::Index>(p.size());
-        Eigen::MatrixXd gram(np, np);
-        for (Eigen::Index c = 0; c < np; ++c)
-            for (Eigen::Index r = 0; r < np; ++r)
-                gram(r, c) = gram_all(p[static_cast<size_t>(r)], p[static_cast<size_t>(c)]);
-        double scale = gram.rows() > 0 ? std::max(gram.diagonal().mean(), 1e-300) : 1.0;
-        gram.diagonal().array() += options.ridge * scale;
-        Eigen::VectorXd rhs(static_cast<Eigen::Index>(p.size()));
-        for (size_t k = 0; k < p.size(); ++k) rhs(static_cast<Eigen::Index>(k)) = atb(p[k]) - half_penalty;
-        return Eigen::VectorXd(gram.ldlt().solve(rhs));
-    };
-
     for (result.iterations = 0; result.iterations < max_iterations; ++result.iterations) {
         // Dual: minus half the gradient of the objective.
         Eigen::VectorXd dual = as.transpose() * residual;
@@ -119,6 +97,80 @@ NnlsResult nnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen:
         if (!passive[best] && x(best) == 0 && !moved) blocked[best] = 1;
     }
     return result;
+}
+
+// The right-hand side of a passive-set system.
+Eigen::VectorXd passive_rhs(const Eigen::VectorXd& atb, const std::vector<Eigen::Index>& p, double half_penalty) {
+    Eigen::VectorXd rhs(static_cast<Eigen::Index>(p.size()));
+    for (size_t k = 0; k < p.size(); ++k) rhs(static_cast<Eigen::Index>(k)) = atb(p[k]) - half_penalty;
+    return rhs;
+}
+
+// Up to kDenseColumns routes (every field corridor so far: Chattanooga has 732 candidates): dense
+// matrices, As' As formed once, each passive system taken from its rows and columns.
+NnlsResult nnls_dense(const Eigen::MatrixXd& a, const Eigen::VectorXd& sw, const Eigen::VectorXd& bs, double penalty,
+                      const NnlsOptions& options) {
+    const Eigen::MatrixXd as = sw.asDiagonal() * a;
+    const Eigen::VectorXd atb = as.transpose() * bs;
+    const Eigen::MatrixXd gram_all = as.transpose() * as;
+    auto solve_passive = [&](const std::vector<Eigen::Index>& p) {
+        const auto np = static_cast<Eigen::Index>(p.size());
+        Eigen::MatrixXd gram(np, np);
+        for (Eigen::Index c = 0; c < np; ++c)
+            for (Eigen::Index r = 0; r < np; ++r)
+                gram(r, c) = gram_all(p[static_cast<size_t>(r)], p[static_cast<size_t>(c)]);
+        double scale = gram.rows() > 0 ? std::max(gram.diagonal().mean(), 1e-300) : 1.0;
+        gram.diagonal().array() += options.ridge * scale;
+        return Eigen::VectorXd(gram.ldlt().solve(passive_rhs(atb, p, 0.5 * penalty)));
+    };
+    return active_set(as, bs, atb, penalty, options, solve_passive);
+}
+
+// More routes (a long corridor, a grid): the incidence is sparse (a route makes a few movements),
+// and so are As' As and its passive systems; the dense As' As grew as routes^2 x movements (a
+// 48-signal corridor with a day of counts: 166 of its 169 s).
+NnlsResult nnls_sparse(const Eigen::MatrixXd& a, const Eigen::VectorXd& sw, const Eigen::VectorXd& bs, double penalty,
+                       const NnlsOptions& options) {
+    const Eigen::SparseMatrix<double> as = (sw.asDiagonal() * a).sparseView();
+    const Eigen::VectorXd atb = as.transpose() * bs;
+    const Eigen::SparseMatrix<double> gram_all = Eigen::SparseMatrix<double>(as.transpose()) * as;
+    std::vector<Eigen::Index> position(static_cast<size_t>(as.cols()), -1);  // of a variable in P
+    auto solve_passive = [&](const std::vector<Eigen::Index>& p) {
+        const auto np = static_cast<Eigen::Index>(p.size());
+        for (Eigen::Index k = 0; k < np; ++k) position[static_cast<size_t>(p[static_cast<size_t>(k)])] = k;
+        std::vector<Eigen::Triplet<double>> entries;
+        double trace = 0;
+        for (Eigen::Index c = 0; c < np; ++c)
+            for (Eigen::SparseMatrix<double>::InnerIterator it(gram_all, p[static_cast<size_t>(c)]); it; ++it)
+                if (Eigen::Index r = position[static_cast<size_t>(it.row())]; r >= 0) {
+                    entries.emplace_back(r, c, it.value());
+                    if (r == c) trace += it.value();
+                }
+        for (Eigen::Index k = 0; k < np; ++k) position[static_cast<size_t>(p[static_cast<size_t>(k)])] = -1;
+        double scale = np > 0 ? std::max(trace / static_cast<double>(np), 1e-300) : 1.0;
+        for (Eigen::Index k = 0; k < np; ++k) entries.emplace_back(k, k, options.ridge * scale);
+        Eigen::SparseMatrix<double> gram(np, np);
+        gram.setFromTriplets(entries.begin(), entries.end());
+        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(gram);
+        return Eigen::VectorXd(factor.solve(passive_rhs(atb, p, 0.5 * penalty)));
+    };
+    return active_set(as, bs, atb, penalty, options, solve_passive);
+}
+
+}  // namespace
+
+NnlsResult nnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& w, double penalty,
+                const NnlsOptions& options) {
+    if (a.cols() == 0) {
+        NnlsResult empty;
+        empty.converged = true;
+        return empty;
+    }
+    // Scale rows by sqrt(w) so the weighted problem is an ordinary one.
+    Eigen::VectorXd sw = w.cwiseMax(0).cwiseSqrt();
+    Eigen::VectorXd bs = sw.cwiseProduct(b);
+    return a.cols() <= kDenseColumns ? nnls_dense(a, sw, bs, penalty, options)
+                                     : nnls_sparse(a, sw, bs, penalty, options);
 }
 
 Eigen::MatrixXd geh_weights(const Eigen::MatrixXd& targets) {

@@ -89,6 +89,43 @@ TEST(Nnls, MatchesExhaustiveSearchOnRandomProblems) {
     }
 }
 
+// A long corridor's problem: 1,200 routes of 2-6 consecutive movements among 240, more routes
+// than the dense solver takes (fit.cpp, kDenseColumns), so the sparse one runs; its answer must
+// meet the optimality conditions (KKT): x >= 0, zero gradient where x > 0, none pointing down
+// where x = 0.
+TEST(Nnls, ALongCorridorsProblemMeetsTheOptimalityConditions) {
+    std::mt19937 rng(7);
+    const int rows = 240, cols = 1200;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, cols);
+    std::uniform_int_distribution<int> first(0, rows - 6), span(2, 6);
+    for (int c = 0; c < cols; ++c) {
+        int from = first(rng), length = span(rng);
+        for (int r = from; r < from + length; ++r) a(r, c) = 1;
+    }
+    Eigen::VectorXd truth = Eigen::VectorXd::Zero(cols);
+    std::uniform_real_distribution<double> flow(0, 40);
+    for (int c = 0; c < cols; c += 2) truth(c) = flow(rng);
+    Eigen::VectorXd b = a * truth, w = Eigen::VectorXd::Ones(rows);
+    for (int r = 0; r < rows; ++r) b(r) += flow(rng) - 20;  // counts that no flows give exactly
+    b = b.cwiseMax(0);
+    const double penalty = 0.1;
+    auto result = nnls(a, b, w, penalty);
+    ASSERT_TRUE(result.converged);
+    int positive = 0;
+    Eigen::VectorXd gradient = 2 * a.transpose() * (w.asDiagonal() * (a * result.x - b));
+    gradient.array() += penalty;
+    for (int c = 0; c < cols; ++c) {
+        ASSERT_GE(result.x(c), 0);
+        if (result.x(c) > 1e-9) {
+            ++positive;
+            EXPECT_NEAR(gradient(c), 0, 1e-5) << c;
+        } else {
+            EXPECT_GT(gradient(c), -1e-5) << c;
+        }
+    }
+    EXPECT_GT(positive, 100);
+}
+
 TEST(Nnls, PenaltyPrefersOneLongTripOverTwoShortOnes) {
     // Columns: a long route making movements 1 and 2, and two short routes making one each.
     // Without the price per vehicle all splits fit exactly; with it the long route wins.
