@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
+#include <mutex>
 
 namespace crossroads::eval {
 namespace fs = std::filesystem;
@@ -115,12 +117,31 @@ struct CaseRun::JunctionRuntime {
     std::vector<uint8_t> stopped, hold;
 };
 
+std::shared_ptr<const net::Network> pack_network(const fs::path& scenario) {
+    struct Entry {
+        std::uintmax_t size = 0;
+        fs::file_time_type time;
+        std::shared_ptr<const net::Network> net;
+    };
+    static std::mutex mutex;
+    static std::map<std::string, Entry> cache;
+    fs::path file = ScenarioPaths{scenario}.net();
+    std::error_code ec;
+    auto size = fs::file_size(file, ec);
+    auto time = fs::last_write_time(file, ec);
+    std::lock_guard<std::mutex> lock(mutex);
+    Entry& entry = cache[fs::absolute(file).lexically_normal().string()];
+    if (!entry.net || ec || entry.size != size || entry.time != time)
+        entry = {size, time, std::make_shared<const net::Network>(net::Network::load(file))};
+    return entry.net;
+}
+
 CaseRun::CaseRun(const EvalConfig& c, const CaseSpec& spec, const PolicyFactory& factory)
     : m_config(c),
       m_spec(spec),
       m_wall_start(std::chrono::steady_clock::now()),
-      m_net(net::Network::load(ScenarioPaths{c.scenario}.net())),
-      m_ids(controlled_ids(m_net, c.junctions)),
+      m_net(pack_network(c.scenario)),
+      m_ids(controlled_ids(*m_net, c.junctions)),
       m_rv_control(is_rv_control(spec.policy)),
       m_tracker(static_cast<int>(m_ids.size()), policy::kStreams, m_dt),
       m_rng(static_cast<uint64_t>(spec.seed) * 0x9E3779B97F4A7C15ull + 1),
@@ -133,7 +154,7 @@ CaseRun::CaseRun(const EvalConfig& c, const CaseSpec& spec, const PolicyFactory&
     if (c.blackout_at) m_event_step = *c.blackout_at, m_event = "blackout";
     if (c.rv_drop) m_event_step = c.rv_drop->at_step, m_event = "rv-drop";
     m_out.series.reserve(static_cast<size_t>(total_steps()));
-    m_collisions = std::make_unique<CollisionLog>(m_net, spec);
+    m_collisions = std::make_unique<CollisionLog>(*m_net, spec);
     m_counts_at_start.resize(m_controllers.size());
     m_loop_start = std::chrono::steady_clock::now();
 }
@@ -154,7 +175,7 @@ const policy::JunctionController* CaseRun::controller(size_t index) const {
 
 void CaseRun::build_junctions(const PolicyFactory& factory) {
     for (const auto& id : m_ids) {
-        JunctionRuntime rt{policy::ControlledJunction::build(m_net, id, stream_options(m_config)),
+        JunctionRuntime rt{policy::ControlledJunction::build(*m_net, id, stream_options(m_config)),
                            {},
                            {},
                            {},
@@ -167,9 +188,9 @@ void CaseRun::build_junctions(const PolicyFactory& factory) {
                            {},
                            {}};
         if (m_config.notl == LightsOff::allway)
-            rt.allway = policy::ControlledJunction::build(m_net, id, {true, policy::ConflictSource::net});
+            rt.allway = policy::ControlledJunction::build(*m_net, id, {true, policy::ConflictSource::net});
         for (const auto& lane : rt.junction.lanes()) {
-            const net::Lane* l = m_net.find_lane(lane.id);
+            const net::Lane* l = m_net->find_lane(lane.id);
             rt.lanes.push_back({lane.id, lane.length, l ? l->speed : net::kDefaultSpeed});
         }
         if (m_rv_control) {

@@ -48,6 +48,11 @@ bool is_rv_control(const std::string& policy);
 // notl and the RV policies run without signals; with a blackout the signals run until then.
 bool signals_off_at(const EvalConfig& config, const CaseSpec& spec, int step);
 std::vector<std::string> controlled_ids(const net::Network& net, const std::string& which);
+
+// The pack's network (`scenario`/net.net.xml), parsed once per process and file: the cases of a
+// sweep run in one process, and a training worker's episodes, all read the same one. Reparsed
+// when the file changes (size or time). Throws InputError as net::Network::load.
+std::shared_ptr<const net::Network> pack_network(const std::filesystem::path& scenario);
 std::vector<std::string> with_pack_signals(const EvalConfig& config, const std::filesystem::path& sumocfg,
                                            std::vector<std::string> args);
 
@@ -100,7 +105,7 @@ private:
     const EvalConfig& m_config;
     CaseSpec m_spec;
     std::chrono::steady_clock::time_point m_wall_start;
-    net::Network m_net;
+    std::shared_ptr<const net::Network> m_net;  // pack_network
     std::vector<std::string> m_ids;
     bool m_rv_control;
     std::vector<JunctionRuntime> m_junctions;

@@ -123,9 +123,9 @@ std::vector<std::string> check_inputs(const EvalConfig& c) {
     if (!fs::is_directory(c.scenario)) throw InputError(c.scenario.string(), "the scenario pack does not exist");
     if (!fs::exists(paths.net())) throw InputError(paths.net().string(), "the pack has no network (net.net.xml)");
     for (double rate : c.rv_rates) sumo::check_config_inputs(rate_config(c.scenario, rate));
-    auto net = net::Network::load(paths.net());
-    auto ids = controlled_ids(net, c.junctions);
-    auto junction = policy::ControlledJunction::build(net, ids.front(), stream_options(c));
+    auto net = pack_network(c.scenario);
+    auto ids = controlled_ids(*net, c.junctions);
+    auto junction = policy::ControlledJunction::build(*net, ids.front(), stream_options(c));
     for (const auto& p : c.policies)
         if (is_rv_control(p)) policy::JunctionController(junction, p, control_options(c, c.seed));
     return ids;
