@@ -81,10 +81,7 @@ const std::vector<OptionDefinition>& definitions() {
         field("--scenario", "the scenario pack (networks/NAME)", &EvalConfig::scenario),
         parsed(
             "--policy", "tl, notl, go, queue, mlp:FILE or torch:FILE.pt; a comma list sweeps", "",
-            [](EvalConfig& c, const std::string& v) {
-                c.policies.clear();
-                for (const auto& p : split(v, ',')) c.policies.push_back(trim(p));
-            },
+            [](EvalConfig& c, const std::string& v) { c.policies = parse_policies(v); },
             [](const EvalConfig& c) { return std::optional<std::string>(join(c.policies, ",")); }),
         parsed(
             "--rv-rate", "RV rate(s) in [0, 1]: 0.5, a list 0.2,0.6,1 or a range 0.2:1:0.1", "",

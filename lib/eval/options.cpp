@@ -75,6 +75,26 @@ std::vector<double> parse_rates(const std::string& text, const std::string& opti
     return rates;
 }
 
+std::vector<std::string> parse_policies(const std::string& text) {
+    // A comma starts a new policy only where a policy's name follows it, so that the file of
+    // mlp:FILE or torch:FILE may hold commas of its own.
+    auto starts_policy = [](const std::string& item) {
+        for (const char* name : {"tl", "notl", "go", "queue"})
+            if (item == name) return true;
+        return item.rfind("mlp:", 0) == 0 || item.rfind("torch:", 0) == 0;
+    };
+    std::vector<std::string> policies;
+    for (const auto& part : split(text, ',')) {
+        std::string item = trim(part);
+        if (policies.empty() || starts_policy(item) ||
+            !(policies.back().rfind("mlp:", 0) == 0 || policies.back().rfind("torch:", 0) == 0))
+            policies.push_back(item);
+        else
+            policies.back() += "," + part;
+    }
+    return policies;
+}
+
 RvDrop parse_rv_drop(const std::string& text) {
     auto at = text.find('@');
     auto colon = text.find(':');

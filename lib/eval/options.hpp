@@ -63,6 +63,9 @@ std::vector<CaseSpec> expand_cases(const EvalConfig& config);
 // "0.2,0.3" -> {0.2, 0.3}; a range "0.2:1:0.1" (start:stop:step, inclusive) is allowed too.
 // Throws UsageError naming `option` on a bad value or a rate outside [0, 1].
 std::vector<double> parse_rates(const std::string& text, const std::string& option = "--rv-rate");
+// "tl,go,mlp:w.json" -> {tl, go, mlp:w.json}. A comma that no policy name follows belongs to
+// the file of the mlp: or torch: policy before it ("mlp:runs/a,b/w.json" is one policy).
+std::vector<std::string> parse_policies(const std::string& text);
 // "0.5:0.2@300" -> {0.5, 0.2, 300}. Throws UsageError.
 RvDrop parse_rv_drop(const std::string& text);
 // Checks combinations and values (policies known, shares in range, ...). Throws UsageError.

@@ -119,6 +119,13 @@ TEST(Options, ParsesRatesListsAndRanges) {
     EXPECT_THROW(parse_rates("x"), UsageError);
 }
 
+TEST(Options, PolicyFilesMayHoldCommas) {
+    EXPECT_EQ(parse_policies("tl, go,mlp:w.json"), (std::vector<std::string>{"tl", "go", "mlp:w.json"}));
+    EXPECT_EQ(parse_policies("mlp:runs/a,b/w.json,go,torch:x,y.pt"),
+              (std::vector<std::string>{"mlp:runs/a,b/w.json", "go", "torch:x,y.pt"}));
+    EXPECT_EQ(parse_policies("go,bogus"), (std::vector<std::string>{"go", "bogus"}));  // refused by validate
+}
+
 TEST(Options, ParsesRvDrop) {
     auto d = parse_rv_drop("0.5:0.2@100");
     EXPECT_DOUBLE_EQ(d.from, 0.5);
@@ -159,7 +166,7 @@ TEST(Options, ExpandsTheSweepAndItsCommandLines) {
 TEST(Options, ACaseCommandLineParsesBackToTheCase) {
     EvalConfig c;
     c.scenario = "networks/demo";
-    c.policies = {"go", "mlp:w.json"};
+    c.policies = {"go", "mlp:runs/a,b/w.json"};
     c.rv_rates = {0.3, 0.6};
     c.steps = 123;
     c.warmup = 45;
@@ -179,7 +186,8 @@ TEST(Options, ACaseCommandLineParsesBackToTheCase) {
     c.demand_scale = 1.0 / 3;
     c.jobs = 4;
     c.out = "out";
-    auto spec = expand_cases(c)[4];
+    auto spec = expand_cases(c)[7];  // the mlp policy whose file has a comma
+    ASSERT_EQ(spec.policy, "mlp:runs/a,b/w.json");
     auto args = case_arguments(c, spec, "out/cases/one");
 
     EvalConfig parsed;
