@@ -138,20 +138,8 @@ def true_demand(net, args, out):
         f.write("\n".join(trips) + "\n")
 
 
-def dummy_counts(ids, hours, path):
-    with open(path, "w") as f:
-        f.write("intersection,approach,movement,begin,end,count\n")
-        for s in ids:
-            for k in range(hours * 4):
-                b = PERIOD_BEGIN + k * INTERVAL
-                for a in ("NB", "SB", "EB", "WB"):
-                    for m in "LTR":
-                        f.write(f"{s},{a},{m},{hhmm(b)},{hhmm(b + INTERVAL)},1\n")
-
-
-def random_counts(ids, hours, seed, path, begin):
-    """Counts for every approach and movement of every site and interval (no known answer)."""
-    rnd = random.Random(seed)
+def write_counts(ids, hours, path, begin, count):
+    """A count row for every approach and movement of every site and interval; count(a, m) gives it."""
     with open(path, "w") as f:
         f.write("intersection,approach,movement,begin,end,count\n")
         for s in ids:
@@ -159,20 +147,27 @@ def random_counts(ids, hours, seed, path, begin):
                 b = begin + k * INTERVAL
                 for a in ("NB", "SB", "EB", "WB"):
                     for m in "LTR":
-                        heavy = m == "T" and a in ("EB", "WB")
-                        f.write(f"{s},{a},{m},{hhmm(b)},{hhmm(b + INTERVAL)},"
-                                f"{rnd.randint(40, 120) if heavy else rnd.randint(0, 25)}\n")
+                        f.write(f"{s},{a},{m},{hhmm(b)},{hhmm(b + INTERVAL)},{count(a, m)}\n")
+
+
+def write_sites(out, junctions):
+    """OUT/sites.csv naming the signals S1, S2, ...; returns its path and the site ids."""
+    ids = [f"S{k + 1}" for k in range(len(junctions))]
+    sites = os.path.join(out, "sites.csv")
+    with open(sites, "w") as f:
+        f.write("intersection,junction\n" + "".join(f"{s},{j}\n" for s, j in zip(ids, junctions)))
+    return sites, ids
 
 
 def scale(args, out, rec):
     """--scale: the reconstruction alone, timed, on random counts."""
-    net, ids = build_net(args, out)
-    sites = os.path.join(out, "sites.csv")
-    with open(sites, "w") as f:
-        f.write("intersection,junction\n" + "".join(f"S{k + 1},{j}\n" for k, j in enumerate(ids)))
+    net, junctions = build_net(args, out)
+    sites, ids = write_sites(out, junctions)
     begin = PERIOD_BEGIN if args.hours < 24 else 0
     counts = os.path.join(out, "counts.csv")
-    random_counts([f"S{k + 1}" for k in range(len(ids))], args.hours, args.seed, counts, begin)
+    rnd = random.Random(args.seed)  # no known answer: main-road throughs heavier than the rest
+    write_counts(ids, args.hours, counts, begin,
+                 lambda a, m: rnd.randint(40, 120) if m == "T" and a in ("EB", "WB") else rnd.randint(0, 25))
     period = ["-b", hhmm(begin), "-e", "24:00" if args.hours >= 24 else hhmm(begin + args.hours * 3600)]
     seconds, peak = timed([rec, "--net", net, "--counts", counts, "--sites", sites, *period, *args.reconstruct_option,
                            "--out", os.path.join(out, "scenario")], os.path.join(out, "reconstruct.log"))
@@ -221,14 +216,11 @@ def main():
     if args.scale:
         return scale(args, out, rec)
 
-    net, ids = build_net(args, out)
-    sites = os.path.join(out, "sites.csv")
-    with open(sites, "w") as f:
-        f.write("intersection,junction\n" + "".join(f"S{k + 1},{j}\n" for k, j in enumerate(ids)))
-    ids = [f"S{k + 1}" for k in range(len(ids))]
+    net, junctions = build_net(args, out)
+    sites, ids = write_sites(out, junctions)
 
     # The truth: the scenario reconstruct makes of this net (its movements), with the true routes.
-    dummy_counts(ids, args.hours, os.path.join(out, "dummy.csv"))
+    write_counts(ids, args.hours, os.path.join(out, "dummy.csv"), PERIOD_BEGIN, lambda a, m: 1)
     truth = os.path.join(out, "truth")
     run([rec, "--net", net, "--counts", os.path.join(out, "dummy.csv"), "--sites", sites, *period, "--out", truth],
         os.path.join(out, "truth-reconstruct.log"))
