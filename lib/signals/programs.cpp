@@ -85,9 +85,11 @@ bool is_green(char c) {
     return c == 'G' || c == 'g';
 }
 
-// The junction's own link order (incoming lanes in incLanes order, each lane's connections in
-// file order). For a light of one junction netconvert numbers the tl links the same way; only
-// then are the junction's <request> foes valid for tl link indices.
+// tl link index -> the junction's request index: the junction's own link order is its incoming
+// lanes in incLanes order, each lane's connections in file order. netconvert numbers a light's
+// links the same way, but a net edited afterwards (edges removed with --remove-edges) keeps the
+// light's old numbers with gaps, so the two are mapped, not assumed equal. None when a link of
+// the junction is on another light or two share a tl index.
 std::optional<std::map<int, int>> request_index(const net::Network& net, const net::Junction& junction,
                                                 const std::string& tl) {
     std::map<int, int> out;
@@ -98,12 +100,10 @@ std::optional<std::map<int, int>> request_index(const net::Network& net, const n
         if (!edge || !lane) return std::nullopt;
         for (const net::Connection* c : net.connections_from(edge->id)) {
             if (c->from_lane != lane->index) continue;
-            if (c->tl != tl) return std::nullopt;
+            if (c->tl != tl || out.count(c->link_index)) return std::nullopt;
             out[c->link_index] = k++;
         }
     }
-    for (auto [link, req] : out)
-        if (link != req) return std::nullopt;
     return out;
 }
 
@@ -318,13 +318,24 @@ void follow_uncovered_links(SiteBuild& b) {
 }
 
 // Foe relations for the 'G' check, where the light controls one junction (a site may hold
-// more, unsignalised or on other lights) and that junction's link order is the tl's.
+// more, unsignalised or on other lights) whose links all map to the light's (request_index).
 void find_foe_relations(SiteBuild& b) {
     std::set<std::string> controlled;
     for (const auto& [index, c] : b.links)
         if (const net::Edge* from = b.net.find_edge(c->from)) controlled.insert(from->to);
     b.single = controlled.size() == 1 ? b.net.find_junction(*controlled.begin()) : nullptr;
     if (b.single) b.requests = request_index(b.net, *b.single, b.tl);
+}
+
+// The junction's foe and yield relations between two tl links (false for a link the junction
+// does not switch).
+bool link_foes(const SiteBuild& b, int i, int j) {
+    auto x = b.requests->find(i), y = b.requests->find(j);
+    return x != b.requests->end() && y != b.requests->end() && b.single->foes(x->second, y->second);
+}
+bool link_yields(const SiteBuild& b, int i, int j) {
+    auto x = b.requests->find(i), y = b.requests->find(j);
+    return x != b.requests->end() && y != b.requests->end() && b.single->yields(x->second, y->second);
 }
 
 bool holds_reference_phase(const Stage& s, const TimingPlan& tp) {
@@ -456,8 +467,8 @@ void yield_to_foes(const SiteBuild& b, std::string& state) {
         bool turn = !b.plan[static_cast<size_t>(i)].through;
         for (int j = 0; j < b.n_links; ++j) {
             if (j == i || state[static_cast<size_t>(j)] != 'G') continue;
-            bool crosses_through = turn && b.plan[static_cast<size_t>(j)].through && b.single->foes(i, j);
-            if (crosses_through || b.single->yields(i, j)) {
+            bool crosses_through = turn && b.plan[static_cast<size_t>(j)].through && link_foes(b, i, j);
+            if (crosses_through || link_yields(b, i, j)) {
                 state[static_cast<size_t>(i)] = 'g';
                 break;
             }
@@ -473,7 +484,7 @@ void drop_unseen_rtor(const SiteBuild& b, std::string& state) {
     for (int i = 0; i < b.n_links; ++i) {
         if (state[static_cast<size_t>(i)] != 's') continue;
         for (int j = 0; j < b.n_links; ++j)
-            if (j != i && is_green(state[static_cast<size_t>(j)]) && b.single->foes(i, j) && !b.single->yields(i, j)) {
+            if (j != i && is_green(state[static_cast<size_t>(j)]) && link_foes(b, i, j) && !link_yields(b, i, j)) {
                 state[static_cast<size_t>(i)] = 'r';
                 break;
             }
@@ -512,8 +523,8 @@ KeepReason find_conflict(const SiteBuild& b) {
                 // Through lanes of one approach that merge behind the junction are foes
                 // too, but the one that yields is 'g' (above): they do not cross.
                 bool crossing = b.plan[static_cast<size_t>(i)].through && b.plan[static_cast<size_t>(j)].through &&
-                                b.single->foes(i, j) && !same_approach(i, j);
-                bool mutual = b.single->yields(i, j) && b.single->yields(j, i);
+                                link_foes(b, i, j) && !same_approach(i, j);
+                bool mutual = link_yields(b, i, j) && link_yields(b, j, i);
                 if (crossing || mutual)
                     return "phase " + b.stages[k].name + " gives links " + std::to_string(i) + " and " +
                            std::to_string(j) + " green together, which the junction cannot serve (" +

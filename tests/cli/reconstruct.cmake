@@ -94,3 +94,13 @@ crossroads_cli_test(NAME reconstruct.synthetic_corridor_known_answer
           --reconstruct-option=--travel-time-shift
   STDOUT "synthetic corridor 3 signals seed 1: GEH<5 (99\\.[0-9]|100\\.0)% .* teleports 0(\\.0)?, chain 3 of 3"
   FILES @TMP@/syn/result.json @TMP@/syn/scenario/routes.rou.xml)
+
+# The same with a one-way main road: netconvert --remove-edges leaves the lights' link numbers
+# with gaps, so a light's links are no longer the junction's in order; the counts-timed programs
+# map one to the other (signals/programs.cpp request_index). They assumed them equal, gave a right
+# turn on red beside a crossing through at the first signal, and the check stopped reconstruct.
+crossroads_cli_test(NAME reconstruct.synthetic_corridor_one_way_known_answer
+  COMMAND python3 @SRC@/bench/synthetic_corridor.py --bin @BIN@ --out @TMP@/syn --signals 3 --one-way --check
+          --reconstruct-option=--travel-time-shift
+  STDOUT "synthetic corridor 3 signals one-way seed 1: GEH<5 (99\\.[0-9]|100\\.0)% .* teleports 0(\\.0)?, chain 3 of 3"
+  FILES @TMP@/syn/result.json @TMP@/syn/scenario/routes.rou.xml)
