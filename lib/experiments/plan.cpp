@@ -16,6 +16,8 @@ const char* experiment_name(Experiment e) {
             return "map-rv";
         case Experiment::table3:
             return "table3";
+        case Experiment::table3_right:
+            return "table3-right";
         case Experiment::table3_notl:
             return "table3-notl";
         case Experiment::blackout:
@@ -154,6 +156,10 @@ std::vector<Cell> main_cells(const PlanInput& in) {
         double scale = it->second;
         out.push_back(make_cell(in, Experiment::table3, pack, scale_tag(scale), with(in.rv_policies, "tl"),
                                 s.table_rates, s.seeds, scale));
+        Cell right = make_cell(in, Experiment::table3_right, pack, scale_tag(scale), in.rv_policies, s.table_rates,
+                               s.seeds, scale);
+        right.config.control_right = true;
+        out.push_back(right);
         out.push_back(make_cell(in, Experiment::table3_notl, pack, scale_tag(scale), {"notl"}, {1}, s.seeds, scale));
         if (p == 0) add_event_cells(in, pack, scale, out);
     }

@@ -16,7 +16,9 @@
 namespace crossroads::experiments {
 
 // Which experiment a cell belongs to.
-enum class Experiment { map_notl, map_rv, table3, table3_notl, blackout, drop, drop_notl, v2v };
+// table3_right: Table 3's RV policies with right turns controlled too (eval --control-right, the
+// paper's 4.11), since under --notl allway a right turn no RV commands stops at the dark line.
+enum class Experiment { map_notl, map_rv, table3, table3_right, table3_notl, blackout, drop, drop_notl, v2v };
 const char* experiment_name(Experiment e);
 
 struct Cell {

@@ -43,11 +43,11 @@ const PackInfo* pack_named(const std::vector<PackInfo>& packs, const std::string
 }
 
 std::string table3_csv(const std::vector<Table3Entry>& entries) {
-    report::CsvWriter w({"pack", "intersection", "junction", "policy", "baseline", "rv_rate", "reduction_percent",
+    report::CsvWriter w({"pack", "intersection", "junction", "policy", "streams", "baseline", "rv_rate", "reduction_percent",
                          "spread", "seeds", "avg_waiting_time", "baseline_avg_waiting_time",
                          "paper_reduction_percent"});
     for (const auto& e : entries)
-        w.row({e.pack, e.label, e.junction, e.policy, e.baseline, csv_number(e.rate, 2), csv_number(e.reduction, 2),
+        w.row({e.pack, e.label, e.junction, e.policy, std::to_string(e.streams), e.baseline, csv_number(e.rate, 2), csv_number(e.reduction, 2),
                csv_number(e.spread, 2), std::to_string(e.seeds), csv_number(e.waiting, 2),
                csv_number(e.baseline_waiting, 2), opt(paper::table3_value(e.label, e.baseline, e.rate), 2)});
     return w.str();
@@ -211,23 +211,25 @@ std::string table3_markdown(const std::vector<Table3Entry>& entries, const std::
                             const std::vector<double>& rates) {
     std::string out;
     for (const auto& pack : packs) {
-        std::set<std::string> policies;
+        std::set<std::pair<std::string, int>> policies;  // (policy, streams controlled)
         for (const auto& e : entries)
-            if (e.pack == pack.name) policies.insert(e.policy);
+            if (e.pack == pack.name) policies.insert({e.policy, e.streams});
         if (policies.empty()) continue;
         out += "\n" + pack.name +
-               ": reduced average waiting time (%), ours (mean ± spread over seeds) and the paper's in brackets\n\n";
+               ": reduced average waiting time (%), ours (mean ± spread over seeds) and the paper's in brackets; "
+               "\"12 streams\": the RVs control the right turns too (eval --control-right)\n\n";
         out += "| intersection | policy |";
         for (double r : rates) out += " vs tl " + percent(r) + " |";
         out += " vs notl 100% |\n|---|---|";
         for (size_t i = 0; i <= rates.size(); ++i) out += "---|";
         out += "\n";
         for (const auto& j : pack.junctions)
-            for (const auto& policy : policies) {
-                out += "| " + j.label + " | " + policy_tag(policy) + " |";
+            for (const auto& [policy, streams] : policies) {
+                out += "| " + j.label + " | " + policy_tag(policy) + (streams == 12 ? ", 12 streams" : "") + " |";
                 auto cell = [&](const std::string& baseline, double rate) {
                     for (const auto& e : entries)
-                        if (e.pack == pack.name && e.junction == j.id && e.policy == policy && e.baseline == baseline &&
+                        if (e.pack == pack.name && e.junction == j.id && e.policy == policy && e.streams == streams &&
+                            e.baseline == baseline &&
                             e.rate == rate) {
                             std::string s = " " + csv_number(e.reduction, 1) + " ± " + csv_number(e.spread, 1);
                             if (auto p = paper::table3_value(j.label, baseline, rate))

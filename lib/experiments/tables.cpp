@@ -113,24 +113,30 @@ std::vector<FreeRate> free_rates(const std::vector<MapPoint>& points, const Pack
 }
 
 std::vector<Table3Entry> table3(const std::vector<CellResults>& cells, const std::vector<PackInfo>& packs) {
-    // Waiting per (pack, policy, rate, seed, junction).
-    std::map<std::tuple<std::string, std::string, double, long, std::string>, double> wait;
+    // Waiting per (pack, policy, streams controlled, rate, seed, junction); the baselines control none (0).
+    using RunKey = std::tuple<std::string, std::string, int, double, long, std::string>;
+    std::map<RunKey, double> wait;
     for (const auto& c : cells) {
-        if (c.cell.experiment != Experiment::table3 && c.cell.experiment != Experiment::table3_notl) continue;
-        for (const auto& r : c.results.rows)
-            if (is_junction_row(r))
-                wait[{c.cell.pack, r.policy, r.rv_rate, r.seed, r.intersection}] = r.avg_waiting_time;
+        const auto e = c.cell.experiment;
+        if (e != Experiment::table3 && e != Experiment::table3_right && e != Experiment::table3_notl) continue;
+        for (const auto& r : c.results.rows) {
+            if (!is_junction_row(r)) continue;
+            const bool baseline = r.policy == "tl" || r.policy == "notl";
+            const int streams = baseline ? 0 : c.cell.config.control_right ? 12 : 8;
+            wait[{c.cell.pack, r.policy, streams, r.rv_rate, r.seed, r.intersection}] = r.avg_waiting_time;
+        }
     }
-    // Reductions per (pack, junction, policy, baseline, rate) over seeds.
-    std::map<std::tuple<std::string, std::string, std::string, std::string, double>, std::array<std::vector<double>, 3>>
+    // Reductions per (pack, junction, policy, streams, baseline, rate) over seeds.
+    std::map<std::tuple<std::string, std::string, std::string, int, std::string, double>,
+             std::array<std::vector<double>, 3>>
         samples;
     for (const auto& [key, w] : wait) {
-        const auto& [pack, policy, rate, seed, junction] = key;
-        if (policy == "tl" || policy == "notl") continue;
+        const auto& [pack, policy, streams, rate, seed, junction] = key;
+        if (streams == 0) continue;
         auto compare = [&](const std::string& baseline, double base_rate) {
-            auto b = wait.find({pack, baseline, base_rate, seed, junction});
+            auto b = wait.find({pack, baseline, 0, base_rate, seed, junction});
             if (b == wait.end() || b->second <= 0) return;  // no baseline run, or nobody waited there
-            auto& s = samples[{pack, junction, policy, baseline, rate}];
+            auto& s = samples[{pack, junction, policy, streams, baseline, rate}];
             s[0].push_back(100.0 * (b->second - w) / b->second);
             s[1].push_back(w);
             s[2].push_back(b->second);
@@ -141,7 +147,7 @@ std::vector<Table3Entry> table3(const std::vector<CellResults>& cells, const std
     std::vector<Table3Entry> out;
     for (const auto& [key, s] : samples) {
         Table3Entry e;
-        std::tie(e.pack, e.junction, e.policy, e.baseline, e.rate) = key;
+        std::tie(e.pack, e.junction, e.policy, e.streams, e.baseline, e.rate) = key;
         e.label = e.junction;
         for (const auto& p : packs)
             if (p.name == e.pack)

@@ -56,8 +56,10 @@ std::vector<FreeRate> free_rates(const std::vector<MapPoint>& points, const Pack
 
 // Table 3: reduced average waiting time (%) of an RV policy against tl at the same RV rate, or
 // against notl at 100% RVs, per junction; mean and spread (sample standard deviation) over seeds.
+// Sorted by (pack, junction, policy, streams, baseline, rate).
 struct Table3Entry {
     std::string pack, junction, label, policy, baseline;  // baseline: "tl" | "notl"
+    int streams = 8;  // streams the RVs control: 8 (the paper's default) or 12 (table3-right cells)
     double rate = 1;
     double reduction = 0;  // %, mean over seeds
     double spread = 0;

@@ -58,7 +58,8 @@ TEST(PaperQuick, WritesEveryTableAndPlotWithTheirFigures) {
     EXPECT_DOUBLE_EQ(number(congested[0], "notl_onset_scale"), 0.5);
     EXPECT_DOUBLE_EQ(number(congested[1], "notl_onset_scale"), 2);  // priority only at x2
 
-    // Table 3 at that demand: go with 100% RVs waits far less than notl and than tl.
+    // Table 3 at that demand: go with 100% RVs, on 8 streams and on 12, waits far less than notl
+    // and than tl.
     int checked = 0;
     for (const auto& r : read_rows(c.out / "table3.csv")) {
         if (r.at("policy") != "go" || r.at("rv_rate") != "1") continue;
@@ -66,7 +67,7 @@ TEST(PaperQuick, WritesEveryTableAndPlotWithTheirFigures) {
         EXPECT_LT(number(r, "avg_waiting_time"), number(r, "baseline_avg_waiting_time"));
         ++checked;
     }
-    EXPECT_EQ(checked, 2);
+    EXPECT_EQ(checked, 4);
 
     // Blackout: with 50% RVs under go the zones stay faster than without RVs.
     std::map<std::string, double> after;

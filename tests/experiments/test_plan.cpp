@@ -67,13 +67,17 @@ TEST(Plan, CellsNeedingTheCongestedDemandWaitForIt) {
     EXPECT_EQ(before, 6u + 4u);  // map-rv for 3 modes x 2 demands, V2V 2 ranges x 2 PERs
     in.congested_scale["cross"] = 2;
     auto cells = main_cells(in);
-    EXPECT_EQ(cells.size(), before + 5u);                // table3, table3-notl, blackout, one drop, drop-notl
+    EXPECT_EQ(cells.size(), before + 6u);  // table3, table3-right, table3-notl, blackout, one drop, drop-notl
     EXPECT_EQ(cells[0].experiment, Experiment::table3);  // the tables first, the map grid last
     EXPECT_EQ(cells.back().experiment, Experiment::map_rv);
     EXPECT_EQ(cells[0].config.policies, (std::vector<std::string>{"tl", "go"}));
     EXPECT_DOUBLE_EQ(cells[0].config.demand_scale, 2);
-    EXPECT_EQ(cells[2].config.blackout_at, 100);
-    EXPECT_EQ(cells[2].config.warmup, 60);
+    EXPECT_FALSE(cells[0].config.control_right);
+    EXPECT_EQ(cells[1].experiment, Experiment::table3_right);  // the RV policies alone, right turns controlled
+    EXPECT_EQ(cells[1].config.policies, (std::vector<std::string>{"go"}));
+    EXPECT_TRUE(cells[1].config.control_right);
+    EXPECT_EQ(cells[3].config.blackout_at, 100);
+    EXPECT_EQ(cells[3].config.warmup, 60);
 }
 
 TEST(Plan, CountedFlowIsPerHourOverTheSimulatedWindow) {

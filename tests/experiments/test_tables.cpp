@@ -83,9 +83,13 @@ TEST(Tables, Table3ReducesAgainstTlAtTheSameRateAndNotlAtFull) {
               row("go", 1, 43, "J1", 30, 1), row("tl", 0.5, 42, "J1", 20, 1), row("go", 0.5, 42, "J1", 30, 1)}),
         cell(Experiment::table3_notl, 1, eval::LightsOff::allway,
              {row("notl", 1, 42, "J1", 100, 1), row("notl", 1, 43, "J1", 60, 1)})};
+    auto right = cell(Experiment::table3_right, 1, eval::LightsOff::allway, {row("go", 1, 42, "J1", 5, 1)});
+    right.cell.config.control_right = true;
+    cells.push_back(right);
     auto t = table3(cells, {pack()});
-    ASSERT_EQ(t.size(), 3u);
-    // Sorted by (pack, junction, policy, baseline, rate).
+    ASSERT_EQ(t.size(), 5u);
+    // Sorted by (pack, junction, policy, streams, baseline, rate).
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(t[i].streams, 8);
     EXPECT_EQ(t[0].baseline, "notl");
     EXPECT_DOUBLE_EQ(t[0].reduction, (90.0 + 50.0) / 2);  // 100 -> 10 and 60 -> 30
     EXPECT_NEAR(t[0].spread, 28.284, 1e-3);
@@ -96,6 +100,13 @@ TEST(Tables, Table3ReducesAgainstTlAtTheSameRateAndNotlAtFull) {
     EXPECT_DOUBLE_EQ(t[2].reduction, (50.0 + 25.0) / 2);
     EXPECT_EQ(t[2].seeds, 2);
     EXPECT_DOUBLE_EQ(t[2].baseline_waiting, 30);
+    // The 12-stream run is held against the same tl and notl runs (seed 42 only).
+    EXPECT_EQ(t[3].streams, 12);
+    EXPECT_EQ(t[3].baseline, "notl");
+    EXPECT_DOUBLE_EQ(t[3].reduction, 95);  // 100 -> 5
+    EXPECT_EQ(t[4].baseline, "tl");
+    EXPECT_DOUBLE_EQ(t[4].reduction, 75);  // 20 -> 5
+    EXPECT_EQ(t[4].seeds, 1);
 }
 
 TEST(Tables, V2VErrorIsTheMeanOverMeasuredSteps) {
