@@ -12,6 +12,7 @@ struct JunctionController::Impl {
     V2VEstimator v2v;
     StreamStats truth;
     StreamStats estimate;
+    StreamStats ground_truth;  // what the V2V estimate is held against (EstimationError)
     std::array<int, kStreams> leads{};
     std::array<float, kObservationSize> observation{};
     Impl(std::unique_ptr<Policy> p, const ControlOptions& o)
@@ -51,12 +52,16 @@ void JunctionController::step(const JunctionSnapshot& snapshot, std::vector<Acti
     if (!any) return;
     const bool v2v = m_options.obs == ObservationSource::v2v;
     const bool observe = impl.policy->needs_observation();
-    if (v2v) V2VEstimator::find_leads(snapshot, impl.leads);
+    if (v2v) {
+        V2VEstimator::find_leads(snapshot, impl.leads);
+        impl.ground_truth = impl.truth;
+        standing_queue(snapshot, m_options.zone, impl.ground_truth.queue);
+    }
     for (size_t i = 0; i < n; ++i) {
         if (!controlled[i]) continue;
         if (v2v) {
             impl.v2v.estimate(m_junction, snapshot, impl.leads, int(i), m_options.zone, impl.estimate);
-            m_error.add(impl.truth, impl.estimate);
+            m_error.add(impl.ground_truth, impl.estimate);
         }
         const float* obs = nullptr;
         if (observe) {

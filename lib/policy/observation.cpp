@@ -48,6 +48,29 @@ void truth_stats(const JunctionSnapshot& snapshot, double zone, StreamStats& out
     }
 }
 
+void standing_queue(const JunctionSnapshot& snapshot, double zone, std::array<double, kStreams>& out) {
+    // Quadratic in the zone's vehicles (tens), so that a step allocates nothing.
+    auto standing = [&](const ZoneVehicle& v) {
+        return v.stream >= 0 && v.stream < kStreams && v.distance <= zone && v.speed < kStandingSpeed;
+    };
+    std::array<int, kStreams> longest{};
+    const auto& zv = snapshot.zone;
+    for (size_t i = 0; i < zv.size(); ++i) {
+        if (!standing(zv[i])) continue;
+        int ahead = 0;
+        bool farthest = true;  // of the standing vehicles on its lane (the first such one on ties)
+        for (size_t k = 0; k < zv.size() && farthest; ++k) {
+            if (k == i || zv[k].stream != zv[i].stream || zv[k].lane != zv[i].lane) continue;
+            if (zv[k].distance < zv[i].distance)
+                ++ahead;
+            else if (standing(zv[k]) && (zv[k].distance > zv[i].distance || k < i))
+                farthest = false;
+        }
+        if (farthest) longest[size_t(zv[i].stream)] = std::max(longest[size_t(zv[i].stream)], ahead);
+    }
+    for (size_t s = 0; s < size_t(kStreams); ++s) out[s] = clip01(longest[s] / capacity(zone));
+}
+
 void EstimationError::add(const StreamStats& truth, const StreamStats& estimate) {
     for (size_t s = 0; s < size_t(kStreams); ++s) {
         if (truth.queue[s] > 0) {

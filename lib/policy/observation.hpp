@@ -35,10 +35,18 @@ struct StreamStats {
 // w_j = mean waiting time of the RVs in the zone on j.
 void truth_stats(const JunctionSnapshot& snapshot, double zone, StreamStats& out);
 
-// The relative error of a V2V estimate against the truth (paper 4.10, Figure 21):
+// The ground truth of what the V2V queue estimate estimates: a stopped RV's own estimate
+// d_i / 5 m counts the vehicles ahead of it in its lane, so per stream this is the longest lane
+// queue: on each lane, the vehicles (RVs and HVs) ahead of its farthest standing vehicle (speed
+// below kStandingSpeed) in the zone; 0 where nobody stands. Normalized like l_j. It is not l_j of
+// truth_stats, which counts the vehicles ahead of the last RV over all the stream's lanes,
+// moving or not: on a stream that flows l_j is positive while no stopped RV exists to report.
+void standing_queue(const JunctionSnapshot& snapshot, double zone, std::array<double, kStreams>& out);
+
+// The relative error of a V2V estimate against the ground truth (paper 4.10, Figure 21):
 // |truth - estimate| / truth over the streams whose truth is above zero (where it is zero the
 // relative error is undefined), summed so that the runner can average over receivers, junctions
-// and steps.
+// and steps. The truth is standing_queue for the queue and truth_stats' w_j for the waiting.
 struct EstimationError {
     double queue_sum = 0;  // sum of relative errors of l_j
     long queue_count = 0;

@@ -56,6 +56,24 @@ TEST(Observation, TruthValuesOnAHandMadeSituation) {
     EXPECT_NEAR(stats.queue[size_t(S("W-C"))], 1.0, 1e-12);
     EXPECT_NEAR(stats.waiting[size_t(S("W-C"))], 0.5, 1e-12);
 
+    // The standing queue: everyone stands (speed 0) here, so it is the vehicles ahead of the
+    // farthest one.
+    std::array<double, kStreams> queue;
+    standing_queue(snap, 30, queue);
+    EXPECT_NEAR(queue[size_t(S("S-C"))], 4.0 / 6.0, 1e-12);  // HVs included, the HV at 26 m is its end
+    EXPECT_EQ(queue[size_t(S("E-L"))], 0.0);                // a queue of one has nobody ahead
+    EXPECT_EQ(queue[size_t(S("N-C"))], 0.0);
+    // Lanes queue apart: two more S-C vehicles standing on another lane are a queue of 1 there,
+    // and the stream's queue is its longest lane's.
+    for (double d : {1.0, 4.0}) {
+        snap.zone.push_back(vehicle(j, "S-C", d, false));
+        snap.zone.back().lane = 1000;
+    }
+    standing_queue(snap, 30, queue);
+    EXPECT_NEAR(queue[size_t(S("S-C"))], 4.0 / 6.0, 1e-12);
+    snap.zone.resize(snap.zone.size() - 2);
+    EXPECT_NEAR(queue[size_t(S("W-C"))], 1.0, 1e-12);  // nine ahead, clipped
+
     // The ego: the RV at 8 m on S-C. Its order: S-C S-L W-C W-L N-C N-L E-C E-L.
     std::array<float, kObservationSize> o;
     o.fill(-1);
@@ -176,6 +194,20 @@ TEST(V2V, OnlyStoppedRvsBroadcastAndEstimatesAggregate) {
     EXPECT_NEAR(est.queue[size_t(S("N-C"))], (14.0 / 5) / 6, 1e-12);  // the largest d_i / 5 m
     EXPECT_NEAR(est.waiting[size_t(S("N-C"))], (20.0 + 10.0) / 2 / 200, 1e-12);
     EXPECT_EQ(est.queue[size_t(S("S-C"))], 0.0);  // the receiver moves: it does not report itself
+    // The ground truth of N-C: the two vehicles ahead of the farthest standing one (the RV at
+    // 14 m); the moving RV at 24 m is behind the queue (l_j of truth_stats counts 3, ahead of it).
+    std::array<double, kStreams> queue;
+    standing_queue(snap, 30, queue);
+    EXPECT_NEAR(queue[size_t(S("N-C"))], 2.0 / 6.0, 1e-12);
+    EXPECT_EQ(queue[size_t(S("S-C"))], 0.0);  // nobody stands on S-C
+    EstimationError error;
+    StreamStats ground;  // waiting 0 everywhere: no waiting error is counted
+    ground.queue = queue;
+    perfect.estimate(j, snap, leads, 4, 30, est);
+    error.add(ground, est);
+    ASSERT_EQ(error.queue_count, 1);  // only N-C has a queue
+    EXPECT_EQ(error.waiting_count, 0);
+    EXPECT_NEAR(error.queue_sum, std::fabs(2.0 - 14.0 / 5) / 2.0, 1e-12);  // 40%: 5 m is not 7.5
     // PER 1: nothing arrives, only what the receiver knows of itself.
     V2VEstimator deaf(false, 1.0, 1);
     snap.zone[4].speed = 0;
