@@ -41,7 +41,7 @@ struct SeriesRow {
     double mean_speed_zone = 0;   // their mean speed, m/s
     double rv_share = 0;          // RV share of the vehicles in the network
     // With --obs v2v: the mean relative error (%) of the RVs' V2V estimates of queue length and
-    // waiting time against the truth this step (policy/observation.hpp EstimationError); empty
+    // waiting time against the ground truth this step (policy/observation.hpp EstimationError); empty
     // without v2v or when no stream had a true value above zero.
     std::optional<double> queue_error;
     std::optional<double> waiting_error;

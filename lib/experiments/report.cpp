@@ -43,12 +43,12 @@ const PackInfo* pack_named(const std::vector<PackInfo>& packs, const std::string
 }
 
 std::string table3_csv(const std::vector<Table3Entry>& entries) {
-    report::CsvWriter w({"pack", "intersection", "junction", "policy", "streams", "baseline", "rv_rate", "reduction_percent",
-                         "spread", "seeds", "avg_waiting_time", "baseline_avg_waiting_time",
+    report::CsvWriter w({"pack", "intersection", "junction", "policy", "streams", "baseline", "rv_rate",
+                         "reduction_percent", "spread", "seeds", "avg_waiting_time", "baseline_avg_waiting_time",
                          "paper_reduction_percent"});
     for (const auto& e : entries)
-        w.row({e.pack, e.label, e.junction, e.policy, std::to_string(e.streams), e.baseline, csv_number(e.rate, 2), csv_number(e.reduction, 2),
-               csv_number(e.spread, 2), std::to_string(e.seeds), csv_number(e.waiting, 2),
+        w.row({e.pack, e.label, e.junction, e.policy, std::to_string(e.streams), e.baseline, csv_number(e.rate, 2),
+               csv_number(e.reduction, 2), csv_number(e.spread, 2), std::to_string(e.seeds), csv_number(e.waiting, 2),
                csv_number(e.baseline_waiting, 2), opt(paper::table3_value(e.label, e.baseline, e.rate), 2)});
     return w.str();
 }
@@ -229,8 +229,7 @@ std::string table3_markdown(const std::vector<Table3Entry>& entries, const std::
                 auto cell = [&](const std::string& baseline, double rate) {
                     for (const auto& e : entries)
                         if (e.pack == pack.name && e.junction == j.id && e.policy == policy && e.streams == streams &&
-                            e.baseline == baseline &&
-                            e.rate == rate) {
+                            e.baseline == baseline && e.rate == rate) {
                             std::string s = " " + csv_number(e.reduction, 1) + " ± " + csv_number(e.spread, 1);
                             if (auto p = paper::table3_value(j.label, baseline, rate))
                                 s += " (" + csv_number(*p, 1) + ")";

@@ -44,7 +44,8 @@ Results two_seed_results() {
         info.steps = 10;
         info.mean_speed_zone = 4;
         r.runs.push_back(info);
-        for (long k = 0; k < 3; ++k) r.series.push_back({"go", 1.0, seed, k, 3, 1.5 * k, 4.0, 1.0});
+        for (long k = 0; k < 3; ++k)
+            r.series.push_back({"go", 1.0, seed, k, 3, 1.5 * k, 4.0, 1.0, std::nullopt, std::nullopt});
     }
     return r;
 }

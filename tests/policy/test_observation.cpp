@@ -61,7 +61,7 @@ TEST(Observation, TruthValuesOnAHandMadeSituation) {
     std::array<double, kStreams> queue;
     standing_queue(snap, 30, queue);
     EXPECT_NEAR(queue[size_t(S("S-C"))], 4.0 / 6.0, 1e-12);  // HVs included, the HV at 26 m is its end
-    EXPECT_EQ(queue[size_t(S("E-L"))], 0.0);                // a queue of one has nobody ahead
+    EXPECT_EQ(queue[size_t(S("E-L"))], 0.0);                 // a queue of one has nobody ahead
     EXPECT_EQ(queue[size_t(S("N-C"))], 0.0);
     // Lanes queue apart: two more S-C vehicles standing on another lane are a queue of 1 there,
     // and the stream's queue is its longest lane's.
