@@ -88,6 +88,8 @@ int main(int argc, char** argv) {
     app.add_option("--conflict-punishment", c.rollout.reward.conflict_punishment,
                    "reward: p_c of a conflict (equation 5)")
         ->capture_default_str();
+    app.add_flag("--control-right", c.rollout.control_right,
+                 "the RVs decide on right turns too (12 streams), as eval --control-right");
     app.add_option("--lambda-global", c.rollout.reward.lambda_global,
                    "reward: lambda_G of the zone's mean waiting (not in the paper; 0: the paper's reward)")
         ->capture_default_str();

@@ -143,6 +143,7 @@ EpisodeStats run_episode(const EpisodeSpec& spec, const RolloutOptions& options,
     config.warmup = spec.warmup;
     config.steps = spec.steps;
     config.demand_scale = spec.demand_scale;
+    config.control_right = options.control_right;
     eval::CaseSpec case_spec{"train", spec.rv_rate, spec.seed};
     EpisodeStats stats;
     Collector collector(options, spec, out, stats);
@@ -176,7 +177,8 @@ void write_episode_spec(const fs::path& file, const EpisodeSpec& s, const Rollou
            {"lambda_local", o.reward.lambda_local},
            {"w_max", o.reward.w_max},
            {"conflict_punishment", o.reward.conflict_punishment},
-           {"lambda_global", o.reward.lambda_global}};
+           {"lambda_global", o.reward.lambda_global},
+           {"control_right", o.control_right}};
     write_file_atomic(file, j.dump(1) + "\n");
 }
 
@@ -198,6 +200,7 @@ std::pair<EpisodeSpec, RolloutOptions> read_episode_spec(const fs::path& file) {
     o.reward.w_max = j.at("w_max");
     o.reward.conflict_punishment = j.at("conflict_punishment");
     o.reward.lambda_global = j.value("lambda_global", 0.0);
+    o.control_right = j.value("control_right", false);
     return {s, o};
 }
 

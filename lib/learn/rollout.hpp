@@ -44,6 +44,7 @@ struct RolloutOptions {
     int n_step = 3;
     double gamma = 0.99;
     RewardOptions reward;
+    bool control_right = false;  // the RVs decide on right turns too (eval --control-right)
 };
 
 // Runs the episode; appends its transitions to `out`.

@@ -118,6 +118,7 @@ json record(const TrainConfig& c, const std::vector<RoundStats>& curve, double s
             {"w_max", c.rollout.reward.w_max},
             {"conflict_punishment", c.rollout.reward.conflict_punishment},
             {"lambda_global", c.rollout.reward.lambda_global},
+            {"control_right", c.rollout.control_right},
             {"training_seconds", seconds},
             {"policy", "policy.pt"},
             {"policy_format", "TorchScript: observation [N, 97] (wang2024-97) -> Q [N, 2] (stop, go)"}};

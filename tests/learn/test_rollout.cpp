@@ -50,6 +50,30 @@ TEST(Rollout, DecidesAsEvalsGoPolicyWithTheSameMechanism) {
     EXPECT_DOUBLE_EQ(stats.avg_waiting_time, all->avg_waiting_time);
 }
 
+TEST(Rollout, ControllingRightTurnsDecidesAsEvalDoesWithControlRight) {
+    learn::RolloutOptions options;
+    options.control_right = true;
+    std::vector<learn::Transition> eight, twelve;
+    auto s8 = learn::run_episode(spec(), {}, always_go, eight);
+    auto s12 = learn::run_episode(spec(), options, always_go, twelve);
+    EXPECT_GT(s12.decisions, s8.decisions);  // the right-turning RVs decide too
+
+    eval::EvalConfig c;
+    c.scenario = spec().scenario;
+    c.policies = {"go"};
+    c.rv_rates = {1.0};
+    c.warmup = 50;
+    c.steps = 250;
+    c.control_right = true;
+    auto r = eval::run_case(c, {"go", 1.0, 42});
+    for (const auto& row : r.rows)
+        if (row.intersection == "all" && row.stream == "all") {
+            ASSERT_TRUE(row.conflict_rate);
+            EXPECT_DOUBLE_EQ(s12.conflict_rate(), *row.conflict_rate);
+            EXPECT_DOUBLE_EQ(s12.avg_waiting_time, row.avg_waiting_time);
+        }
+}
+
 TEST(Rollout, RewardsFollowEquationThreeAndTheRunIsReproducible) {
     auto s = spec();
     s.epsilon = 0.5;
@@ -88,9 +112,10 @@ TEST(Rollout, EpisodeFilesRoundTrip) {
     EXPECT_EQ(back[1].obs[5], 0.25f);
     EXPECT_EQ(back[2].action, 1);
     auto s = spec();
-    learn::write_episode_spec(dir / "e.json", s, {5, 0.9, {2, 100, -3}});
+    learn::write_episode_spec(dir / "e.json", s, {5, 0.9, {2, 100, -3}, true});
     auto [s2, o2] = learn::read_episode_spec(dir / "e.json");
     EXPECT_EQ(s2.scenario, s.scenario);
     EXPECT_EQ(o2.n_step, 5);
     EXPECT_EQ(o2.reward.conflict_punishment, -3);
+    EXPECT_TRUE(o2.control_right);
 }
