@@ -75,3 +75,12 @@ crossroads_cli_test(NAME eval.chattanooga-tl-no-foe-link-collisions
   FILES @TMP@/tl/collisions.csv
   LABELS real
   TIMEOUT 900)
+
+# Issue 15: with --notl allway, at the demand where notl congests the demo (1x: 1,038 veh/h at
+# I, docs/paper.md), go at 100% RVs waits less than tl and notl at each of I-IV in each of 3
+# seeds when the RVs decide on right turns too (12 streams; with the paper's 8 an uncommanded
+# right turn stops at the dark signal's line, and go waits more than tl at I and II).
+crossroads_cli_test(NAME eval.demo-go-12-streams-below-tl-and-notl
+  COMMAND sh -c "@BIN@/reconstruct --map @SRC@/data/demo/demo.osm.xml --counts @SRC@/data/demo/counts.csv --sites @SRC@/data/demo/sites.csv -b 16:00 -e 17:00 --out @TMP@/pack > /dev/null && @BIN@/mix --scenario @TMP@/pack --rv-rates 1 > /dev/null && @BIN@/eval --scenario @TMP@/pack --policy tl,notl,go --control-right --rv-rate 1 --seeds 3 --steps 1000 --warmup 300 --jobs 2 --out @TMP@/out && awk -F, -v policy=go -v baselines=tl,notl -f @SRC@/tests/cli/policy_below_baselines.awk @TMP@/out/results.csv"
+  STDOUT "go below tl,notl: 12 of 12 junction runs\n"
+  FILES @TMP@/out/results.csv)
