@@ -26,6 +26,21 @@ learn::EpisodeSpec spec() {
 
 const learn::QFunction always_go = [](const float*) { return std::array<float, 2>{0.f, 1.f}; };
 
+// eval's `go` on the episode's pack, rate, seed and steps: the scenario-wide row of its run.
+eval::ResultRow eval_go(bool control_right) {
+    eval::EvalConfig c;
+    c.scenario = spec().scenario;
+    c.policies = {"go"};
+    c.rv_rates = {1.0};
+    c.warmup = spec().warmup;
+    c.steps = spec().steps;
+    c.control_right = control_right;
+    for (const auto& row : eval::run_case(c, {"go", 1.0, spec().seed}).rows)
+        if (row.intersection == "all" && row.stream == "all") return row;
+    ADD_FAILURE() << "no scenario-wide row";
+    return {};
+}
+
 }  // namespace
 
 TEST(Rollout, DecidesAsEvalsGoPolicyWithTheSameMechanism) {
@@ -35,19 +50,10 @@ TEST(Rollout, DecidesAsEvalsGoPolicyWithTheSameMechanism) {
     ASSERT_FALSE(transitions.empty());
     for (const auto& t : transitions) EXPECT_EQ(t.action, 1);
 
-    eval::EvalConfig c;
-    c.scenario = spec().scenario;
-    c.policies = {"go"};
-    c.rv_rates = {1.0};
-    c.warmup = 50;
-    c.steps = 250;
-    auto r = eval::run_case(c, {"go", 1.0, 42});
-    const eval::ResultRow* all = nullptr;
-    for (const auto& row : r.rows)
-        if (row.intersection == "all" && row.stream == "all") all = &row;
-    ASSERT_TRUE(all && all->conflict_rate);
-    EXPECT_DOUBLE_EQ(stats.conflict_rate(), *all->conflict_rate);
-    EXPECT_DOUBLE_EQ(stats.avg_waiting_time, all->avg_waiting_time);
+    auto all = eval_go(false);
+    ASSERT_TRUE(all.conflict_rate);
+    EXPECT_DOUBLE_EQ(stats.conflict_rate(), *all.conflict_rate);
+    EXPECT_DOUBLE_EQ(stats.avg_waiting_time, all.avg_waiting_time);
 }
 
 TEST(Rollout, ControllingRightTurnsDecidesAsEvalDoesWithControlRight) {
@@ -58,20 +64,10 @@ TEST(Rollout, ControllingRightTurnsDecidesAsEvalDoesWithControlRight) {
     auto s12 = learn::run_episode(spec(), options, always_go, twelve);
     EXPECT_GT(s12.decisions, s8.decisions);  // the right-turning RVs decide too
 
-    eval::EvalConfig c;
-    c.scenario = spec().scenario;
-    c.policies = {"go"};
-    c.rv_rates = {1.0};
-    c.warmup = 50;
-    c.steps = 250;
-    c.control_right = true;
-    auto r = eval::run_case(c, {"go", 1.0, 42});
-    for (const auto& row : r.rows)
-        if (row.intersection == "all" && row.stream == "all") {
-            ASSERT_TRUE(row.conflict_rate);
-            EXPECT_DOUBLE_EQ(s12.conflict_rate(), *row.conflict_rate);
-            EXPECT_DOUBLE_EQ(s12.avg_waiting_time, row.avg_waiting_time);
-        }
+    auto all = eval_go(true);
+    ASSERT_TRUE(all.conflict_rate);
+    EXPECT_DOUBLE_EQ(s12.conflict_rate(), *all.conflict_rate);
+    EXPECT_DOUBLE_EQ(s12.avg_waiting_time, all.avg_waiting_time);
 }
 
 TEST(Rollout, RewardsFollowEquationThreeAndTheRunIsReproducible) {
