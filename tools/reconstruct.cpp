@@ -53,6 +53,9 @@ int main(int argc, char** argv) {
     input->add_flag("--keep-map-lanes", config.keep_map_lanes,
                     "keep the map's lanes (do not widen approaches to the timing's stop-bar lanes, nor add the "
                     "turn lanes the counted flows warrant without --signals)");
+    input->add_flag("--keep-map-control", config.keep_map_control,
+                    "without --signals: leave a counted junction the map does not signalise as it is, even when "
+                    "its counted flows exceed what a two-way stop carries (HCM capacity; default: make it a light)");
     input->add_flag("--keep-net-programs", config.keep_net_programs,
                     "without --signals: keep the network's own signal programs (netconvert's guesses, or a net's "
                     "NEMA programs as written) instead of programs timed for the counted flows");

@@ -11,6 +11,7 @@
 #include "signals/greens.hpp"
 #include "signals/lights.hpp"
 #include "signals/programs.hpp"
+#include "signals/warrant.hpp"
 #include "sumo/tools.hpp"
 
 #include <algorithm>
@@ -314,6 +315,7 @@ nlohmann::json manifest(const ReconstructConfig& config, const mapbuild::BuildRe
     options["crop_corridor"] = config.crop_corridor;
     options["keep_map_lanes"] = config.keep_map_lanes;
     options["keep_net_programs"] = config.keep_net_programs;
+    options["keep_map_control"] = config.keep_map_control;
     options["resplit"] = config.resplit;
     options["saturation_flow"] = config.saturation_flow.value_or(-1);  // -1: not given
     return {{"tool", "crossroads reconstruct"},
@@ -374,16 +376,46 @@ void load_network(Work& w, const mapbuild::BuildResult& build) {
 void light_timed_sites(Work& w) {
     if (!w.timing) return;
     Result& result = w.result;
-    result.signalised = signals::untimed_lights(w.net, result.sites, *w.timing);
-    if (result.signalised.empty()) return;
-    signals::relight(w.net, result.signalised, false, w.staged.net());
-    reload_network(w, false);
+    auto lights = signals::untimed_lights(w.net, result.sites, *w.timing);
+    if (lights.empty()) return;
     for (const auto& site : result.sites)
-        if (std::count(result.signalised.begin(), result.signalised.end(), site.junction))
+        if (std::count(lights.begin(), lights.end(), site.junction)) {
+            result.made_lights[site.junction] = "timed by the timing file, not signalised in the map";
             result.warnings.push_back("signals: intersection " + site.intersection + " (junction " + site.junction +
                                       "): the timing file times it but the map does not signalise it; "
                                       "made a traffic light (netconvert --tls.set " +
                                       site.junction + ")");
+        }
+    signals::relight(w.net, lights, false, w.staged.net());
+    reload_network(w, false);
+}
+
+// Stage, without a timing file: a counted junction the map leaves without a light, whose counted
+// flows a two-way stop cannot carry (signals/warrant.hpp), becomes a light timed for the counts
+// like the others. The counts show those flows were served; the map most likely lacks the tag.
+void light_overloaded_sites(Work& w) {
+    if (w.timing || w.config.keep_map_control) return;
+    Result& result = w.result;
+    std::vector<std::string> lights;
+    for (const auto& site : result.sites) {
+        if (site.junction.empty() || !w.net.find_junction(site.junction) || signals::has_light(w.net, site.junction))
+            continue;
+        auto overload = signals::stop_control_overload(counted_flows(w.period, site.intersection));
+        if (!overload) continue;
+        auto vph = [](double v) { return format_fixed(v, 0) + " veh/h"; };
+        std::string why = "its counted " + overload->movement + " (" + vph(overload->volume) + ") is above the " +
+                          vph(overload->capacity) + " a stop-controlled approach takes against " +
+                          vph(overload->conflicting) + " of conflicting flow (HCM two-way stop capacity)";
+        lights.push_back(site.junction);
+        result.made_lights[site.junction] = "not signalised in the map; " + why;
+        result.warnings.push_back("signals: intersection " + site.intersection + " (junction " + site.junction +
+                                  "): the map gives it no traffic light, but " + why +
+                                  "; made a traffic light (netconvert --tls.set " + site.junction +
+                                  "; --keep-map-control keeps the map's control)");
+    }
+    if (lights.empty()) return;
+    signals::relight(w.net, lights, false, w.staged.net());
+    reload_network(w, false);
 }
 
 // Stage: crop to the corridor (lib/calib), opt-in. netconvert keeps edge and junction ids.
@@ -513,8 +545,8 @@ nlohmann::json write_scenario(const Work& w, const mapbuild::BuildResult& build)
     for (const auto& site : result.counted_timing)
         records[site.intersection]["signal_timing"] = counted_site_json(site);
     for (const auto& site : result.sites)
-        if (std::count(result.signalised.begin(), result.signalised.end(), site.junction))
-            records[site.intersection]["made_traffic_light"] = "timed by the timing file, not signalised in the map";
+        if (auto it = result.made_lights.find(site.junction); it != result.made_lights.end())
+            records[site.intersection]["made_traffic_light"] = it->second;
     write_file_atomic(w.staged.reconstruct_log(), reconstruct_log(result.movements, result.sites, w.inputs.counts,
                                                                   result.warnings, result.widened, records)
                                                           .dump(2) +
@@ -570,6 +602,7 @@ void build_network_stages(Work& w, const mapbuild::BuildResult& build, const sig
                           bool counted_programs) {
     load_network(w, build);
     light_timed_sites(w);
+    if (counted_programs) light_overloaded_sites(w);
     w.result.movements = movements::map_movements(w.net, w.inputs.counts, w.result.sites);
     crop_corridor(w);
     widen_to_timing_lanes(w);

@@ -50,6 +50,9 @@ struct ReconstructConfig {
     // --keep-net-programs: without --signals, keep the net's programs (netconvert's, or a net's
     // NEMA ones as written) instead of programs timed for the counted flows (signals/counted.hpp)
     bool keep_net_programs = false;
+    // --keep-map-control: without --signals, leave a counted junction the map does not signalise
+    // as it is, even when its counted flows exceed what a two-way stop carries (signals/warrant.hpp)
+    bool keep_map_control = false;
     // --resplit: re-time each timed site's splits for its counted flows in the period (signals::resplit)
     bool resplit = false;
     // --saturation-flow: calibrate the drivers' sigma to this queue discharge rate (veh/h per
@@ -98,7 +101,9 @@ struct Result {
     // Without --signals: the timing made from the counted flows (signals::timing_from_counts),
     // and the lanes its warrants added.
     std::vector<signals::CountedSite> counted_timing;
-    std::vector<std::string> signalised;  // junctions made traffic lights (timed, unsignalised in the map)
+    // Junctions made traffic lights (unsignalised in the map), with why: the timing file times
+    // them, or their counted flows exceed a two-way stop's capacity.
+    std::map<std::string, std::string> made_lights;
 };
 
 // What reconstruct.json adds per intersection beyond the mapping: by site id.

@@ -16,15 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool controlled(const net::Network& net, const std::string& junction) {
-    const net::Junction* j = net.find_junction(junction);
-    if (!j) return false;
-    for (const auto& e : j->incoming_edges)
-        for (const net::Connection* c : net.connections_from(e))
-            if (!c->tl.empty()) return true;
-    return false;
-}
-
 std::string join(const std::vector<std::string>& list) {
     std::string out;
     for (const auto& s : list) out += (out.empty() ? "" : ",") + s;
@@ -33,12 +24,21 @@ std::string join(const std::vector<std::string>& list) {
 
 }  // namespace
 
+bool has_light(const net::Network& net, const std::string& junction) {
+    const net::Junction* j = net.find_junction(junction);
+    if (!j) return false;
+    for (const auto& e : j->incoming_edges)
+        for (const net::Connection* c : net.connections_from(e))
+            if (!c->tl.empty()) return true;
+    return false;
+}
+
 std::vector<std::string> untimed_lights(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
                                         const Timing& timing) {
     std::vector<std::string> out;
     for (const auto& site : sites)
         if (!site.junction.empty() && timing.find(timing_id(site)) && net.find_junction(site.junction) &&
-            !controlled(net, site.junction))
+            !has_light(net, site.junction))
             out.push_back(site.junction);
     return out;
 }
@@ -63,7 +63,7 @@ std::vector<std::string> right_on_red_junctions(const net::Network& net,
                                                 const Timing* timing) {
     std::vector<std::string> out;
     for (const auto& site : sites) {
-        if (site.junction.empty() || !controlled(net, site.junction)) continue;
+        if (site.junction.empty() || !has_light(net, site.junction)) continue;
         if (timing) {
             const Intersection* in = timing->find(timing_id(site));
             if (!in) continue;

@@ -14,6 +14,9 @@
 
 namespace crossroads::signals {
 
+// Whether a traffic light controls some link into `junction`.
+bool has_light(const net::Network& net, const std::string& junction);
+
 // The junctions (site.junction) of the sites that `timing` times but no light controls.
 std::vector<std::string> untimed_lights(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
                                         const Timing& timing);

@@ -5,6 +5,8 @@
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
+#include "net/network.hpp"
+#include "signals/lights.hpp"
 #include "support/fixtures.hpp"
 
 #include <gtest/gtest.h>
@@ -104,4 +106,44 @@ TEST(ReconstructSignals, LanesDriversAndSplitsFromTheTimingAreRecorded) {
     EXPECT_TRUE(kept.widened.empty());
     EXPECT_FALSE(kept.drivers.has_value());
     EXPECT_EQ(read_file(kept.paths.routes()).find("<vType"), std::string::npos);
+}
+
+// Without a timing file, a counted junction the map leaves without a light (the crossing's
+// traffic_signals tag removed) becomes one when a two-way stop cannot carry its counts: 1,000
+// veh/h each way on the main road and 160 veh/h turning left out of each side street
+// (signals/warrant.hpp); the fixture's own light counts fit a stop and leave the map as it is.
+TEST(ReconstructSignals, ACountedJunctionAStopCannotCarryBecomesALight) {
+    fs::path dir = test::scratch_dir("reconstruct_signals_warrant");
+    auto map = test::write_edited(fixture("crossing.osm.xml"), dir / "untagged.osm.xml",
+                                  {{"<tag k=\"highway\" v=\"traffic_signals\"/>", ""}});
+    {
+        std::ofstream counts(dir / "busy.csv");
+        counts << "intersection,approach,movement,begin,end,count\n";
+        for (const char* begin : {"08:00", "08:15"}) {
+            std::string end = std::string(begin) == "08:00" ? "08:15" : "08:30";
+            for (const char* row : {"EB,T,250", "WB,T,250", "NB,L,40", "SB,L,40", "NB,T,5", "SB,T,5"})
+                counts << "X1," << std::string(row).substr(0, 5) << begin << "," << end << ","
+                       << std::string(row).substr(5) << "\n";
+        }
+    }
+    auto config = crossing_config(dir / "busy", {});
+    config.map = map;
+    config.counts = dir / "busy.csv";
+    auto busy = reconstruct::run(config);
+    ASSERT_EQ(busy.made_lights.size(), 1u);
+    EXPECT_NE(busy.made_lights.begin()->second.find("HCM two-way stop capacity"), std::string::npos);
+    EXPECT_TRUE(signals::has_light(net::Network::load(busy.paths.net()), busy.made_lights.begin()->first));
+    auto log = nlohmann::json::parse(read_file(busy.paths.reconstruct_log()));
+    EXPECT_NE(log.dump().find("made_traffic_light"), std::string::npos);
+    EXPECT_NE(read_file(busy.paths.tls()).find("intersection X1"), std::string::npos);  // timed for the counts
+
+    config.out = dir / "kept";
+    config.keep_map_control = true;
+    auto kept = reconstruct::run(config);
+    EXPECT_TRUE(kept.made_lights.empty());
+    EXPECT_FALSE(signals::has_light(net::Network::load(kept.paths.net()), busy.made_lights.begin()->first));
+
+    auto light = crossing_config(dir / "light", {});
+    light.map = map;
+    EXPECT_TRUE(reconstruct::run(light).made_lights.empty());
 }
