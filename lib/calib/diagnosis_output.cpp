@@ -2,7 +2,7 @@
 #include "calib/diagnosis.hpp"
 
 #include "core/text.hpp"
-#include "report/svg.hpp"
+#include "core/xml.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -140,7 +140,7 @@ std::string diagnosis_summary_html(const Diagnosis& d) {
     h << "</tr>\n";
     for (const auto& site : d.intersections) {
         h << "<tr>";
-        for (const auto& c : summary_cells(site)) h << "<td>" << report::xml_escape(c) << "</td>";
+        for (const auto& c : summary_cells(site)) h << "<td>" << xml_escape(c) << "</td>";
         h << "</tr>\n";
     }
     return h.str() + "</table>\n";
@@ -174,7 +174,6 @@ std::string diagnosis_markdown(const IntersectionDiagnosis& site) {
 }
 
 std::string diagnosis_html(const IntersectionDiagnosis& site) {
-    using report::xml_escape;
     std::ostringstream h;
     h << "<h3>Diagnosis</h3>\n";
     auto lines = finding_lines(site);

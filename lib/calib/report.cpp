@@ -1,4 +1,5 @@
 #include "calib/report.hpp"
+#include "core/xml.hpp"
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
@@ -371,7 +372,6 @@ std::string report_markdown(const Report& r) {
 }
 
 std::string report_html(const Report& r) {
-    using report::xml_escape;
     std::ostringstream h;
     h << "<p>Period " << format_time_of_day(r.begin) << "-" << format_time_of_day(r.end) << ", SUMO "
       << xml_escape(r.sumo_version) << ", " << r.seeds.size() << " seed(s).</p>\n";

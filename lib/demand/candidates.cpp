@@ -3,9 +3,9 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/text.hpp"
+#include "core/xml.hpp"
 #include "demand/graph.hpp"
 #include "demand/site_index.hpp"
-#include "report/svg.hpp"
 #include "sumo/tools.hpp"
 
 #include <pugixml.hpp>
@@ -288,9 +288,9 @@ std::vector<Route> confirm_with_duarouter(const net::Network& net, const std::ve
     std::ostringstream xml;
     xml << "<routes>\n";
     for (const auto& r : routes) {
-        xml << "    <trip id=\"" << report::xml_escape(r.id) << "\" depart=\"0\" from=\""
-            << report::xml_escape(r.edges.front()) << "\" to=\"" << report::xml_escape(r.edges.back()) << "\"";
-        if (r.edges.size() > 2) xml << " via=\"" << report::xml_escape(join(r.edges, 1, r.edges.size() - 1)) << "\"";
+        xml << "    <trip id=\"" << xml_escape(r.id) << "\" depart=\"0\" from=\"" << xml_escape(r.edges.front())
+            << "\" to=\"" << xml_escape(r.edges.back()) << "\"";
+        if (r.edges.size() > 2) xml << " via=\"" << xml_escape(join(r.edges, 1, r.edges.size() - 1)) << "\"";
         xml << "/>\n";
     }
     xml << "</routes>\n";

@@ -5,8 +5,8 @@
 #include "core/progress.hpp"
 #include "core/scenario.hpp"
 #include "core/text.hpp"
+#include "core/xml.hpp"
 #include "demand/graph.hpp"
-#include "report/svg.hpp"
 #include "sumo/tools.hpp"
 
 #include <pugixml.hpp>
@@ -133,8 +133,8 @@ std::string jtr_turns_xml(const net::Network& net, const CandidateSet& cand, con
             double p = from_total[key.first] > 0 ? c : period[key];
             decided.insert(key.first);
             if (p > 0)
-                turns << "        <edgeRelation from=\"" << report::xml_escape(key.first) << "\" to=\""
-                      << report::xml_escape(key.second) << "\" probability=\"" << fmt(p) << "\"/>\n";
+                turns << "        <edgeRelation from=\"" << xml_escape(key.first) << "\" to=\""
+                      << xml_escape(key.second) << "\" probability=\"" << fmt(p) << "\"/>\n";
         }
         for (const auto& id : corridor.edges) {
             if (decided.count(id)) continue;
@@ -148,8 +148,8 @@ std::string jtr_turns_xml(const net::Network& net, const CandidateSet& cand, con
                 next = n;
             }
             if (next)
-                turns << "        <edgeRelation from=\"" << report::xml_escape(id) << "\" to=\""
-                      << report::xml_escape(graph.id(*next)) << "\" probability=\"1\"/>\n";
+                turns << "        <edgeRelation from=\"" << xml_escape(id) << "\" to=\"" << xml_escape(graph.id(*next))
+                      << "\" probability=\"1\"/>\n";
         }
         turns << "    </interval>\n";
     }
@@ -174,7 +174,7 @@ std::string jtr_flows_xml(const movements::MovementTable& table, const Corridor&
                     volume += value(targets.counts, i, static_cast<Eigen::Index>(k));
             long n = std::lround(volume);
             if (n <= 0) continue;
-            flows << "    <flow id=\"f" << flow_count++ << "\" from=\"" << report::xml_escape(ep.edge) << "\" begin=\""
+            flows << "    <flow id=\"f" << flow_count++ << "\" from=\"" << xml_escape(ep.edge) << "\" begin=\""
                   << fmt(iv.begin) << "\" end=\"" << fmt(iv.end) << "\" number=\"" << n << "\"/>\n";
         }
     }

@@ -3,7 +3,7 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/text.hpp"
-#include "report/svg.hpp"
+#include "core/xml.hpp"
 
 #include <pugixml.hpp>
 
@@ -130,20 +130,20 @@ void write_routes(const std::filesystem::path& path, const RouteFile& file, cons
     auto is_vtype = [](const std::string& e) { return e.rfind("<vType", 0) == 0; };
     std::ostringstream xml;
     xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    if (!comment.empty()) xml << "<!-- " << report::xml_escape(comment) << " -->\n";
+    if (!comment.empty()) xml << "<!-- " << xml_escape(comment) << " -->\n";
     xml << "<routes>\n";
     for (const auto& e : file.other_elements)
         if (is_vtype(e)) xml << "    " << e << "\n";  // types before the vehicles that use them
     for (const auto& r : file.routes)
         if (used.count(r.id))
-            xml << "    <route id=\"" << report::xml_escape(r.id) << "\" edges=\""
-                << report::xml_escape(join(r.edges, " ")) << "\"/>\n";
+            xml << "    <route id=\"" << xml_escape(r.id) << "\" edges=\"" << xml_escape(join(r.edges, " "))
+                << "\"/>\n";
     for (const auto& e : file.other_elements)
         if (!is_vtype(e)) xml << "    " << e << "\n";
     for (const auto& v : file.vehicles) {
-        xml << "    <vehicle id=\"" << report::xml_escape(v.id) << "\" route=\"" << report::xml_escape(v.route)
-            << "\" depart=\"" << format_depart(v.depart) << "\"";
-        for (const auto& [name, value] : v.attributes) xml << " " << name << "=\"" << report::xml_escape(value) << "\"";
+        xml << "    <vehicle id=\"" << xml_escape(v.id) << "\" route=\"" << xml_escape(v.route) << "\" depart=\""
+            << format_depart(v.depart) << "\"";
+        for (const auto& [name, value] : v.attributes) xml << " " << name << "=\"" << xml_escape(value) << "\"";
         xml << "/>\n";
     }
     xml << "</routes>\n";

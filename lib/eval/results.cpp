@@ -1,4 +1,5 @@
 #include "eval/results.hpp"
+#include "core/xml.hpp"
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
@@ -370,7 +371,7 @@ std::string report_html(const Results& results, const std::string& title) {
     Plots p = plots(results);
     if (!p.waiting_vs_rate.empty()) body << "<h2>Average waiting time against RV rate</h2>\n" << p.waiting_vs_rate;
     if (!p.waiting_over_time.empty())
-        body << "<h2>Waiting time over time (" << report::xml_escape(p.event) << ")</h2>\n"
+        body << "<h2>Waiting time over time (" << xml_escape(p.event) << ")</h2>\n"
              << p.waiting_over_time << p.speed_over_time;
     // The table of runs.
     body << "<h2>Runs</h2>\n<table>\n<tr><th>policy</th><th>RV rate</th><th>seed</th><th>event</th><th>vehicles</th>"
@@ -380,9 +381,8 @@ std::string report_html(const Results& results, const std::string& title) {
         const ResultRow* row = overall_row(results.rows, run.policy, run.rv_rate, run.seed);
         if (!row) continue;
         double zone = run.mean_speed_zone_after ? *run.mean_speed_zone_after : run.mean_speed_zone;
-        body << "<tr><td>" << report::xml_escape(run.policy) << "</td><td>" << num(run.rv_rate, 2) << "</td><td>"
-             << run.seed << "</td><td>"
-             << report::xml_escape(run.event.empty() ? "-" : run.event + "@" + std::to_string(*run.event_step))
+        body << "<tr><td>" << xml_escape(run.policy) << "</td><td>" << num(run.rv_rate, 2) << "</td><td>" << run.seed
+             << "</td><td>" << xml_escape(run.event.empty() ? "-" : run.event + "@" + std::to_string(*run.event_step))
              << "</td><td>" << row->vehicles << "</td><td>" << num(row->avg_waiting_time, 2) << "</td><td>"
              << num(row->throughput_vph, 0) << "</td><td>" << num(zone, 2) << "</td><td>"
              << (row->conflict_rate ? num(*row->conflict_rate, 4) : "-") << "</td><td>" << row->collisions

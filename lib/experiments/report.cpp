@@ -1,4 +1,5 @@
 #include "experiments/report.hpp"
+#include "core/xml.hpp"
 
 #include "csv/reader.hpp"
 #include "experiments/paper_numbers.hpp"
@@ -196,8 +197,7 @@ std::string html_table(const std::string& csv) {
         if (end == std::string::npos) end = csv.size();
         auto fields = csv::split_line(csv.substr(start, end - start), "table", 0);
         out += "<tr>";
-        for (const auto& f : fields)
-            out += (header ? "<th>" : "<td>") + report::xml_escape(f) + (header ? "</th>" : "</td>");
+        for (const auto& f : fields) out += (header ? "<th>" : "<td>") + xml_escape(f) + (header ? "</th>" : "</td>");
         out += "</tr>";
         header = false;
         start = end + 1;
@@ -300,9 +300,8 @@ void write_report(StagingDir& staging, const ReportInput& in) {
     body += "<h2>Lowest RV rate that keeps the reference junction free (paper: 5% at 700 veh/h)</h2>" +
             html_table(free_rates_csv(rates, in.packs));
     body += "<h2>Table 3 (paper values in the last column)</h2>" + html_table(t3csv);
-    body += "<h2>Blackout, RV drop, V2V</h2><p>" + report::xml_escape(paper::kBlackout) + "</p><p>" +
-            report::xml_escape(paper::kDrop) + "</p><p>" + report::xml_escape(paper::kV2V) + "</p>" +
-            html_table(events_csv(in.cells)) + html_table(v2v_csv(v2v));
+    body += "<h2>Blackout, RV drop, V2V</h2><p>" + xml_escape(paper::kBlackout) + "</p><p>" + xml_escape(paper::kDrop) +
+            "</p><p>" + xml_escape(paper::kV2V) + "</p>" + html_table(events_csv(in.cells)) + html_table(v2v_csv(v2v));
     body += "<h2>Plots</h2>" + plots_html;
     write_file_atomic(staging / "report.html", report::html_page("The paper's experiments", body));
 }

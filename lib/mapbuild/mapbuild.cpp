@@ -1,11 +1,11 @@
 #include "mapbuild/mapbuild.hpp"
+#include "core/xml.hpp"
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/text.hpp"
 #include "net/network.hpp"
 #include "report/csv.hpp"
-#include "report/svg.hpp"
 #include "sites/sites.hpp"
 #include "sumo/tools.hpp"
 
@@ -509,7 +509,7 @@ std::string plain_edges_xml(const VectorRoads& input, const VertexIndex& index, 
         edges << "    <edge id=\"" << id << "\" from=\"n" << vs.front() << "\" to=\"n" << vs.back() << "\" priority=\""
               << road.priority << "\" numLanes=\"" << lanes << "\" speed=\"" << report::csv_number(road.speed, 2)
               << "\"";
-        if (!road.name.empty()) edges << " name=\"" << report::xml_escape(road.name) << "\"";
+        if (!road.name.empty()) edges << " name=\"" << xml_escape(road.name) << "\"";
         edges << " shape=\"" << shape_of(vs) << "\"/>\n";
     };
     for (const auto& road : input.roads) {

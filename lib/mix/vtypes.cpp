@@ -2,7 +2,7 @@
 
 #include "core/errors.hpp"
 #include "core/text.hpp"
-#include "report/svg.hpp"
+#include "core/xml.hpp"
 
 #include <algorithm>
 #include <set>
@@ -116,8 +116,8 @@ void set_param(VehicleType& type, const std::string& assignment, const std::stri
 }
 
 std::string vtype_xml(const VehicleType& type) {
-    std::string out = "    <vType id=\"" + report::xml_escape(type.id) + "\"";
-    for (const auto& [name, value] : type.attributes) out += " " + name + "=\"" + report::xml_escape(value) + "\"";
+    std::string out = "    <vType id=\"" + xml_escape(type.id) + "\"";
+    for (const auto& [name, value] : type.attributes) out += " " + name + "=\"" + xml_escape(value) + "\"";
     return out + "/>\n";
 }
 

@@ -1,5 +1,7 @@
 #include "report/svg.hpp"
 
+#include "core/xml.hpp"
+
 #include "core/text.hpp"
 
 #include <algorithm>
@@ -67,29 +69,6 @@ void axes(std::ostringstream& s, const Frame& f, const std::string& title, const
 }
 
 }  // namespace
-
-std::string xml_escape(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
-}
 
 std::string svg_scatter(const std::vector<ScatterPoint>& points, const ScatterOptions& o) {
     double hi = 1;

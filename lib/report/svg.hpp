@@ -75,9 +75,6 @@ struct MapOptions {
 // legend and a scale bar.
 std::string svg_map(const std::vector<MapPath>& paths, const std::vector<MapLabel>& labels, const MapOptions& options);
 
-// Escapes &, <, >, " for XML text and attributes.
-std::string xml_escape(const std::string& text);
-
 // A minimal standalone HTML page around `body` (already HTML).
 std::string html_page(const std::string& title, const std::string& body);
 

@@ -1,7 +1,7 @@
 #include "signals/lanes.hpp"
 
 #include "core/output.hpp"
-#include "report/svg.hpp"
+#include "core/xml.hpp"
 #include "sumo/tools.hpp"
 
 #include <unistd.h>
@@ -322,12 +322,12 @@ std::string widened_edges_xml(const net::Network& net, const LanePlan& plan) {
     edges << "<edges>\n";
     for (const auto& w : plan.approaches) {
         const net::Edge* e = net.find_edge(w.edge);
-        edges << "    <edge id=\"" << report::xml_escape(w.edge) << "\" numLanes=\"" << w.lanes_after << "\">\n";
+        edges << "    <edge id=\"" << xml_escape(w.edge) << "\" numLanes=\"" << w.lanes_after << "\">\n";
         const net::Lane& model = e->lanes.front();
         for (int i = w.lanes_before; i < w.lanes_after; ++i) {
             edges << "        <lane index=\"" << i << "\"";
-            if (!model.allow.empty()) edges << " allow=\"" << report::xml_escape(model.allow) << "\"";
-            if (!model.disallow.empty()) edges << " disallow=\"" << report::xml_escape(model.disallow) << "\"";
+            if (!model.allow.empty()) edges << " allow=\"" << xml_escape(model.allow) << "\"";
+            if (!model.disallow.empty()) edges << " disallow=\"" << xml_escape(model.disallow) << "\"";
             edges << "/>\n";
         }
         edges << "    </edge>\n";
@@ -340,7 +340,7 @@ std::string connections_xml(const Relinking& r) {
     std::ostringstream con;
     con << "<connections>\n";
     auto attributes = [](const LaneLink& l) {
-        return "from=\"" + report::xml_escape(l.from) + "\" to=\"" + report::xml_escape(l.to) + "\" fromLane=\"" +
+        return "from=\"" + xml_escape(l.from) + "\" to=\"" + xml_escape(l.to) + "\" fromLane=\"" +
                std::to_string(l.from_lane) + "\" toLane=\"" + std::to_string(l.to_lane) + "\"";
     };
     for (const auto& l : r.removed) con << "    <delete " << attributes(l) << "/>\n";

@@ -4,7 +4,7 @@
 #include "signals/programs.hpp"
 
 #include "core/output.hpp"
-#include "report/svg.hpp"
+#include "core/xml.hpp"
 
 #include <algorithm>
 #include <set>
@@ -95,7 +95,7 @@ void relight(const net::Network& net, const std::vector<std::string>& signalise,
     if (!right_on_red.empty()) {
         std::string xml = "<nodes>\n";
         for (const auto& id : right_on_red)
-            xml += "    <node id=\"" + report::xml_escape(id) + "\" type=\"traffic_light_right_on_red\"/>\n";
+            xml += "    <node id=\"" + xml_escape(id) + "\" type=\"traffic_light_right_on_red\"/>\n";
         write_file_atomic(nodes, xml + "</nodes>\n");
         options.insert(options.end(), {"--node-files", nodes.string()});
     }

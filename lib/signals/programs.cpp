@@ -2,7 +2,7 @@
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
-#include "report/svg.hpp"
+#include "core/xml.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -691,10 +691,9 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
 }
 
 std::string to_xml(const ProgramSet& set) {
-    using report::xml_escape;
     std::ostringstream out;
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    out << "<!-- Signal programs from " << report::xml_escape(set.made_from);
+    out << "<!-- Signal programs from " << xml_escape(set.made_from);
     if (!set.source.empty()) out << " (" << xml_escape(fs::path(set.source).filename().string()) << ")";
     out << ", written by Crossroads (lib/signals). Each tlLogic uses the net's tl id with a new\n"
            "     programID; loaded as an additional file it is the last program of its tl and so the\n"

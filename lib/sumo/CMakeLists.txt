@@ -1,3 +1,3 @@
 crossroads_module(sumo
   SOURCES tools.cpp config.cpp simulation.cpp
-  DEPS crossroads_core crossroads_report pugixml::pugixml libsumo::sumocpp)
+  DEPS crossroads_core pugixml::pugixml libsumo::sumocpp)

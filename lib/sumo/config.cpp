@@ -3,7 +3,7 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/text.hpp"
-#include "report/svg.hpp"
+#include "core/xml.hpp"
 
 #include <pugixml.hpp>
 
@@ -56,7 +56,7 @@ std::string number(double v) {
 
 std::string sumocfg_xml(const SimulationConfig& c, const fs::path& config_path) {
     fs::path base = config_path.parent_path().empty() ? fs::path(".") : config_path.parent_path();
-    auto attr = [](const std::string& v) { return report::xml_escape(v); };
+    auto attr = [](const std::string& v) { return xml_escape(v); };
     std::ostringstream x;
     x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<configuration>\n    <input>\n";
     x << "        <net-file value=\"" << attr(relative_to(c.net_file, base, c.relative_root)) << "\"/>\n";

@@ -1,3 +1,4 @@
+#include "core/xml.hpp"
 #include "report/csv.hpp"
 #include "report/svg.hpp"
 
