@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Speed and figures of `reconstruct` on the real Chattanooga corridor, network build included:
 # the PM peak (16:00-18:00) with the fit and with the jtrrouter baseline, the AM peak
-# (07:00-09:00), and the whole 24-hour day. Prints wall seconds (best of ROUNDS), netconvert
+# (07:00-09:00), and the whole 24-hour day; then the evening peak in every configuration of
+# docs/corridor.md (the OSM map, Real-Twin's chatt.net.xml and chatt_netconvert_from_osm.net.xml,
+# each with and without the Synchro file; calibration excluded). Prints wall seconds (best of ROUNDS), netconvert
 # alone for comparison, and the demand figures of each run (fit.json). No pass/fail. CPU
 # seconds are printed beside wall seconds because the machine is shared: on a busy machine the
 # wall time says more about the neighbours than about reconstruct.
@@ -21,6 +23,12 @@ WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 # Sites by OSM node, from intersections.csv (gridsmart_id, osm_node_id).
 python3 scripts/chattanooga_sites.py "$DATA/intersections.csv" "$WORK/sites.csv" --no-signal-id
+# The sites of the two given nets, by their junction ids.
+python3 scripts/chattanooga_sites.py "$DATA/intersections.csv" "$WORK/sites-rt.csv" --junction sumo_junction_id_chatt_net
+python3 scripts/chattanooga_sites.py "$DATA/intersections.csv" "$WORK/sites-nc.csv" --junction osm_node_id
+# The network and sites of a run: the OSM map unless a case sets them.
+NETWORK=(--map "$DATA/osm/shallowford.osm.xml")
+SITES=$WORK/sites.csv
 
 seconds() { python3 -c 'import time; print(f"{time.monotonic():.3f}")'; }
 best_of() {  # best_of NAME ARGS...: runs reconstruct ROUNDS times, prints the best wall time
@@ -28,8 +36,8 @@ best_of() {  # best_of NAME ARGS...: runs reconstruct ROUNDS times, prints the b
   local best=""
   for r in $(seq "$ROUNDS"); do
     rm -rf "$WORK/$name"
-    /usr/bin/time -f "%e %U %S" -o "$WORK/$name.time" "$BIN/reconstruct" --map "$DATA/osm/shallowford.osm.xml" \
-      --counts "$DATA/tmc_15min_long.csv" --sites "$WORK/sites.csv" --out "$WORK/$name" "$@" 2>"$WORK/$name.log"
+    /usr/bin/time -f "%e %U %S" -o "$WORK/$name.time" "$BIN/reconstruct" "${NETWORK[@]}" \
+      --counts "$DATA/tmc_15min_long.csv" --sites "$SITES" --out "$WORK/$name" "$@" 2>"$WORK/$name.log"
     # wall seconds, and CPU seconds (user + system, children included: netconvert, duarouter)
     local t; t=$(awk '{ printf "%.2f %.2f", $1, $2 + $3 }' "$WORK/$name.time")
     best=$(python3 -c "a='$best'; b='$t'; print(b if not a or float(b.split()[0]) < float(a.split()[0]) else a)")
@@ -60,3 +68,14 @@ best_of pm-jtr -b 16:00 -e 18:00 --router jtr
 best_of am -b 07:00 -e 09:00
 best_of am-jtr -b 07:00 -e 09:00 --router jtr
 best_of day
+echo "the evening peak per configuration (docs/corridor.md, without --calibrate):"
+SYNCHRO=(--signals "$DATA/signal/Synchro_signal.csv")
+PEAK=(-b 16:00 -e 18:00 --resplit --warmup 1800)
+best_of osm "${PEAK[@]}"
+best_of osm+syn "${PEAK[@]}" "${SYNCHRO[@]}"
+NETWORK=(-n "$DATA/sumo/chatt.net.xml") SITES=$WORK/sites-rt.csv
+best_of rt "${PEAK[@]}"
+best_of rt+syn "${PEAK[@]}" "${SYNCHRO[@]}"
+NETWORK=(-n "$DATA/sumo/chatt_netconvert_from_osm.net.xml") SITES=$WORK/sites-nc.csv
+best_of nc "${PEAK[@]}"
+best_of nc+syn "${PEAK[@]}" "${SYNCHRO[@]}"
