@@ -371,23 +371,40 @@ void load_network(Work& w, const mapbuild::BuildResult& build) {
     w.result.sites = resolve_sites(w.net, w.inputs, w.config);
 }
 
+// A junction a lights stage makes a traffic light: its site, what reconstruct.json records and
+// what the warning says after "signals: intersection I (junction J): ".
+struct NewLight {
+    std::string intersection, junction, record, warning;
+};
+
+// Makes the junctions traffic lights (netconvert --tls.set), records and warns of each, and
+// reads the net again (the sites with it).
+void make_lights(Work& w, const std::vector<NewLight>& lights) {
+    if (lights.empty()) return;
+    std::vector<std::string> junctions;
+    for (const auto& light : lights) {
+        junctions.push_back(light.junction);
+        w.result.made_lights[light.junction] = light.record;
+        w.result.warnings.push_back("signals: intersection " + light.intersection + " (junction " + light.junction +
+                                    "): " + light.warning);
+    }
+    signals::relight(w.net, junctions, false, w.staged.net());
+    reload_network(w, false);
+}
+
 // Stage: lights (lib/signals): a site the timing times but the map leaves unsignalised becomes a
 // traffic light, so that its program can be written.
 void light_timed_sites(Work& w) {
     if (!w.timing) return;
-    Result& result = w.result;
-    auto lights = signals::untimed_lights(w.net, result.sites, *w.timing);
-    if (lights.empty()) return;
-    for (const auto& site : result.sites)
-        if (std::count(lights.begin(), lights.end(), site.junction)) {
-            result.made_lights[site.junction] = "timed by the timing file, not signalised in the map";
-            result.warnings.push_back("signals: intersection " + site.intersection + " (junction " + site.junction +
-                                      "): the timing file times it but the map does not signalise it; "
-                                      "made a traffic light (netconvert --tls.set " +
-                                      site.junction + ")");
-        }
-    signals::relight(w.net, lights, false, w.staged.net());
-    reload_network(w, false);
+    auto untimed = signals::untimed_lights(w.net, w.result.sites, *w.timing);
+    std::vector<NewLight> lights;
+    for (const auto& site : w.result.sites)
+        if (std::count(untimed.begin(), untimed.end(), site.junction))
+            lights.push_back({site.intersection, site.junction, "timed by the timing file, not signalised in the map",
+                              "the timing file times it but the map does not signalise it; made a traffic light "
+                              "(netconvert --tls.set " +
+                                  site.junction + ")"});
+    make_lights(w, lights);
 }
 
 // Stage, without a timing file: a counted junction the map leaves without a light, whose counted
@@ -395,9 +412,8 @@ void light_timed_sites(Work& w) {
 // like the others. The counts show those flows were served; the map most likely lacks the tag.
 void light_overloaded_sites(Work& w) {
     if (w.timing || w.config.keep_map_control) return;
-    Result& result = w.result;
-    std::vector<std::string> lights;
-    for (const auto& site : result.sites) {
+    std::vector<NewLight> lights;
+    for (const auto& site : w.result.sites) {
         if (site.junction.empty() || !w.net.find_junction(site.junction) || signals::has_light(w.net, site.junction))
             continue;
         auto overload = signals::stop_control_overload(counted_flows(w.period, site.intersection));
@@ -406,16 +422,12 @@ void light_overloaded_sites(Work& w) {
         std::string why = "its counted " + overload->movement + " (" + vph(overload->volume) + ") is above the " +
                           vph(overload->capacity) + " a stop-controlled approach takes against " +
                           vph(overload->conflicting) + " of conflicting flow (HCM two-way stop capacity)";
-        lights.push_back(site.junction);
-        result.made_lights[site.junction] = "not signalised in the map; " + why;
-        result.warnings.push_back("signals: intersection " + site.intersection + " (junction " + site.junction +
-                                  "): the map gives it no traffic light, but " + why +
-                                  "; made a traffic light (netconvert --tls.set " + site.junction +
-                                  "; --keep-map-control keeps the map's control)");
+        lights.push_back({site.intersection, site.junction, "not signalised in the map; " + why,
+                          "the map gives it no traffic light, but " + why +
+                              "; made a traffic light (netconvert --tls.set " + site.junction +
+                              "; --keep-map-control keeps the map's control)"});
     }
-    if (lights.empty()) return;
-    signals::relight(w.net, lights, false, w.staged.net());
-    reload_network(w, false);
+    make_lights(w, lights);
 }
 
 // Stage: crop to the corridor (lib/calib), opt-in. netconvert keeps edge and junction ids.
