@@ -200,9 +200,32 @@ signals::GroupVolumes counted_flows(const counts::Table& counts, const std::stri
     return flows;
 }
 
+// Each uncounted junction where the main road was given the right of way: the map's junction
+// type, the side streets it yielded to, and its edges' priorities before and after.
+nlohmann::json right_of_way_json(const signals::RightOfWayPlan& plan) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& y : plan.yields) {
+        nlohmann::json edges = nlohmann::json::array();
+        for (const auto& id : y.main_edges) {
+            auto raised = plan.edge_priority.find(id);
+            if (raised == plan.edge_priority.end()) continue;
+            edges.push_back(
+                {{"edge", id}, {"priority_before", raised->second.before}, {"priority_after", raised->second.after}});
+        }
+        out.push_back({{"junction", y.junction},
+                       {"map_type", y.type},
+                       {"yielded_to", y.yields_to},
+                       {"made_priority_junction",
+                        std::count(plan.priority_junctions.begin(), plan.priority_junctions.end(), y.junction) > 0},
+                       {"main_road_edges", edges}});
+    }
+    return out;
+}
+
 nlohmann::json reconstruct_log(const movements::MovementTable& table, const std::vector<movements::SiteJunction>& sites,
                                const counts::Table& counts, const std::vector<std::string>& warnings,
-                               const std::vector<signals::WidenedApproach>& widened, const SiteRecords& records) {
+                               const std::vector<signals::WidenedApproach>& widened, const SiteRecords& records,
+                               const signals::RightOfWayPlan& right_of_way) {
     nlohmann::json intersections = nlohmann::json::array();
     for (const auto& s : table.summary) {
         nlohmann::json entry{{"intersection", s.intersection},
@@ -249,7 +272,9 @@ nlohmann::json reconstruct_log(const movements::MovementTable& table, const std:
     }
     std::vector<std::string> all = warnings;
     all.insert(all.end(), table.notes.begin(), table.notes.end());
-    return {{"intersections", std::move(intersections)}, {"warnings", all}};
+    return {{"intersections", std::move(intersections)},
+            {"main_road_right_of_way", right_of_way_json(right_of_way)},
+            {"warnings", all}};
 }
 
 signals::SiteVolumes site_volumes(const counts::Table& period, const std::vector<movements::SiteJunction>& sites) {
@@ -430,6 +455,32 @@ void light_overloaded_sites(Work& w) {
     make_lights(w, lights);
 }
 
+// Stage: the main road's right of way (signals/right_of_way.hpp) at the corridor's uncounted
+// junctions, where the map makes it yield to a side street. The main road is the demand's
+// (demand::find_corridor: the path that links the counted intersections, found from topology).
+void give_main_road_right_of_way(Work& w) {
+    if (w.config.keep_map_control) return;
+    std::unordered_set<std::string> main_road =
+        demand::find_corridor(w.net, w.result.movements, w.result.sites, w.config.demand.candidates).main_road;
+    std::unordered_set<std::string> counted;
+    for (const auto& group : demand::site_groups(w.result.sites)) counted.insert(group.begin(), group.end());
+    signals::RightOfWayPlan plan = signals::plan_main_road_priority(w.net, main_road, counted);
+    if (plan.empty()) return;
+    signals::apply_right_of_way(w.net, plan, w.staged.net());
+    reload_network(w, true);
+    std::vector<std::string> junctions;
+    for (const auto& y : plan.yields) junctions.push_back(y.junction);
+    w.result.warnings.push_back(
+        "right of way: the map makes the main road yield to a side street at " + std::to_string(junctions.size()) +
+        " uncounted junction(s) (" + join(junctions, ", ") +
+        "); its edges there get a priority above the side streets' (netconvert; --keep-map-control keeps the "
+        "map's right of way)");
+    for (const auto& y : signals::plan_main_road_priority(w.net, main_road, counted).yields)
+        w.result.warnings.push_back("right of way: junction " + y.junction + ": the main road still yields to " +
+                                    join(y.yields_to, ", "));
+    w.result.right_of_way = std::move(plan);
+}
+
 // Stage: crop to the corridor (lib/calib), opt-in. netconvert keeps edge and junction ids.
 void crop_corridor(Work& w) {
     if (!w.config.crop_corridor) return;
@@ -559,10 +610,11 @@ nlohmann::json write_scenario(const Work& w, const mapbuild::BuildResult& build)
     for (const auto& site : result.sites)
         if (auto it = result.made_lights.find(site.junction); it != result.made_lights.end())
             records[site.intersection]["made_traffic_light"] = it->second;
-    write_file_atomic(w.staged.reconstruct_log(), reconstruct_log(result.movements, result.sites, w.inputs.counts,
-                                                                  result.warnings, result.widened, records)
-                                                          .dump(2) +
-                                                      "\n");
+    write_file_atomic(w.staged.reconstruct_log(),
+                      reconstruct_log(result.movements, result.sites, w.inputs.counts, result.warnings, result.widened,
+                                      records, result.right_of_way)
+                              .dump(2) +
+                          "\n");
     const ReconstructConfig& config = w.config;
     nlohmann::json manifest_json = manifest(config, build, w.inputs.counts);
     // demand (lib/demand): its options and seed, and the fit's headline figures
@@ -617,6 +669,7 @@ void build_network_stages(Work& w, const mapbuild::BuildResult& build, const sig
     if (counted_programs) light_overloaded_sites(w);
     w.result.movements = movements::map_movements(w.net, w.inputs.counts, w.result.sites);
     crop_corridor(w);
+    give_main_road_right_of_way(w);
     widen_to_timing_lanes(w);
     if (counted_programs && !w.config.keep_map_lanes) add_counted_turn_lanes(w, counted);
     right_turn_on_red(w, counted_programs);

@@ -13,6 +13,7 @@
 #include "signals/counted.hpp"
 #include "signals/lanes.hpp"
 #include "signals/resplit.hpp"
+#include "signals/right_of_way.hpp"
 #include "sites/sites.hpp"
 
 #include <nlohmann/json.hpp>
@@ -50,8 +51,10 @@ struct ReconstructConfig {
     // --keep-net-programs: without --signals, keep the net's programs (netconvert's, or a net's
     // NEMA ones as written) instead of programs timed for the counted flows (signals/counted.hpp)
     bool keep_net_programs = false;
-    // --keep-map-control: without --signals, leave a counted junction the map does not signalise
-    // as it is, even when its counted flows exceed what a two-way stop carries (signals/warrant.hpp)
+    // --keep-map-control: keep the map's control. Without --signals, a counted junction the map
+    // does not signalise stays so even when its counted flows exceed what a two-way stop carries
+    // (signals/warrant.hpp); and the main road keeps the map's right of way at uncounted
+    // junctions where it yields to a side street (signals/right_of_way.hpp).
     bool keep_map_control = false;
     // --resplit: re-time each timed site's splits for its counted flows in the period (signals::resplit)
     bool resplit = false;
@@ -104,6 +107,9 @@ struct Result {
     // Junctions made traffic lights (unsignalised in the map), with why: the timing file times
     // them, or their counted flows exceed a two-way stop's capacity.
     std::map<std::string, std::string> made_lights;
+    // Uncounted junctions where the map made the main road yield to a side street, and the edge
+    // priorities that gave it the right of way.
+    signals::RightOfWayPlan right_of_way;
 };
 
 // What reconstruct.json adds per intersection beyond the mapping: by site id.
@@ -112,11 +118,12 @@ using SiteRecords = std::map<std::string, nlohmann::json>;
 nlohmann::json counted_site_json(const signals::CountedSite& site);
 
 // reconstruct.json: per intersection the junction, share mapped, unmatched counts with why,
-// uncovered network movements, approaches widened to the timing's lanes; plus the warnings.
+// uncovered network movements, approaches widened to the timing's lanes; the uncounted
+// junctions where the main road was given the right of way; plus the warnings.
 nlohmann::json reconstruct_log(const movements::MovementTable& table, const std::vector<movements::SiteJunction>& sites,
                                const counts::Table& counts, const std::vector<std::string>& warnings,
                                const std::vector<signals::WidenedApproach>& widened = {},
-                               const SiteRecords& records = {});
+                               const SiteRecords& records = {}, const signals::RightOfWayPlan& right_of_way = {});
 
 // The counted flows of every site in the period, for the counts-timed programs.
 signals::SiteVolumes site_volumes(const counts::Table& period, const std::vector<movements::SiteJunction>& sites);

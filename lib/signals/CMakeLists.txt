@@ -2,5 +2,5 @@
 # lib/movements (the classifier is passed in), so the module builds before the mapping library
 # exists; netconvert (lib/sumo) applies the lanes.
 crossroads_module(signals
-  SOURCES utdf.cpp programs.cpp greens.cpp lanes.cpp resplit.cpp counted.cpp lights.cpp warrant.cpp
+  SOURCES utdf.cpp programs.cpp greens.cpp lanes.cpp resplit.cpp counted.cpp lights.cpp warrant.cpp right_of_way.cpp
   DEPS crossroads_movements crossroads_net crossroads_sumo crossroads_csv crossroads_report crossroads_core)

@@ -381,41 +381,43 @@ LanePatch lane_patch(const net::Network& net, const LanePlan& plan) {
     return patch;
 }
 
-void rewrite_network(const fs::path& in_net, const std::vector<std::string>& options, const fs::path& out_net) {
-    fs::path tmp_net = out_net.parent_path() / (".rewrite-" + std::to_string(getpid()) + ".net.xml");
+void rewrite_network(const fs::path& in_net, const std::vector<std::string>& options, const fs::path& out_net,
+                     const std::vector<NetworkPatch>& patches) {
+    const std::string pid = std::to_string(getpid());
+    fs::path tmp_net = out_net.parent_path() / (".rewrite-" + pid + ".net.xml");
+    std::vector<fs::path> files;
+    auto clean = [&] {
+        for (const auto& f : files) fs::remove(f);
+    };
     std::vector<std::string> args{"--sumo-net-file", in_net.string()};
     args.insert(args.end(), options.begin(), options.end());
-    for (const char* a : {"--output-file", "", "--output.original-names", "true", "--output.street-names", "true",
-                          "--no-warnings", "true"})
-        args.push_back(*a ? a : tmp_net.string());
     try {
+        for (const auto& patch : patches) {
+            const char* suffix = patch.option == "--edge-files"   ? ".edg.xml"
+                                 : patch.option == "--node-files" ? ".nod.xml"
+                                                                  : ".con.xml";
+            files.push_back(out_net.parent_path() / ("." + patch.name + "-" + pid + suffix));
+            write_file_atomic(files.back(), patch.xml);
+            args.insert(args.end(), {patch.option, files.back().string()});
+        }
+        for (const char* a : {"--output-file", "", "--output.original-names", "true", "--output.street-names", "true",
+                              "--no-warnings", "true"})
+            args.push_back(*a ? a : tmp_net.string());
         sumo::run_tool("netconvert", args);
         fs::rename(tmp_net, out_net);
     } catch (...) {
         fs::remove(tmp_net);
-        throw;
-    }
-}
-
-void apply_lane_plan(const net::Network& net, const LanePlan& plan, const fs::path& out_net) {
-    LanePatch patch = lane_patch(net, plan);
-    std::string stem = ".lanes-" + std::to_string(getpid());
-    fs::path dir = out_net.parent_path();
-    fs::path edges = dir / (stem + ".edg.xml"), connections = dir / (stem + ".con.xml");
-    auto clean = [&] {
-        fs::remove(edges);
-        fs::remove(connections);
-    };
-    try {
-        write_file_atomic(edges, patch.edges_xml);
-        write_file_atomic(connections, patch.connections_xml);
-        rewrite_network(net.path(), {"--edge-files", edges.string(), "--connection-files", connections.string()},
-                        out_net);
-    } catch (...) {
         clean();
         throw;
     }
     clean();
+}
+
+void apply_lane_plan(const net::Network& net, const LanePlan& plan, const fs::path& out_net) {
+    LanePatch patch = lane_patch(net, plan);
+    rewrite_network(
+        net.path(), {}, out_net,
+        {{"lanes", "--edge-files", patch.edges_xml}, {"lanes", "--connection-files", patch.connections_xml}});
 }
 
 }  // namespace crossroads::signals

@@ -97,10 +97,20 @@ struct LanePatch {
 };
 LanePatch lane_patch(const net::Network& net, const LanePlan& plan);
 
-// netconvert from `in_net` with `options` to `out_net` (a temporary name until complete; `out_net`
-// may be `in_net`), keeping original and street names.
+// A file netconvert loads beside the net: what it is for (its file is .NAME-PID.edg.xml, .nod.xml
+// or .con.xml, a name the net's header records), the option that loads it (--edge-files,
+// --node-files, --connection-files) and its contents.
+struct NetworkPatch {
+    std::string name;
+    std::string option;
+    std::string xml;
+};
+
+// netconvert from `in_net` with `options` and `patches` to `out_net` (a temporary name until
+// complete; `out_net` may be `in_net`), keeping original and street names. The patch files are
+// written beside `out_net` and removed afterwards, whatever happens.
 void rewrite_network(const std::filesystem::path& in_net, const std::vector<std::string>& options,
-                     const std::filesystem::path& out_net);
+                     const std::filesystem::path& out_net, const std::vector<NetworkPatch>& patches = {});
 
 // Writes `net` with `plan` applied to `out_net` (netconvert; a temporary name until complete).
 // `out_net` may be net.path() itself.

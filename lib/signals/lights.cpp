@@ -3,26 +3,14 @@
 #include "signals/lanes.hpp"
 #include "signals/programs.hpp"
 
-#include "core/output.hpp"
+#include "core/text.hpp"
 #include "core/xml.hpp"
 
 #include <algorithm>
 #include <set>
 
-#include <unistd.h>
-
 namespace crossroads::signals {
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string join(const std::vector<std::string>& list) {
-    std::string out;
-    for (const auto& s : list) out += (out.empty() ? "" : ",") + s;
-    return out;
-}
-
-}  // namespace
 
 bool has_light(const net::Network& net, const std::string& junction) {
     const net::Junction* j = net.find_junction(junction);
@@ -89,23 +77,16 @@ void relight(const net::Network& net, const std::vector<std::string>& signalise,
     for (const auto& id : right_on_red) lights.erase(id);
     std::vector<std::string> options;
     if (reguess) options = {"--tls.discard-loaded", "true"};
-    if (!lights.empty()) options.insert(options.end(), {"--tls.set", join({lights.begin(), lights.end()})});
+    if (!lights.empty()) options.insert(options.end(), {"--tls.set", join({lights.begin(), lights.end()}, ",")});
     if (!lights.empty() || !right_on_red.empty()) options.insert(options.end(), {"--tls.default-type", "actuated"});
-    fs::path nodes = out_net.parent_path() / (".right-on-red-" + std::to_string(getpid()) + ".nod.xml");
+    std::vector<NetworkPatch> patches;
     if (!right_on_red.empty()) {
         std::string xml = "<nodes>\n";
         for (const auto& id : right_on_red)
             xml += "    <node id=\"" + xml_escape(id) + "\" type=\"traffic_light_right_on_red\"/>\n";
-        write_file_atomic(nodes, xml + "</nodes>\n");
-        options.insert(options.end(), {"--node-files", nodes.string()});
+        patches.push_back({"right-on-red", "--node-files", xml + "</nodes>\n"});
     }
-    try {
-        rewrite_network(net.path(), options, out_net);
-    } catch (...) {
-        fs::remove(nodes);
-        throw;
-    }
-    fs::remove(nodes);
+    rewrite_network(net.path(), options, out_net, patches);
 }
 
 }  // namespace crossroads::signals

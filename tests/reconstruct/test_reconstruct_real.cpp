@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 
 using namespace crossroads;
 using namespace crossroads::reconstruct;
@@ -213,4 +214,58 @@ TEST(ReconstructReal, GridsmartWorkbooksGiveTheTidyCountsCsv) {
     ASSERT_EQ(manifest["inputs"]["counts"]["files"].size(), 6u);
     EXPECT_EQ(manifest["inputs"]["counts"]["files"][0]["layout"], "gridsmart-xls");
     EXPECT_EQ(nlohmann::json::parse(text(tidy / "manifest.json"))["inputs"]["counts"]["layout"], "long");
+}
+
+// chatt_netconvert_from_osm.net.xml was made without a type map: every edge has priority -1, and
+// at four junctions between the signals a one-lane side street with the higher speed limit is the
+// major road. reconstruct gives the main road (found from topology) the right of way there and
+// records it; --keep-map-control keeps the map's.
+TEST(ReconstructReal, TheMainRoadGetsTheRightOfWayTheCroppedNetGivesASideStreet) {
+    CROSSROADS_REQUIRE_REAL_DATA();
+    fs::path dir = test::scratch_dir("reconstruct_real_right_of_way");
+    std::string sites = "intersection,junction\n";
+    for (const auto& row : read_table(test::chattanooga_dir() / "intersections.csv"))
+        sites += row.at("gridsmart_id") + "," + row.at("osm_node_id") + "\n";
+    write_file_atomic(dir / "sites.csv", sites);
+    auto reconstructed = [&](bool keep_map_control) {
+        ReconstructConfig config;
+        config.net_file = test::chattanooga_dir() / "sumo" / "chatt_netconvert_from_osm.net.xml";
+        config.counts = test::chattanooga_dir() / "tmc_15min_long.csv";
+        config.sites = dir / "sites.csv";
+        config.out = dir / (keep_map_control ? "kept" : "given");
+        config.begin = 16 * 3600;
+        config.end = 18 * 3600;
+        config.keep_map_control = keep_map_control;
+        run(config);
+        std::ifstream in(config.out / "reconstruct.json");
+        return std::make_pair(net::Network::load(config.out / "net.net.xml"), nlohmann::json::parse(in));
+    };
+    auto [net, log] = reconstructed(false);
+    const auto& given = log["main_road_right_of_way"];
+    std::set<std::string> junctions;
+    for (const auto& entry : given) {
+        const std::string junction = entry["junction"];
+        junctions.insert(junction);
+        EXPECT_EQ(entry["map_type"], "priority") << junction;
+        std::set<std::string> main_edges;
+        for (const auto& e : entry["main_road_edges"]) {
+            main_edges.insert(e["edge"].get<std::string>());
+            EXPECT_GT(e["priority_after"].get<int>(), e["priority_before"].get<int>()) << junction;
+            EXPECT_EQ(net.find_edge(e["edge"])->priority, e["priority_after"].get<int>()) << junction;
+        }
+        // in the written net, no main-road link there yields to the side streets any more
+        for (const auto& link : net.junction_links(junction)) {
+            const auto& c = *link.connection;
+            if (!main_edges.count(c.from) || !main_edges.count(c.to) || c.dir == 't') continue;
+            for (const auto& other : net.junction_links(junction)) {
+                if (main_edges.count(other.connection->from)) continue;
+                EXPECT_FALSE(net.find_junction(junction)->yields(link.request, other.request))
+                    << junction << ": " << c.from << " -> " << c.to << " yields to " << other.connection->from;
+            }
+        }
+    }
+    EXPECT_EQ(junctions, (std::set<std::string>{"202648848", "6715816100", "7043231282", "7564605312"}));
+    auto [kept_net, kept_log] = reconstructed(true);
+    EXPECT_TRUE(kept_log["main_road_right_of_way"].empty());
+    EXPECT_EQ(kept_net.find_edge("202626202202648848")->priority, -1);
 }

@@ -1,0 +1,88 @@
+#include "signals/right_of_way.hpp"
+
+#include "signals/lanes.hpp"
+#include "signals/lights.hpp"
+
+#include "core/xml.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <set>
+
+namespace crossroads::signals {
+
+namespace {
+
+// Junction types whose right of way comes from edge priorities or from the side a road joins;
+// lights, all-way stops and zippers treat every road alike and are left as the map has them.
+bool yields_by_rule(const std::string& type) {
+    return type == "priority" || type == "priority_stop" || type == "right_before_left" || type == "left_before_right";
+}
+
+// The side streets' incoming edges that some main-road link through `junction` yields to.
+std::vector<std::string> main_road_yields_to(const net::Network& net, const net::Junction& junction,
+                                             const std::unordered_set<std::string>& main_road) {
+    auto links = net.junction_links(junction.id);
+    std::set<std::string> side;
+    for (const auto& link : links) {
+        const net::Connection& c = *link.connection;
+        if (link.request < 0 || c.dir == 't' || !main_road.count(c.from) || !main_road.count(c.to)) continue;
+        for (const auto& other : links)
+            if (other.request >= 0 && !main_road.count(other.connection->from) &&
+                junction.yields(link.request, other.request))
+                side.insert(other.connection->from);
+    }
+    return {side.begin(), side.end()};
+}
+
+}  // namespace
+
+RightOfWayPlan plan_main_road_priority(const net::Network& net, const std::unordered_set<std::string>& main_road,
+                                       const std::unordered_set<std::string>& counted) {
+    RightOfWayPlan plan;
+    for (const auto& junction : net.junctions()) {
+        if (counted.count(junction.id) || !yields_by_rule(junction.type) || has_light(net, junction.id)) continue;
+        auto yields_to = main_road_yields_to(net, junction, main_road);
+        if (yields_to.empty()) continue;
+        MainRoadYield y{junction.id, junction.type, {}, std::move(yields_to)};
+        int side_priority = std::numeric_limits<int>::min();
+        for (const auto* edges : {&junction.incoming_edges, &junction.outgoing_edges})
+            for (const auto& id : *edges) {
+                const net::Edge* edge = net.find_edge(id);
+                if (!edge) continue;
+                if (main_road.count(id))
+                    y.main_edges.push_back(id);
+                else
+                    side_priority = std::max(side_priority, edge->priority);
+            }
+        for (const auto& id : y.main_edges) {
+            int current = net.find_edge(id)->priority;
+            auto [it, added] = plan.edge_priority.emplace(id, PriorityChange{current, current});
+            it->second.after = std::max(it->second.after, side_priority + 1);
+        }
+        if (junction.type == "right_before_left" || junction.type == "left_before_right")
+            plan.priority_junctions.push_back(junction.id);
+        plan.yields.push_back(std::move(y));
+    }
+    // an edge already above every side street at its junctions needs no patch
+    for (auto it = plan.edge_priority.begin(); it != plan.edge_priority.end();)
+        it = it->second.after > it->second.before ? std::next(it) : plan.edge_priority.erase(it);
+    return plan;
+}
+
+void apply_right_of_way(const net::Network& net, const RightOfWayPlan& plan, const std::filesystem::path& out_net) {
+    std::vector<NetworkPatch> patches;
+    std::string edges = "<edges>\n";
+    for (const auto& [id, change] : plan.edge_priority)
+        edges += "    <edge id=\"" + xml_escape(id) + "\" priority=\"" + std::to_string(change.after) + "\"/>\n";
+    patches.push_back({"main-road-priority", "--edge-files", edges + "</edges>\n"});
+    if (!plan.priority_junctions.empty()) {
+        std::string nodes = "<nodes>\n";
+        for (const auto& id : plan.priority_junctions)
+            nodes += "    <node id=\"" + xml_escape(id) + "\" type=\"priority\"/>\n";
+        patches.push_back({"main-road-priority", "--node-files", nodes + "</nodes>\n"});
+    }
+    rewrite_network(net.path(), {}, out_net, patches);
+}
+
+}  // namespace crossroads::signals

@@ -1,0 +1,102 @@
+// The main road's right of way at uncounted junctions (signals/right_of_way.hpp), on the tee as
+// a net without a type map makes it (data/fixtures/tee-fast-side.edg.xml).
+#include "signals/right_of_way.hpp"
+
+#include "sumo/tools.hpp"
+
+#include "support/fixtures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+using namespace crossroads;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::unordered_set<std::string> kMainRoad{"W2T", "T2E", "E2T", "T2W"};
+
+// The states of the links from `from` to `to` (one per lane pair).
+std::string link_states(const net::Network& net, const std::string& from, const std::string& to) {
+    std::string states;
+    for (const net::Connection* c : net.connections_from(from))
+        if (c->to == to) states += c->state;
+    return states;
+}
+
+// The connections between normal edges (the internal ones change with who waits where).
+std::set<std::string> normal_connections(const net::Network& net) {
+    std::set<std::string> out;
+    for (const auto& c : net.connections())
+        if (!net.find_edge(c.from)->is_internal())
+            out.insert(c.from + "_" + std::to_string(c.from_lane) + ">" + c.to + "_" + std::to_string(c.to_lane));
+    return out;
+}
+
+}  // namespace
+
+TEST(RightOfWay, TheMainRoadYieldingToAFasterSideStreetIsGivenTheRightOfWay) {
+    auto net = net::Network::load(test::fixture_net("tee-fast-side"));
+    // the map's right of way: the side street and the west leg are major, the main road's
+    // eastbound through yields
+    ASSERT_EQ(net.find_junction("T")->type, "priority");
+    ASSERT_NE(link_states(net, "W2T", "T2E").find('m'), std::string::npos) << link_states(net, "W2T", "T2E");
+
+    signals::RightOfWayPlan plan = signals::plan_main_road_priority(net, kMainRoad, {});
+    ASSERT_EQ(plan.yields.size(), 1u);
+    EXPECT_EQ(plan.yields[0].junction, "T");
+    EXPECT_EQ(plan.yields[0].type, "priority");
+    EXPECT_EQ(plan.yields[0].yields_to, std::vector<std::string>{"S2T"});
+    EXPECT_EQ(plan.yields[0].main_edges.size(), 4u);
+    EXPECT_TRUE(plan.priority_junctions.empty());
+    ASSERT_EQ(plan.edge_priority.size(), 4u);  // one above the side street's -1
+    for (const auto& id : kMainRoad) {
+        EXPECT_EQ(plan.edge_priority.at(id).before, -1) << id;
+        EXPECT_EQ(plan.edge_priority.at(id).after, 0) << id;
+    }
+
+    fs::path out = test::scratch_dir("right-of-way") / "main.net.xml";
+    signals::apply_right_of_way(net, plan, out);
+    auto patched = net::Network::load(out);
+    EXPECT_EQ(patched.find_edge("W2T")->priority, 0);
+    EXPECT_EQ(patched.find_edge("S2T")->priority, -1);
+    EXPECT_EQ(link_states(patched, "W2T", "T2E"), "MM");
+    EXPECT_EQ(link_states(patched, "E2T", "T2W"), "MM");
+    EXPECT_EQ(link_states(patched, "S2T", "T2E"), "m");  // the side street now yields
+    EXPECT_EQ(normal_connections(patched), normal_connections(net));
+    EXPECT_TRUE(signals::plan_main_road_priority(patched, kMainRoad, {}).empty());
+}
+
+TEST(RightOfWay, CountedJunctionsAndOtherRoadsAreLeftAsTheMapHasThem) {
+    auto net = net::Network::load(test::fixture_net("tee-fast-side"));
+    // a counted junction is the counts' and the lights' business
+    EXPECT_TRUE(signals::plan_main_road_priority(net, kMainRoad, {"T"}).empty());
+    // the side street and the east leg as the "main road": they are major already
+    EXPECT_TRUE(signals::plan_main_road_priority(net, {"S2T", "T2S", "W2T", "T2W"}, {}).empty());
+    // the tee as mapped with priorities: the main road is major, nothing to do
+    auto mapped = net::Network::load(test::fixture_net("tee"));
+    EXPECT_TRUE(signals::plan_main_road_priority(mapped, kMainRoad, {}).empty());
+}
+
+TEST(RightOfWay, ARightBeforeLeftJunctionOnTheMainRoadBecomesAPriorityJunction) {
+    fs::path dir = test::scratch_dir("right-of-way-rbl");
+    fs::path src = test::source_dir() / "data" / "fixtures";
+    fs::path nodes = test::write_edited(src / "tee.nod.xml", dir / "rbl.nod.xml",
+                                        {{"<node id=\"T\" x=\"0\" y=\"0\" type=\"priority\"/>",
+                                          "<node id=\"T\" x=\"0\" y=\"0\" type=\"right_before_left\"/>"}});
+    sumo::run_tool("netconvert", {"--node-files", nodes.string(), "--edge-files", (src / "tee.edg.xml").string(),
+                                  "--output-file", (dir / "rbl.net.xml").string(), "--no-warnings", "true"});
+    auto net = net::Network::load(dir / "rbl.net.xml");
+    ASSERT_EQ(net.find_junction("T")->type, "right_before_left");
+    signals::RightOfWayPlan plan = signals::plan_main_road_priority(net, kMainRoad, {});
+    ASSERT_EQ(plan.yields.size(), 1u);
+    EXPECT_EQ(plan.yields[0].yields_to, std::vector<std::string>{"S2T"});  // on the right of eastbound
+    EXPECT_EQ(plan.priority_junctions, std::vector<std::string>{"T"});
+    EXPECT_TRUE(plan.edge_priority.empty());  // the main road's priority 2 is above the side street's 1
+    signals::apply_right_of_way(net, plan, dir / "main.net.xml");
+    auto patched = net::Network::load(dir / "main.net.xml");
+    EXPECT_EQ(patched.find_junction("T")->type, "priority");
+    EXPECT_EQ(link_states(patched, "W2T", "T2E"), "M");
+    EXPECT_TRUE(signals::plan_main_road_priority(patched, kMainRoad, {}).empty());
+}
