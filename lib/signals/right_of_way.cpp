@@ -19,7 +19,20 @@ bool yields_by_rule(const std::string& type) {
     return type == "priority" || type == "priority_stop" || type == "right_before_left" || type == "left_before_right";
 }
 
-// The side streets' incoming edges that some main-road link through `junction` yields to.
+size_t lane_count(const net::Network& net, const std::string& edge) {
+    const net::Edge* e = net.find_edge(edge);
+    return e ? e->lanes.size() : 0;
+}
+
+bool by_side(const std::string& type) {
+    return type == "right_before_left" || type == "left_before_right";
+}
+
+// The side streets' incoming edges that some main-road link through `junction` yields to. At a
+// priority junction only those with fewer lanes than the main road's edge the link comes from:
+// a side road as wide as the main road may be the bigger road of the two (the corridor's
+// extension can end at a highway it meets without a light), so the map's right of way stays
+// there. A right-before-left junction treats every road alike, whatever its width.
 std::vector<std::string> main_road_yields_to(const net::Network& net, const net::Junction& junction,
                                              const std::unordered_set<std::string>& main_road) {
     auto links = net.junction_links(junction.id);
@@ -27,10 +40,13 @@ std::vector<std::string> main_road_yields_to(const net::Network& net, const net:
     for (const auto& link : links) {
         const net::Connection& c = *link.connection;
         if (link.request < 0 || c.dir == 't' || !main_road.count(c.from) || !main_road.count(c.to)) continue;
-        for (const auto& other : links)
-            if (other.request >= 0 && !main_road.count(other.connection->from) &&
+        for (const auto& other : links) {
+            const std::string& from = other.connection->from;
+            bool narrower = by_side(junction.type) || lane_count(net, from) < lane_count(net, c.from);
+            if (other.request >= 0 && !main_road.count(from) && narrower &&
                 junction.yields(link.request, other.request))
-                side.insert(other.connection->from);
+                side.insert(from);
+        }
     }
     return {side.begin(), side.end()};
 }
@@ -60,8 +76,7 @@ RightOfWayPlan plan_main_road_priority(const net::Network& net, const std::unord
             auto [it, added] = plan.edge_priority.emplace(id, PriorityChange{current, current});
             it->second.after = std::max(it->second.after, side_priority + 1);
         }
-        if (junction.type == "right_before_left" || junction.type == "left_before_right")
-            plan.priority_junctions.push_back(junction.id);
+        if (by_side(junction.type)) plan.priority_junctions.push_back(junction.id);
         plan.yields.push_back(std::move(y));
     }
     // an edge already above every side street at its junctions needs no patch

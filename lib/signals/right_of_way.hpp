@@ -40,9 +40,11 @@ struct RightOfWayPlan {
 };
 
 // The junctions, outside `counted` (junction ids) and without a traffic light, where a link from
-// one `main_road` edge to another (not a U-turn) yields to a link from an edge off the main road;
-// and the priorities that give the main road the right of way there: one above the highest
-// priority of the junction's other edges, never lower than an edge has.
+// one `main_road` edge to another (not a U-turn) yields to a link from an edge off the main road
+// (at a priority junction only one with fewer lanes than the link's own edge, since a side road
+// as wide may be the bigger road; at a right-before-left junction any); and the priorities that
+// give the main road the right of way there: one above the highest priority of the junction's
+// other edges, never lower than an edge has.
 RightOfWayPlan plan_main_road_priority(const net::Network& net, const std::unordered_set<std::string>& main_road,
                                        const std::unordered_set<std::string>& counted);
 

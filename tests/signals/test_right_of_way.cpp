@@ -100,3 +100,18 @@ TEST(RightOfWay, ARightBeforeLeftJunctionOnTheMainRoadBecomesAPriorityJunction) 
     EXPECT_EQ(link_states(patched, "W2T", "T2E"), "M");
     EXPECT_TRUE(signals::plan_main_road_priority(patched, kMainRoad, {}).empty());
 }
+
+TEST(RightOfWay, ASideRoadAsWideAsTheMainRoadKeepsTheMapsRightOfWay) {
+    // The fast side street with two lanes like the main road: it may be the bigger road (a
+    // corridor's extension can meet a highway without a light), so the map stays as it is.
+    fs::path dir = test::scratch_dir("right-of-way-wide");
+    fs::path src = test::source_dir() / "data" / "fixtures";
+    fs::path edges = test::write_edited(src / "tee-fast-side.edg.xml", dir / "wide.edg.xml",
+                                        {{"<edge id=\"S2T\" from=\"S\" to=\"T\" numLanes=\"1\"",
+                                          "<edge id=\"S2T\" from=\"S\" to=\"T\" numLanes=\"2\""}});
+    sumo::run_tool("netconvert", {"--node-files", (src / "tee.nod.xml").string(), "--edge-files", edges.string(),
+                                  "--output-file", (dir / "wide.net.xml").string(), "--no-warnings", "true"});
+    auto net = net::Network::load(dir / "wide.net.xml");
+    ASSERT_NE(link_states(net, "W2T", "T2E").find('m'), std::string::npos);  // the main road yields
+    EXPECT_TRUE(signals::plan_main_road_priority(net, kMainRoad, {}).empty());
+}
