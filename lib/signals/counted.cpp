@@ -73,15 +73,16 @@ std::vector<LaneChange> warrant_lanes(Approach& a, int edge_lanes, double opposi
     };
     // A left that waits for gaps in a lane it shares with the through traffic holds the throughs
     // behind it: it weighs as left_turn_equivalent through vehicles against the bay threshold.
-    double equivalent = left_turn_equivalent(opposing_flow, o);
+    double equivalent = left_turn_equivalent(opposing_flow / o.opposing_green_share, o);
     double weighed_left = a.flow_l * equivalent;
     int left = a.flow_l >= o.dual_left_flow ? 2 : weighed_left >= o.left_bay_flow ? 1 : 0;
     int right = a.flow_r >= o.right_bay_flow ? 1 : 0;
     std::string left_rule = left == 2 ? rule("left turn", o.dual_left_flow) : rule("left turn", o.left_bay_flow);
     if (left == 1 && a.flow_l < o.left_bay_flow)
         left_rule = "left turn " + report::csv_number(a.flow_l, 0) + " veh/h x " + report::csv_number(equivalent, 2) +
-                    " through vehicles each against " + report::csv_number(opposing_flow, 0) +
-                    " veh/h opposing >= " + report::csv_number(o.left_bay_flow, 0) + " veh/h";
+                    " through vehicles each against " + report::csv_number(opposing_flow, 0) + " veh/h opposing (" +
+                    report::csv_number(opposing_flow / o.opposing_green_share, 0) +
+                    " veh/h in its green) >= " + report::csv_number(o.left_bay_flow, 0) + " veh/h";
     want('L', a.turn_on_edge_l, a.flow_l, a.left, left, left_rule);
     want('R', a.turn_on_edge_r, a.flow_r, a.right, right, rule("right turn", o.right_bay_flow));
     if (changes.empty()) return changes;

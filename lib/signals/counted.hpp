@@ -61,6 +61,11 @@ struct CountedTimingOptions {
     // A permitted left turn's gap acceptance (HCM 6th ed., ch. 31, permitted left-turn
     // saturation flow): critical headway and follow-up headway, s.
     double left_critical_headway = 4.5, left_follow_up_headway = 2.5;
+    // The share of the cycle the opposing approach has green while a permitted left waits for
+    // its gaps. Its traffic reaches the stop line only then, at its hourly flow over this share
+    // (half the cycle: the two phases of a main road and its side street), and that rate is what
+    // the left's gap acceptance faces.
+    double opposing_green_share = 0.5;
     // Capacity: where Webster's optimum cycle for the map's lanes (and the warrants') exceeds
     // max_cycle, lanes are added one at a time (at most this many per junction), each where it
     // lowers the critical flow ratio most: turns up to dual lanes, throughs one over the map.

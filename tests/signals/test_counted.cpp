@@ -85,7 +85,12 @@ TEST(Webster, CriticalPathOfTheCrossPlan) {
 
 TEST(CountedTiming, PhasesOfTheCross) {
     auto net = net::Network::load(test::fixture_net("cross"));
-    auto site = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), kFlows);
+    // The permitted lefts face the opposing flow as it averages over the hour here, so that the
+    // hand computations below stay short (APermittedLeftFacesTheOpposingRateOfItsGreen has the
+    // default, the rate during the opposing green).
+    signals::CountedTimingOptions hourly;
+    hourly.opposing_green_share = 1.0;
+    auto site = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), kFlows, hourly);
     const auto& in = site.plan;
     // East-west (1,630 veh/h) is barrier 1: EB through 2 and left 5, WB through 6 and left 1.
     // EBL 300 >= 240 veh/h: protected in 5, permitted in 2; WBL 50 x 700 = 35,000 is under the
@@ -152,6 +157,28 @@ TEST(CountedTiming, PhasesOfTheCross) {
     double barrier2 = std::max(in.phases.at(4).split(), in.phases.at(8).split());
     EXPECT_NEAR(site.cycle, std::max(ring1, ring2) + barrier2, 1e-9);
     EXPECT_NEAR(in.plan.cycle, site.cycle, 1e-9);
+}
+
+TEST(CountedTiming, APermittedLeftFacesTheOpposingRateOfItsGreen) {
+    // The opposing traffic reaches the stop line only in its green, half the cycle by default:
+    // NBL 60 veh/h against SB's 200 veh/h, 400 veh/h in its green, is worth 1800 / s_p through
+    // vehicles with s_p = 400 e^(-400 x 4.5 / 3600) / (1 - e^(-400 x 2.5 / 3600)) = 1000.3 veh/h:
+    // 1.80 x 60 = 108 >= 100 veh/h, a bay (against the hourly 200 veh/h: 1.50 x 60 = 90, none).
+    // SBL 30 against 480 veh/h in NB's green: 1.94 x 30 = 58, none.
+    auto net = net::Network::load(test::fixture_net("cross"));
+    auto site = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), kFlows);
+    double s_p = 400 * std::exp(-400 * 4.5 / 3600) / (1 - std::exp(-400 * 2.5 / 3600));
+    EXPECT_NEAR(signals::left_turn_equivalent(400), 1800 / s_p, 1e-9);
+    std::map<std::string, int> bays;
+    for (const auto& change : site.lanes)
+        if (change.turn == 'L') bays[change.approach] = change.lanes_after;
+    EXPECT_EQ(bays, (std::map<std::string, int>{{"EB", 2}, {"NB", 1}, {"WB", 1}}));
+    for (const auto& change : site.lanes) {
+        if (change.approach != "NB") continue;
+        EXPECT_NE(change.reason.find("x 1.8 through vehicles each against 200 veh/h opposing (400 veh/h in its green)"),
+                  std::string::npos)
+            << change.reason;
+    }
 }
 
 TEST(CountedTiming, ProgramsOfTheCrossAddUpAndFollowThePhases) {
