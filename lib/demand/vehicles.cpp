@@ -150,21 +150,34 @@ void write_routes(const std::filesystem::path& path, const RouteFile& file, cons
     write_file_atomic(path, xml.str());
 }
 
-RouteFile read_routes(const std::filesystem::path& path) {
-    std::string text = read_file(path);
-    pugi::xml_document doc;
-    auto parsed = doc.load_buffer(text.data(), text.size());
-    auto line_of = [&](ptrdiff_t offset) { return line_at(text, offset); };
+long RouteDocument::line_of(const pugi::xml_node& node) const {
+    return line_at(text, node.offset_debug());
+}
+
+std::unique_ptr<RouteDocument> parse_route_document(const std::filesystem::path& path) {
+    auto doc = std::make_unique<RouteDocument>();
+    doc->path = path;
+    doc->text = read_file(path);
+    auto parsed = doc->xml.load_buffer(doc->text.data(), doc->text.size());
     if (!parsed)
-        throw InputError(path.string(), line_of(parsed.offset), "",
+        throw InputError(path.string(), line_at(doc->text, parsed.offset), "",
                          std::string("not readable XML: ") + parsed.description());
-    auto root = doc.child("routes");
-    if (!root) throw InputError(path.string(), 1, "", "no <routes> element: not a SUMO route file");
+    if (!doc->xml.child("routes")) throw InputError(path.string(), 1, "", "no <routes> element: not a SUMO route file");
+    return doc;
+}
+
+RouteFile read_routes(const std::filesystem::path& path) {
+    return read_routes(*parse_route_document(path));
+}
+
+RouteFile read_routes(const RouteDocument& document) {
+    const std::filesystem::path& path = document.path;
+    auto root = document.xml.child("routes");
     RouteFile file;
     std::unordered_map<std::string, size_t> index;
     for (auto r : root.children("route")) {
         std::string id = r.attribute("id").as_string();
-        long line = line_of(r.offset_debug());
+        long line = document.line_of(r);
         if (id.empty()) throw InputError(path.string(), line, "id", "a <route> without id");
         Route route{id, split(r.attribute("edges").as_string(), ' ')};
         route.edges.erase(std::remove(route.edges.begin(), route.edges.end(), std::string()), route.edges.end());
@@ -176,7 +189,7 @@ RouteFile read_routes(const std::filesystem::path& path) {
     for (auto v : root.children()) {
         if (v.type() != pugi::node_element) continue;
         std::string tag = v.name();
-        long line = line_of(v.offset_debug());
+        long line = document.line_of(v);
         if (tag == "route") continue;  // read above
         if (tag != "vehicle") {
             // Kept as it is; a flow's vehicles still count for the report's vehicle total.

@@ -5,8 +5,10 @@
 #include "demand/candidates.hpp"
 
 #include <Eigen/Dense>
+#include <pugixml.hpp>
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -67,10 +69,23 @@ void write_routes(const std::filesystem::path& path, const RouteFile& file, cons
 // route file kept in memory is the one SUMO simulates (the calibration loop's).
 void round_departures(RouteFile& file);
 
+// A route file's XML, parsed once: read_routes takes its facts from it, and a step that needs
+// the elements as written (mix keeps every attribute of a vehicle) reads the same parse.
+struct RouteDocument {
+    std::filesystem::path path;
+    std::string text;  // kept to turn byte offsets into line numbers
+    pugi::xml_document xml;
+    long line_of(const pugi::xml_node& node) const;
+};
+
+// Throws InputError (file, line) for unreadable XML or a file without <routes>.
+std::unique_ptr<RouteDocument> parse_route_document(const std::filesystem::path& path);
+
 // Reads a route file written by write_routes or by hand (the mix and calibration steps use it):
 // a vehicle with an embedded <route> gets a named route "r_<vehicle id>"; other elements are
 // kept verbatim. Throws InputError (file, line, attribute) for unreadable XML, a vehicle without
 // a known route or a bad depart.
 RouteFile read_routes(const std::filesystem::path& path);
+RouteFile read_routes(const RouteDocument& document);
 
 }  // namespace crossroads::demand

@@ -1,8 +1,6 @@
 #include "mix/routes.hpp"
 
 #include "core/errors.hpp"
-#include "core/output.hpp"
-#include "core/text.hpp"
 #include "demand/vehicles.hpp"
 
 #include <pugixml.hpp>
@@ -15,11 +13,8 @@ namespace crossroads::mix {
 namespace fs = std::filesystem;
 
 struct RouteFile::Document {
-    pugi::xml_document xml;
-    std::string text;  // kept to turn byte offsets into line numbers
+    std::unique_ptr<demand::RouteDocument> parsed;  // the one parse of the file
     std::vector<pugi::xml_node> vehicle_nodes;
-
-    long line_of(const pugi::xml_node& node) const { return line_at(text, node.offset_debug()); }
 };
 
 RouteFile::RouteFile() : m_doc(std::make_unique<Document>()) {}
@@ -29,16 +24,14 @@ RouteFile& RouteFile::operator=(RouteFile&&) noexcept = default;
 
 RouteFile RouteFile::read(const fs::path& path) {
     const std::string name = path.string();
-    auto facts = demand::read_routes(path);
-
     RouteFile file;
     auto& doc = *file.m_doc;
-    doc.text = read_file(path);
-    if (!doc.xml.load_buffer(doc.text.data(), doc.text.size(), pugi::parse_default))
-        throw InputError(name, "not readable XML");  // read_routes has located it already
-    for (auto node : doc.xml.child("routes").children()) {
+    doc.parsed = demand::parse_route_document(path);
+    // the facts (routes, vehicles, departures) from demand's reader, the elements from the same parse
+    auto facts = demand::read_routes(*doc.parsed);
+    for (auto node : doc.parsed->xml.child("routes").children()) {
         std::string tag = node.name();
-        long line = doc.line_of(node);
+        long line = doc.parsed->line_of(node);
         if (tag == "vehicle") {
             if (node.attribute("type"))
                 throw InputError(name, line, "type",
@@ -56,15 +49,13 @@ RouteFile RouteFile::read(const fs::path& path) {
         }
     }
     if (facts.vehicles.empty()) throw InputError(name, "no vehicles");
-    if (facts.vehicles.size() != doc.vehicle_nodes.size())
-        throw Error(name + ": demand::read_routes and the XML disagree on the vehicles");
+    // read_routes takes every <vehicle> of the same parse, in file order
     std::set<std::string> ids;
     for (std::size_t i = 0; i < facts.vehicles.size(); ++i) {
         const auto& v = facts.vehicles[i];
-        long line = doc.line_of(doc.vehicle_nodes[i]);
-        if (v.id != doc.vehicle_nodes[i].attribute("id").value())
-            throw Error(name + ": demand::read_routes and the XML disagree on the vehicle order");
-        if (!ids.insert(v.id).second) throw InputError(name, line, "id", "vehicle '" + v.id + "' appears twice");
+        if (!ids.insert(v.id).second)
+            throw InputError(name, doc.parsed->line_of(doc.vehicle_nodes[i]), "id",
+                             "vehicle '" + v.id + "' appears twice");
         file.m_vehicles.push_back({v.id, v.route, v.depart});
     }
     for (const auto& r : facts.routes) file.m_route_ids.push_back(r.id);
@@ -84,7 +75,7 @@ std::string RouteFile::typed_xml(const VehicleType& hv, const VehicleType& rv, c
            "<!-- written by crossroads mix: the pack's fitted demand with vehicle types hv and rv -->\n"
            "<routes>\n"
         << vtype_xml(hv) << vtype_xml(rv);
-    for (auto node : m_doc->xml.child("routes").children()) {
+    for (auto node : m_doc->parsed->xml.child("routes").children()) {
         if (node.type() != pugi::node_element) continue;
         node.print(out, "    ", pugi::format_default | pugi::format_no_declaration, pugi::encoding_utf8, 1);
     }

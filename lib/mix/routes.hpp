@@ -1,8 +1,9 @@
 #pragma once
 // The fitted demand of a pack (routes.rou.xml: <route> elements and individual <vehicle>s
-// sorted by depart, no types) as mix needs it. The facts (routes, vehicles, departures) come from lib/demand's
-// read_routes(), the one reader of the file; the XML elements are kept as they are, so the typed copy differs from the
-// fitted demand only in `type` (departLane, departSpeed and anything later steps add stay).
+// sorted by depart, no types) as mix needs it, from one parse of the file (demand::parse_route_document): the
+// facts (routes, vehicles, departures) from lib/demand's read_routes(), the one reader of the file, and the XML
+// elements kept as they are, so the typed copy differs from the fitted demand only in `type` (departLane,
+// departSpeed and anything later steps add stay).
 #include "mix/vtypes.hpp"
 
 #include <filesystem>
