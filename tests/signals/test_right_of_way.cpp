@@ -115,3 +115,19 @@ TEST(RightOfWay, ASideRoadAsWideAsTheMainRoadKeepsTheMapsRightOfWay) {
     ASSERT_NE(link_states(net, "W2T", "T2E").find('m'), std::string::npos);  // the main road yields
     EXPECT_TRUE(signals::plan_main_road_priority(net, kMainRoad, {}).empty());
 }
+
+TEST(RightOfWay, ANetWithoutInternalLinksIsReadTheSameWay) {
+    fs::path dir = test::scratch_dir("right-of-way-no-internal");
+    fs::path src = test::source_dir() / "data" / "fixtures";
+    sumo::run_tool("netconvert", {"--node-files", (src / "tee.nod.xml").string(), "--edge-files",
+                                  (src / "tee-fast-side.edg.xml").string(), "--no-internal-links", "true",
+                                  "--output-file", (dir / "plain.net.xml").string(), "--no-warnings", "true"});
+    auto net = net::Network::load(dir / "plain.net.xml");
+    signals::RightOfWayPlan plan = signals::plan_main_road_priority(net, kMainRoad, {});
+    ASSERT_EQ(plan.yields.size(), 1u);
+    EXPECT_EQ(plan.yields[0].yields_to, std::vector<std::string>{"S2T"});
+    signals::apply_right_of_way(net, plan, dir / "main.net.xml");
+    auto patched = net::Network::load(dir / "main.net.xml");
+    EXPECT_EQ(link_states(patched, "W2T", "T2E"), "MM");
+    EXPECT_TRUE(signals::plan_main_road_priority(patched, kMainRoad, {}).empty());
+}
