@@ -34,6 +34,18 @@ std::set<std::string> normal_connections(const net::Network& net) {
     return out;
 }
 
+// The tee built by netconvert from `nodes` and `edges` into dir/NAME.net.xml, with `options`.
+net::Network built_tee(const fs::path& dir, const std::string& name, const fs::path& nodes, const fs::path& edges,
+                       std::vector<std::string> options = {}) {
+    fs::path out = dir / (name + ".net.xml");
+    options.insert(options.end(), {"--node-files", nodes.string(), "--edge-files", edges.string(), "--output-file",
+                                   out.string(), "--no-warnings", "true"});
+    sumo::run_tool("netconvert", options);
+    return net::Network::load(out);
+}
+
+const fs::path kFixtures = test::source_dir() / "data" / "fixtures";
+
 }  // namespace
 
 TEST(RightOfWay, TheMainRoadYieldingToAFasterSideStreetIsGivenTheRightOfWay) {
@@ -81,13 +93,10 @@ TEST(RightOfWay, CountedJunctionsAndOtherRoadsAreLeftAsTheMapHasThem) {
 
 TEST(RightOfWay, ARightBeforeLeftJunctionOnTheMainRoadBecomesAPriorityJunction) {
     fs::path dir = test::scratch_dir("right-of-way-rbl");
-    fs::path src = test::source_dir() / "data" / "fixtures";
-    fs::path nodes = test::write_edited(src / "tee.nod.xml", dir / "rbl.nod.xml",
+    fs::path nodes = test::write_edited(kFixtures / "tee.nod.xml", dir / "rbl.nod.xml",
                                         {{"<node id=\"T\" x=\"0\" y=\"0\" type=\"priority\"/>",
                                           "<node id=\"T\" x=\"0\" y=\"0\" type=\"right_before_left\"/>"}});
-    sumo::run_tool("netconvert", {"--node-files", nodes.string(), "--edge-files", (src / "tee.edg.xml").string(),
-                                  "--output-file", (dir / "rbl.net.xml").string(), "--no-warnings", "true"});
-    auto net = net::Network::load(dir / "rbl.net.xml");
+    auto net = built_tee(dir, "rbl", nodes, kFixtures / "tee.edg.xml");
     ASSERT_EQ(net.find_junction("T")->type, "right_before_left");
     signals::RightOfWayPlan plan = signals::plan_main_road_priority(net, kMainRoad, {});
     ASSERT_EQ(plan.yields.size(), 1u);
@@ -105,24 +114,18 @@ TEST(RightOfWay, ASideRoadAsWideAsTheMainRoadKeepsTheMapsRightOfWay) {
     // The fast side street with two lanes like the main road: it may be the bigger road (a
     // corridor's extension can meet a highway without a light), so the map stays as it is.
     fs::path dir = test::scratch_dir("right-of-way-wide");
-    fs::path src = test::source_dir() / "data" / "fixtures";
-    fs::path edges = test::write_edited(src / "tee-fast-side.edg.xml", dir / "wide.edg.xml",
+    fs::path edges = test::write_edited(kFixtures / "tee-fast-side.edg.xml", dir / "wide.edg.xml",
                                         {{"<edge id=\"S2T\" from=\"S\" to=\"T\" numLanes=\"1\"",
                                           "<edge id=\"S2T\" from=\"S\" to=\"T\" numLanes=\"2\""}});
-    sumo::run_tool("netconvert", {"--node-files", (src / "tee.nod.xml").string(), "--edge-files", edges.string(),
-                                  "--output-file", (dir / "wide.net.xml").string(), "--no-warnings", "true"});
-    auto net = net::Network::load(dir / "wide.net.xml");
+    auto net = built_tee(dir, "wide", kFixtures / "tee.nod.xml", edges);
     ASSERT_NE(link_states(net, "W2T", "T2E").find('m'), std::string::npos);  // the main road yields
     EXPECT_TRUE(signals::plan_main_road_priority(net, kMainRoad, {}).empty());
 }
 
 TEST(RightOfWay, ANetWithoutInternalLinksIsReadTheSameWay) {
     fs::path dir = test::scratch_dir("right-of-way-no-internal");
-    fs::path src = test::source_dir() / "data" / "fixtures";
-    sumo::run_tool("netconvert", {"--node-files", (src / "tee.nod.xml").string(), "--edge-files",
-                                  (src / "tee-fast-side.edg.xml").string(), "--no-internal-links", "true",
-                                  "--output-file", (dir / "plain.net.xml").string(), "--no-warnings", "true"});
-    auto net = net::Network::load(dir / "plain.net.xml");
+    auto net = built_tee(dir, "plain", kFixtures / "tee.nod.xml", kFixtures / "tee-fast-side.edg.xml",
+                         {"--no-internal-links", "true"});
     signals::RightOfWayPlan plan = signals::plan_main_road_priority(net, kMainRoad, {});
     ASSERT_EQ(plan.yields.size(), 1u);
     EXPECT_EQ(plan.yields[0].yields_to, std::vector<std::string>{"S2T"});
