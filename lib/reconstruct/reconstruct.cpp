@@ -661,7 +661,8 @@ void calibrate_routes(Work& w, nlohmann::json manifest_json) {
           (calibrated.passed ? " (passes)" : " (acceptance not met)"));
 }
 
-// The network stages: load, lights, sites, movements, crop, lanes (each may rewrite the net).
+// The network stages: load, lights, sites, movements, crop, right of way, lanes (each may rewrite
+// the net).
 void build_network_stages(Work& w, const mapbuild::BuildResult& build, const signals::CountedTimingOptions& counted,
                           bool counted_programs) {
     load_network(w, build);
