@@ -122,6 +122,18 @@ void MovementCounter::record(const std::string& from, const std::string& to, dou
     m_events += counted;
 }
 
+void MovementCounter::arrived(const std::string& vehicle, double time) {
+    auto it = m_vehicles.find(vehicle);
+    if (it == m_vehicles.end()) return;
+    VehicleState& state = it->second;
+    if (state.route && !state.route->empty()) {
+        m_now = time;
+        // on its last edge, as SUMO has it when it removes the vehicle there
+        step(state, {state.route->back(), static_cast<int>(state.route->size()) - 1}, time);
+    }
+    m_vehicles.erase(it);
+}
+
 void MovementCounter::forget(const std::string& vehicle) {
     m_vehicles.erase(vehicle);
 }

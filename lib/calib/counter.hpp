@@ -52,6 +52,12 @@ public:
     void departed(const std::string& vehicle, Route route);
     // The vehicle is at `position` at `time`; a vehicle that has not departed is ignored.
     void observe(const std::string& vehicle, const Position& position, double time);
+    // The vehicle reached the end of its route (SUMO's arrived list): the edges it had not been
+    // seen leaving are left now, and its state is dropped. A route often ends on a short edge
+    // (a driveway, a service road cut at the polygon) that the vehicle reaches and leaves within
+    // one step, from the junction; before, such a vehicle's last movement was never counted
+    // (Chattanooga 0416: 3 of 21 veh/h into a 2 m service-road exit).
+    void arrived(const std::string& vehicle, double time);
     // The vehicle left the simulation: drop its state.
     void forget(const std::string& vehicle);
     // Observes every vehicle the counter knows (departed and not forgotten), with its position

@@ -75,7 +75,7 @@ RunResult simulate(const sumo::SimulationConfig& config, const std::vector<Count
                 result.inserted.insert(id);
             }
             auto arrived = libsumo::Simulation::getArrivedIDList();
-            for (const auto& id : arrived) counter.forget(id);
+            for (const auto& id : arrived) counter.arrived(id, t);
             running += static_cast<long>(libsumo::Simulation::getDepartedNumber()) - static_cast<long>(arrived.size());
             counter.observe_all(
                 [](const std::string& id) {

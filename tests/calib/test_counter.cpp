@@ -159,3 +159,21 @@ TEST(Counter, CountsASmallSimulationExactly) {
     EXPECT_EQ(run.stats.arrived, 20);
     EXPECT_NEAR(run.stats.mean_route_length, 400, 30);  // two 200 m edges, less the junction
 }
+
+TEST(Counter, ARouteEndingOnAnEdgeLeftWithinAStepCountsItsLastMovement) {
+    // B is 2 m long and the route ends there: the vehicle is on A's junction at 10 and arrived
+    // at 11, never seen on B. A -> B counts when it left A (10).
+    calib::MovementCounter c({{"A", "B", 0}}, {first});
+    c.departed("v", route({"A", "B"}));
+    drive(c, "v", {{"A", 0, 9}, {":J_0_0", 0, 10}});
+    c.arrived("v", 11);
+    EXPECT_DOUBLE_EQ(c.counts().get("A", "B", first), 1);
+    drive(c, "v", {{"B", 1, 12}});  // dropped: not counted again
+    EXPECT_DOUBLE_EQ(c.counts().get("A", "B", first), 1);
+    // Arriving on the last edge after being seen there counts once, as before.
+    c.departed("w", route({"A", "B"}));
+    drive(c, "w", {{"A", 0, 20}, {":J_0_0", 0, 21}, {"B", 1, 22}});
+    c.arrived("w", 23);
+    EXPECT_DOUBLE_EQ(c.counts().get("A", "B", first), 2);
+    EXPECT_DOUBLE_EQ(c.events(), 2);
+}
