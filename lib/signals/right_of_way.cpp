@@ -55,9 +55,16 @@ std::vector<std::string> main_road_yields_to(const net::Network& net, const net:
 
 RightOfWayPlan plan_main_road_priority(const net::Network& net, const std::unordered_set<std::string>& main_road,
                                        const std::unordered_set<std::string>& counted) {
+    // Only a junction a main-road edge ends at can have a main-road link; the others (a city map
+    // has thousands) are not looked at. The plan keeps the net's junction order.
+    std::unordered_set<std::string> reached;
+    for (const auto& id : main_road)
+        if (const net::Edge* edge = net.find_edge(id)) reached.insert(edge->to);
     RightOfWayPlan plan;
     for (const auto& junction : net.junctions()) {
-        if (counted.count(junction.id) || !yields_by_rule(junction.type) || has_light(net, junction.id)) continue;
+        if (!reached.count(junction.id) || counted.count(junction.id) || !yields_by_rule(junction.type) ||
+            has_light(net, junction.id))
+            continue;
         auto yields_to = main_road_yields_to(net, junction, main_road);
         if (yields_to.empty()) continue;
         MainRoadYield y{junction.id, junction.type, {}, std::move(yields_to)};
