@@ -70,20 +70,61 @@ Rings rings_of(const Intersection& in, std::map<int, double>& ratio) {
     return rings;
 }
 
+// The ring of a barrier whose ratios add up to more (on a tie, the one with more clearance).
+const Ring& critical_ring(const std::map<int, Ring>& by_ring) {
+    const Ring* critical = nullptr;
+    for (const auto& [r, ring] : by_ring)
+        if (!critical || ring.ratio > critical->ratio ||
+            (ring.ratio == critical->ratio && ring.clearance > critical->clearance))
+            critical = &ring;
+    return *critical;
+}
+
+// `total` shared among items in proportion to their ratios, none below its floor: Webster's
+// split, g = (C - L) y / Y, which gives every critical phase the same degree of saturation,
+// with the minimum greens as bounds. An item held at its floor drops out and the others share
+// the rest at the same rate. Items without flow keep their floor; when none has flow the rest
+// is shared equally. Needs total >= the sum of the floors.
+std::vector<double> share_by_ratio(double total, const std::vector<double>& ratio, const std::vector<double>& floor) {
+    const std::size_t n = ratio.size();
+    std::vector<bool> at_floor(n, false);
+    double flowing = 0;
+    for (std::size_t i = 0; i < n; ++i) flowing += ratio[i];
+    std::vector<double> share(floor);
+    if (flowing <= 0) {
+        double floors = 0;
+        for (double f : floor) floors += f;
+        for (double& s : share) s += (total - floors) / static_cast<double>(n);
+        return share;
+    }
+    for (std::size_t i = 0; i < n; ++i) at_floor[i] = ratio[i] <= 0;
+    for (bool changed = true; changed;) {
+        changed = false;
+        double rest = total, rate_sum = 0;
+        for (std::size_t i = 0; i < n; ++i) (at_floor[i] ? rest -= floor[i] : rate_sum += ratio[i]);
+        if (rate_sum <= 0) break;
+        double rate = rest / rate_sum;  // seconds of green per unit of flow ratio
+        for (std::size_t i = 0; i < n; ++i) {
+            if (at_floor[i]) continue;
+            share[i] = ratio[i] * rate;
+            if (share[i] < floor[i]) at_floor[i] = true, changed = true;
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (at_floor[i]) share[i] = floor[i];
+    return share;
+}
+
 }  // namespace
 
 CriticalPath critical_path(const Intersection& in, const GroupVolumes& volumes, const ResplitOptions& options) {
     auto ratio = phase_ratios(in, volumes, options);
     CriticalPath path;
     for (const auto& [b, by_ring] : rings_of(in, ratio)) {
-        const Ring* critical = nullptr;
-        for (const auto& [r, ring] : by_ring)
-            if (!critical || ring.ratio > critical->ratio ||
-                (ring.ratio == critical->ratio && ring.clearance > critical->clearance))
-                critical = &ring;
-        path.flow_ratio += critical->ratio;
-        path.lost_time += critical->clearance;
-        path.phases.insert(path.phases.end(), critical->phases.begin(), critical->phases.end());
+        const Ring& critical = critical_ring(by_ring);
+        path.flow_ratio += critical.ratio;
+        path.lost_time += critical.clearance;
+        path.phases.insert(path.phases.end(), critical.phases.begin(), critical.phases.end());
     }
     return path;
 }
@@ -94,12 +135,11 @@ Intersection resplit(const Intersection& in, const GroupVolumes& volumes, const 
     auto ratio = phase_ratios(in, volumes, options);
     Rings rings = rings_of(in, ratio);
     double total_ratio = 0, minimum_cycle = 0;
-    std::map<int, double> barrier_min, barrier_ratio;
+    std::map<int, double> barrier_min, barrier_ratio, barrier_clearance;
     for (const auto& [b, by_ring] : rings) {
-        for (const auto& [r, ring] : by_ring) {
-            barrier_min[b] = std::max(barrier_min[b], ring.minimum);
-            barrier_ratio[b] = std::max(barrier_ratio[b], ring.ratio);
-        }
+        for (const auto& [r, ring] : by_ring) barrier_min[b] = std::max(barrier_min[b], ring.minimum);
+        barrier_ratio[b] = critical_ring(by_ring).ratio;
+        barrier_clearance[b] = critical_ring(by_ring).clearance;
         minimum_cycle += barrier_min[b];
         total_ratio += barrier_ratio[b];
     }
@@ -110,19 +150,31 @@ Intersection resplit(const Intersection& in, const GroupVolumes& volumes, const 
                         "; the plan's splits are kept");
         return in;
     }
+    // The barriers' green (each less its critical ring's clearances) by their critical rings'
+    // ratios, then each ring's green by its phases' ratios.
+    std::vector<double> barrier_ratios, barrier_floors;
+    double barrier_green = in.plan.cycle;
+    for (const auto& [b, by_ring] : rings) {
+        barrier_ratios.push_back(barrier_ratio[b]);
+        barrier_floors.push_back(barrier_min[b] - barrier_clearance[b]);
+        barrier_green -= barrier_clearance[b];
+    }
+    std::vector<double> barrier_greens = share_by_ratio(barrier_green, barrier_ratios, barrier_floors);
     Intersection out = in;
     std::string changes;
+    std::size_t barrier_index = 0;
     for (const auto& [b, by_ring] : rings) {
-        double barrier = barrier_min[b] + spare * barrier_ratio[b] / total_ratio;
+        double barrier = barrier_greens[barrier_index++] + barrier_clearance[b];
         for (const auto& [r, ring] : by_ring) {
-            double extra = barrier - ring.minimum;  // this ring's green beyond the minimum greens
-            for (int p : ring.phases) {
-                const PhaseTiming& t = in.phases.at(p);
-                double share = ring.ratio > 0 ? ratio[p] / ring.ratio : 1.0 / static_cast<double>(ring.phases.size());
-                double green = t.min_green + extra * share;
-                out.phases.at(p).max_green = green;
+            std::vector<double> ratios, floors;
+            for (int p : ring.phases) ratios.push_back(ratio[p]), floors.push_back(in.phases.at(p).min_green);
+            std::vector<double> greens = share_by_ratio(barrier - ring.clearance, ratios, floors);
+            for (std::size_t i = 0; i < ring.phases.size(); ++i) {
+                int p = ring.phases[i];
+                out.phases.at(p).max_green = greens[i];
                 changes += (changes.empty() ? "" : ", ") + std::string("D") + std::to_string(p) + " " +
-                           report::csv_number(t.max_green, 1) + " -> " + report::csv_number(green, 1) + " s";
+                           report::csv_number(in.phases.at(p).max_green, 1) + " -> " +
+                           report::csv_number(greens[i], 1) + " s";
             }
         }
     }

@@ -11,11 +11,12 @@
 // Flow ratios: each lane group's counted flow (veh/h, U-turns with the left) over its lanes
 // times `saturation_per_lane`; a turn without lanes of its own joins the through group it
 // shares (Lanes, Shared). A phase's ratio is the largest of the groups it serves, protected or
-// permitted. Each barrier gets its minimum (per ring, the minimum greens plus
-// the clearances; the larger ring counts) plus a share of the rest of the cycle in proportion
-// to its critical ring's summed ratios; inside the barrier each ring's phases get their
-// minimum green plus a share of the ring's remaining green in proportion to their ratios. The
-// result is written as MaxGreen, from which the programs are built (programs.hpp).
+// permitted. The split is Webster's, g = (C - L) y / Y, which runs every critical phase at the
+// same degree of saturation: the cycle less the critical rings' clearances is shared by the
+// barriers in proportion to their critical rings' summed ratios, and each ring's green by its
+// phases' ratios; a phase whose share is below its minimum green keeps the minimum and the
+// others share the rest (a barrier likewise keeps its rings' minimums). The result is written
+// as MaxGreen, from which the programs are built (programs.hpp).
 #include "signals/utdf.hpp"
 
 #include <map>
