@@ -66,11 +66,29 @@ bool inner_loop(Eigen::VectorXd& x, std::vector<char>& passive, SolvePassive&& s
     return moved;
 }
 
+// A feasible start from a guessed passive set: solve on it and drop every variable the
+// solution does not keep positive, until it keeps them all (each round drops at least one).
+template <class SolvePassive>
+void warm_start(Eigen::VectorXd& x, std::vector<char>& passive, SolvePassive&& solve_passive) {
+    for (;;) {
+        std::vector<Eigen::Index> p = passive_indices(passive);
+        if (p.empty()) return;
+        Eigen::VectorXd z = solve_passive(p);
+        bool kept_all = true;
+        for (size_t k = 0; k < p.size(); ++k)
+            if (z(static_cast<Eigen::Index>(k)) <= 1e-12) passive[static_cast<size_t>(p[k])] = 0, kept_all = false;
+        if (kept_all) {
+            for (size_t k = 0; k < p.size(); ++k) x(p[k]) = z(static_cast<Eigen::Index>(k));
+            return;
+        }
+    }
+}
+
 // Lawson-Hanson's outer loop on the row-scaled problem: `as` (dense or sparse), `bs`; each
 // passive-set system (As_P' As_P + ridge) z = As_P' bs - penalty/2 is solved by `solve_passive`.
 template <class Matrix, class SolvePassive>
 NnlsResult active_set(const Matrix& as, const Eigen::VectorXd& bs, const Eigen::VectorXd& atb, double penalty,
-                      const NnlsOptions& options, SolvePassive&& solve_passive) {
+                      const NnlsOptions& options, const std::vector<char>& start, SolvePassive&& solve_passive) {
     const Eigen::Index n = as.cols();
     NnlsResult result;
     result.x = Eigen::VectorXd::Zero(n);
@@ -80,7 +98,11 @@ NnlsResult active_set(const Matrix& as, const Eigen::VectorXd& bs, const Eigen::
     std::vector<char> passive(n, 0);
     std::vector<char> blocked(n, 0);  // just added and immediately dropped: skip until x moves
     Eigen::VectorXd& x = result.x;
-    Eigen::VectorXd residual = bs;  // bs - as x
+    if (static_cast<Eigen::Index>(start.size()) == n) {
+        passive = start;
+        warm_start(x, passive, solve_passive);
+    }
+    Eigen::VectorXd residual = bs - as * x;
     for (result.iterations = 0; result.iterations < max_iterations; ++result.iterations) {
         // Dual: minus half the gradient of the objective.
         Eigen::VectorXd dual = as.transpose() * residual;
@@ -109,7 +131,7 @@ Eigen::VectorXd passive_rhs(const Eigen::VectorXd& atb, const std::vector<Eigen:
 // Up to kDenseColumns routes (every field corridor so far: Chattanooga has 732 candidates): dense
 // matrices, As' As formed once, each passive system taken from its rows and columns.
 NnlsResult nnls_dense(const Eigen::MatrixXd& a, const Eigen::VectorXd& sw, const Eigen::VectorXd& bs, double penalty,
-                      const NnlsOptions& options) {
+                      const NnlsOptions& options, const std::vector<char>& start) {
     const Eigen::MatrixXd as = sw.asDiagonal() * a;
     const Eigen::VectorXd atb = as.transpose() * bs;
     const Eigen::MatrixXd gram_all = as.transpose() * as;
@@ -123,44 +145,47 @@ NnlsResult nnls_dense(const Eigen::MatrixXd& a, const Eigen::VectorXd& sw, const
         gram.diagonal().array() += options.ridge * scale;
         return Eigen::VectorXd(gram.ldlt().solve(passive_rhs(atb, p, 0.5 * penalty)));
     };
-    return active_set(as, bs, atb, penalty, options, solve_passive);
+    return active_set(as, bs, atb, penalty, options, start, solve_passive);
 }
 
 // More routes (a long corridor, a grid): the incidence is sparse (a route makes a few movements),
-// and so are As' As and its passive systems; the dense As' As grew as routes^2 x movements (a
-// 48-signal corridor with a day of counts: 166 of its 169 s).
+// and so are the passive systems As_P' As_P. They are formed from the passive columns alone: the
+// dense As' As grew as routes^2 x movements (a 48-signal corridor with a day of counts: 166 of
+// its 169 s), and even the sparse one, formed for every interval, cost more than the few
+// passive-set solves a warm start leaves.
 NnlsResult nnls_sparse(const Eigen::MatrixXd& a, const Eigen::VectorXd& sw, const Eigen::VectorXd& bs, double penalty,
-                       const NnlsOptions& options) {
+                       const NnlsOptions& options, const std::vector<char>& start) {
     const Eigen::SparseMatrix<double> as = (sw.asDiagonal() * a).sparseView();
     const Eigen::VectorXd atb = as.transpose() * bs;
-    const Eigen::SparseMatrix<double> gram_all = Eigen::SparseMatrix<double>(as.transpose()) * as;
-    std::vector<Eigen::Index> position(static_cast<size_t>(as.cols()), -1);  // of a variable in P
     auto solve_passive = [&](const std::vector<Eigen::Index>& p) {
         const auto np = static_cast<Eigen::Index>(p.size());
-        for (Eigen::Index k = 0; k < np; ++k) position[static_cast<size_t>(p[static_cast<size_t>(k)])] = k;
-        std::vector<Eigen::Triplet<double>> entries;
+        Eigen::SparseMatrix<double> columns(as.rows(), np);
+        Eigen::Index nonzeros = 0;
+        for (Eigen::Index j : p) nonzeros += as.col(j).nonZeros();
+        columns.reserve(nonzeros);
+        for (Eigen::Index c = 0; c < np; ++c) {
+            columns.startVec(c);
+            for (Eigen::SparseMatrix<double>::InnerIterator it(as, p[static_cast<size_t>(c)]); it; ++it)
+                columns.insertBack(it.row(), c) = it.value();
+        }
+        columns.finalize();
+        Eigen::SparseMatrix<double> gram = Eigen::SparseMatrix<double>(columns.transpose()) * columns;
         double trace = 0;
-        for (Eigen::Index c = 0; c < np; ++c)
-            for (Eigen::SparseMatrix<double>::InnerIterator it(gram_all, p[static_cast<size_t>(c)]); it; ++it)
-                if (Eigen::Index r = position[static_cast<size_t>(it.row())]; r >= 0) {
-                    entries.emplace_back(r, c, it.value());
-                    if (r == c) trace += it.value();
-                }
-        for (Eigen::Index k = 0; k < np; ++k) position[static_cast<size_t>(p[static_cast<size_t>(k)])] = -1;
+        for (Eigen::Index k = 0; k < np; ++k) trace += gram.coeff(k, k);
         double scale = np > 0 ? std::max(trace / static_cast<double>(np), 1e-300) : 1.0;
-        for (Eigen::Index k = 0; k < np; ++k) entries.emplace_back(k, k, options.ridge * scale);
-        Eigen::SparseMatrix<double> gram(np, np);
-        gram.setFromTriplets(entries.begin(), entries.end());
+        Eigen::SparseMatrix<double> ridge(np, np);
+        ridge.setIdentity();
+        gram += ridge * (options.ridge * scale);
         Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(gram);
         return Eigen::VectorXd(factor.solve(passive_rhs(atb, p, 0.5 * penalty)));
     };
-    return active_set(as, bs, atb, penalty, options, solve_passive);
+    return active_set(as, bs, atb, penalty, options, start, solve_passive);
 }
 
 }  // namespace
 
 NnlsResult nnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& w, double penalty,
-                const NnlsOptions& options) {
+                const NnlsOptions& options, const std::vector<char>& start) {
     if (a.cols() == 0) {
         NnlsResult empty;
         empty.converged = true;
@@ -169,8 +194,8 @@ NnlsResult nnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen:
     // Scale rows by sqrt(w) so the weighted problem is an ordinary one.
     Eigen::VectorXd sw = w.cwiseMax(0).cwiseSqrt();
     Eigen::VectorXd bs = sw.cwiseProduct(b);
-    return a.cols() <= kDenseColumns ? nnls_dense(a, sw, bs, penalty, options)
-                                     : nnls_sparse(a, sw, bs, penalty, options);
+    return a.cols() <= kDenseColumns ? nnls_dense(a, sw, bs, penalty, options, start)
+                                     : nnls_sparse(a, sw, bs, penalty, options, start);
 }
 
 Eigen::MatrixXd geh_weights(const Eigen::MatrixXd& targets) {
@@ -255,15 +280,28 @@ FitSolution solve(const FitProblem& p, const Eigen::MatrixXd& targets, const Eig
     const auto n_iv = static_cast<Eigen::Index>(p.intervals.size());
     FitSolution s;
     s.flows = Eigen::MatrixXd::Zero(n_routes, n_iv);
-    // Only routes that make at least one movement can be fitted; the others stay at zero.
+    // Only routes that make at least one movement can be fitted; the others stay at zero. Each
+    // route's movements (its incidence column's nonzeros) are listed once: the matrices below
+    // are rows x routes, but a route makes a few movements.
     std::vector<Eigen::Index> used;
-    for (Eigen::Index r = 0; r < n_routes; ++r)
-        if (p.incidence.col(r).any()) used.push_back(r);
+    std::vector<std::vector<Eigen::Index>> rows_of;  // per used route
+    for (Eigen::Index r = 0; r < n_routes; ++r) {
+        std::vector<Eigen::Index> rows;
+        for (Eigen::Index i = 0; i < n_rows; ++i)
+            if (p.incidence(i, r) != 0) rows.push_back(i);
+        if (rows.empty()) continue;
+        used.push_back(r);
+        rows_of.push_back(std::move(rows));
+    }
     Eigen::MatrixXd carry = Eigen::MatrixXd::Zero(n_rows, n_iv);  // arrivals from earlier intervals
+    // The routes in use in one interval start the next one's search (consecutive intervals
+    // differ little): far fewer passive-set solves on a long corridor.
+    std::vector<char> in_use;
+    if (options.warm_start) in_use.assign(used.size(), 0);
     for (Eigen::Index k = 0; k < n_iv; ++k) {
-        Eigen::MatrixXd a(n_rows, static_cast<Eigen::Index>(used.size()));
+        Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n_rows, static_cast<Eigen::Index>(used.size()));
         for (size_t c = 0; c < used.size(); ++c)
-            for (Eigen::Index i = 0; i < n_rows; ++i)
+            for (Eigen::Index i : rows_of[c])
                 a(i, static_cast<Eigen::Index>(c)) =
                     p.incidence(i, used[c]) *
                     overlap_share(p.intervals, static_cast<size_t>(k), static_cast<size_t>(k), delay_of(p, i, used[c]));
@@ -273,20 +311,21 @@ FitSolution solve(const FitProblem& p, const Eigen::MatrixXd& targets, const Eig
             b(i) = counted ? targets(i, k) - carry(i, k) : 0.0;
             w(i) = counted ? weights(i, k) : 0.0;
         }
-        auto r = nnls(a, b, w, options.penalty, options.nnls);
+        auto r = nnls(a, b, w, options.penalty, options.nnls, in_use);
         s.iterations += r.iterations;
         s.converged = s.converged && r.converged;
-        for (size_t c = 0; c < used.size(); ++c) s.flows(used[c], k) = r.x(static_cast<Eigen::Index>(c));
+        for (size_t c = 0; c < used.size(); ++c) {
+            s.flows(used[c], k) = r.x(static_cast<Eigen::Index>(c));
+            if (options.warm_start) in_use[c] = r.x(static_cast<Eigen::Index>(c)) > 0;
+        }
         if (p.delay.size() != 0)
             for (size_t c = 0; c < used.size(); ++c) {
                 double x = r.x(static_cast<Eigen::Index>(c));
                 if (x == 0) continue;
-                for (Eigen::Index i = 0; i < n_rows; ++i) {
-                    if (p.incidence(i, used[c]) == 0) continue;
+                for (Eigen::Index i : rows_of[c])
                     for (Eigen::Index j = k + 1; j < n_iv; ++j)
                         carry(i, j) += x * overlap_share(p.intervals, static_cast<size_t>(k), static_cast<size_t>(j),
                                                          delay_of(p, i, used[c]));
-                }
             }
     }
     s.fitted = movement_flows(p, s.flows);

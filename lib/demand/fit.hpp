@@ -34,8 +34,11 @@ struct NnlsResult {
 //     minimise  sum_i w_i (A x - b)_i^2 + penalty * sum_j x_j   subject to x >= 0.
 // Since x >= 0, sum_j x_j is the L1 norm, so the problem stays a convex QP and the
 // Karush-Kuhn-Tucker test of Lawson-Hanson applies with the gradient shifted by penalty / 2.
+// `start` (a guess at which variables are positive, e.g. the previous count interval's routes
+// in use; size a.cols(), or empty) starts the passive set there instead of empty: the answer
+// passes the same optimality test, in a few iterations instead of one per positive variable.
 NnlsResult nnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& w, double penalty,
-                const NnlsOptions& options = {});
+                const NnlsOptions& options = {}, const std::vector<char>& start = {});
 
 struct FitProblem {
     std::vector<Route> routes;
@@ -53,6 +56,8 @@ struct FitOptions {
     // 0.05% (far below one vehicle at any count level).
     double penalty = 1e-3;
     NnlsOptions nnls;
+    // Start each interval's search from the routes the interval before used (nnls' `start`).
+    bool warm_start = true;
 };
 
 struct FitSolution {

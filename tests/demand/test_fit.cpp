@@ -126,6 +126,42 @@ TEST(Nnls, ALongCorridorsProblemMeetsTheOptimalityConditions) {
     EXPECT_GT(positive, 100);
 }
 
+// The next interval of the same corridor (the counts moved a little): started from the first
+// interval's positive variables, the search reaches the same optimum in far fewer iterations,
+// and a start with wrong guesses (every other variable, half of them zero at the optimum) still
+// ends at it.
+TEST(Nnls, AWarmStartReachesTheSameOptimumInFewerIterations) {
+    std::mt19937 rng(11);
+    const int rows = 240, cols = 1200;  // above the dense limit: the sparse path
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, cols);
+    std::uniform_int_distribution<int> first(0, rows - 6), span(2, 6);
+    for (int c = 0; c < cols; ++c) {
+        int from = first(rng), length = span(rng);
+        for (int r = from; r < from + length; ++r) a(r, c) = 1;
+    }
+    Eigen::VectorXd truth = Eigen::VectorXd::Zero(cols);
+    std::uniform_real_distribution<double> flow(0, 40), noise(-5, 5);
+    for (int c = 0; c < cols; c += 3) truth(c) = flow(rng);
+    Eigen::VectorXd b1 = a * truth, w = Eigen::VectorXd::Ones(rows);
+    Eigen::VectorXd b2 = b1;
+    for (int r = 0; r < rows; ++r) b2(r) = std::max(0.0, b2(r) + noise(rng));
+    const double penalty = 0.1;
+    auto first_interval = nnls(a, b1, w, penalty);
+    ASSERT_TRUE(first_interval.converged);
+    std::vector<char> in_use(cols), every_other(cols);
+    for (int c = 0; c < cols; ++c) in_use[c] = first_interval.x(c) > 0, every_other[c] = c % 2 == 0;
+    auto cold = nnls(a, b2, w, penalty);
+    auto warm = nnls(a, b2, w, penalty, {}, in_use);
+    auto guessed = nnls(a, b2, w, penalty, {}, every_other);
+    ASSERT_TRUE(cold.converged && warm.converged && guessed.converged);
+    double best = objective(a, b2, w, penalty, cold.x);
+    EXPECT_NEAR(objective(a, b2, w, penalty, warm.x), best, 1e-6 * best);
+    EXPECT_NEAR(objective(a, b2, w, penalty, guessed.x), best, 1e-6 * best);
+    EXPECT_GE(warm.x.minCoeff(), 0);
+    EXPECT_GE(guessed.x.minCoeff(), 0);
+    EXPECT_LT(warm.iterations * 4, cold.iterations) << warm.iterations << " against " << cold.iterations;
+}
+
 TEST(Nnls, PenaltyPrefersOneLongTripOverTwoShortOnes) {
     // Columns: a long route making movements 1 and 2, and two short routes making one each.
     // Without the price per vehicle all splits fit exactly; with it the long route wins.
