@@ -4,6 +4,7 @@
 #include "core/output.hpp"
 #include "core/process.hpp"
 #include "core/progress.hpp"
+#include "core/text.hpp"
 #include "eval/command_line.hpp"
 #include "eval/results.hpp"
 #include "eval/runner.hpp"
@@ -44,6 +45,7 @@ std::string meta_json(const EvalConfig& c) {
            {"demand_scale", c.demand_scale},
            {"notl", lights_off_name(c.notl)},
            {"sumo_version", sumo::version()}};
+    j["inputs"] = input_hashes(c);
     j["blackout_at"] = c.blackout_at ? json(*c.blackout_at) : json(nullptr);
     j["rv_drop"] = c.rv_drop ? json{{"from", c.rv_drop->from}, {"to", c.rv_drop->to}, {"at_step", c.rv_drop->at_step}}
                              : json(nullptr);
@@ -164,6 +166,19 @@ std::vector<fs::path> run_sweep(const EvalConfig& c, const std::vector<CaseSpec>
 }
 
 }  // namespace
+
+std::map<std::string, std::string> input_hashes(const EvalConfig& c) {
+    std::map<std::string, std::string> hashes;
+    for (const auto& path : input_paths(c)) {
+        if (!fs::is_directory(path)) {
+            if (fs::is_regular_file(path)) hashes[path.string()] = sha256_file(path.string());
+            continue;
+        }
+        for (const char* name : {"manifest.json", "mix.json"})
+            if (fs::is_regular_file(path / name)) hashes[(path / name).string()] = sha256_file((path / name).string());
+    }
+    return hashes;
+}
 
 std::string describe_run(const RunInfo& r) {
     char buffer[512];

@@ -24,8 +24,9 @@ fs::path jobs_dir(const Cell& cell) {
     return cell.config.out.string() + ".jobs";
 }
 
-// A finished cell: its summary.json exists and was written for the same runs (a merged one
-// from --emit-jobs is taken as it is: its runs were checked when it was merged).
+// A finished cell: its summary.json exists and was written for the same runs of the same pack
+// and policies (input_hashes: a pack rebuilt since, or a retrained policy, runs again; a
+// merged one from --emit-jobs is taken as it is: its runs were checked when it was merged).
 bool cell_done(const Cell& cell) {
     fs::path summary = cell.config.out / "summary.json";
     if (!fs::exists(summary)) return false;
@@ -36,7 +37,8 @@ bool cell_done(const Cell& cell) {
     const auto& e = cell.config;
     return c.value("policies", std::vector<std::string>{}) == e.policies &&
            c.value("rv_rates", std::vector<double>{}) == e.rv_rates && c.value("steps", 0) == e.steps &&
-           c.value("warmup", -1) == e.warmup && c.value("seeds", 0) == e.seeds;
+           c.value("warmup", -1) == e.warmup && c.value("seeds", 0) == e.seeds &&
+           c.value("inputs", std::map<std::string, std::string>{}) == eval::input_hashes(e);
 }
 
 // The cluster's case outputs of a cell, when every one has finished.

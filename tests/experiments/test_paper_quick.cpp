@@ -8,6 +8,7 @@
 #include "support/fixtures.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <map>
 
@@ -38,8 +39,13 @@ double number(const std::map<std::string, std::string>& row, const std::string& 
 
 TEST(PaperQuick, WritesEveryTableAndPlotWithTheirFigures) {
     auto dir = test::scratch_dir("paper-quick");
+    // A copy of the pack with a mix.json, so that a rebuilt pack can be told from this one.
+    const auto pack = dir / "cross";
+    std::filesystem::copy(test::source_dir() / "tests" / "eval" / "packs" / "cross", pack,
+                          std::filesystem::copy_options::recursive);
+    write_file_atomic(pack / "mix.json", "{\"seed\": 42}\n");
     experiments::PaperConfig c;
-    c.packs = {test::source_dir() / "tests" / "eval" / "packs" / "cross"};
+    c.packs = {pack};
     c.out = dir / "paper";
     c.runs = dir / "runs";
     c.quick = true;
@@ -88,6 +94,18 @@ TEST(PaperQuick, WritesEveryTableAndPlotWithTheirFigures) {
 
     // A second run keeps every finished cell and writes the same report.
     auto table = read_file(c.out / "table3.csv");
+    const auto cell = c.runs / "cross" / "table3-x0.5" / "summary.json";
+    ASSERT_TRUE(std::filesystem::exists(cell));
+    const auto written = std::filesystem::last_write_time(cell);
+    auto inputs = nlohmann::json::parse(read_file(cell))["config"]["inputs"];
+    EXPECT_EQ(inputs.value((pack / "mix.json").string(), ""), sha256_file((pack / "mix.json").string()));
     experiments::run(c);
     EXPECT_EQ(read_file(c.out / "table3.csv"), table);
+    EXPECT_EQ(std::filesystem::last_write_time(cell), written);
+
+    // The pack rebuilt (its mix.json rewritten): its cells run again, for the pack as it is.
+    write_file_atomic(pack / "mix.json", "{\"seed\": 43}\n");
+    experiments::run(c);
+    inputs = nlohmann::json::parse(read_file(cell))["config"]["inputs"];
+    EXPECT_EQ(inputs.value((pack / "mix.json").string(), ""), sha256_file((pack / "mix.json").string()));
 }
