@@ -44,6 +44,17 @@ Eigen::VectorXd brute_force(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, 
     return best;
 }
 
+// A corridor's incidence: each route makes 2-6 consecutive movements from a random first one.
+Eigen::MatrixXd random_corridor(std::mt19937& rng, int rows, int cols) {
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, cols);
+    std::uniform_int_distribution<int> first(0, rows - 6), span(2, 6);
+    for (int c = 0; c < cols; ++c) {
+        int from = first(rng), length = span(rng);
+        for (int r = from; r < from + length; ++r) a(r, c) = 1;
+    }
+    return a;
+}
+
 }  // namespace
 
 TEST(Nnls, ReturnsTheExactSolutionWhenItIsNonNegative) {
@@ -96,12 +107,7 @@ TEST(Nnls, MatchesExhaustiveSearchOnRandomProblems) {
 TEST(Nnls, ALongCorridorsProblemMeetsTheOptimalityConditions) {
     std::mt19937 rng(7);
     const int rows = 240, cols = 1200;
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, cols);
-    std::uniform_int_distribution<int> first(0, rows - 6), span(2, 6);
-    for (int c = 0; c < cols; ++c) {
-        int from = first(rng), length = span(rng);
-        for (int r = from; r < from + length; ++r) a(r, c) = 1;
-    }
+    Eigen::MatrixXd a = random_corridor(rng, rows, cols);
     Eigen::VectorXd truth = Eigen::VectorXd::Zero(cols);
     std::uniform_real_distribution<double> flow(0, 40);
     for (int c = 0; c < cols; c += 2) truth(c) = flow(rng);
@@ -133,12 +139,7 @@ TEST(Nnls, ALongCorridorsProblemMeetsTheOptimalityConditions) {
 TEST(Nnls, AWarmStartReachesTheSameOptimumInFewerIterations) {
     std::mt19937 rng(11);
     const int rows = 240, cols = 1200;  // above the dense limit: the sparse path
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, cols);
-    std::uniform_int_distribution<int> first(0, rows - 6), span(2, 6);
-    for (int c = 0; c < cols; ++c) {
-        int from = first(rng), length = span(rng);
-        for (int r = from; r < from + length; ++r) a(r, c) = 1;
-    }
+    Eigen::MatrixXd a = random_corridor(rng, rows, cols);
     Eigen::VectorXd truth = Eigen::VectorXd::Zero(cols);
     std::uniform_real_distribution<double> flow(0, 40), noise(-5, 5);
     for (int c = 0; c < cols; c += 3) truth(c) = flow(rng);
