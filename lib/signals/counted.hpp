@@ -18,8 +18,8 @@
 //   resplit.hpp critical_path), L the lost time (yellow + all-red of the critical phases: HCM
 //   6th ed. ch. 19, start-up lost time 2 s and extension of effective green 2 s cancel), clamped
 //   to [min_cycle, max_cycle]; Y >= max_flow_ratio gives max_cycle (over capacity).
-// - Greens: each phase its minimum green plus a share of the rest of the cycle in proportion to
-//   its flow ratio (resplit), then MaxGreen = that green times max_green_factor (the actuated
+// - Greens: Webster's split, the cycle's green in proportion to the flow ratios, no phase below
+//   its minimum green (resplit), then MaxGreen = that green times max_green_factor (the actuated
 //   controller gaps out earlier; the nominal cycle is the sum at MaxGreen).
 // - Clearances from the approach speed (ITE, Traffic Engineering Handbook): yellow
 //   y = t + v / (2 a) (t = 1 s, a = 3.05 m/s^2, level grade), all-red r = (W + l) / v (W the
