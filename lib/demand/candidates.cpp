@@ -3,10 +3,10 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/text.hpp"
-#include "core/xml.hpp"
 #include "demand/graph.hpp"
 #include "demand/site_index.hpp"
 #include "sumo/tools.hpp"
+#include "sumo/xml.hpp"
 
 #include <pugixml.hpp>
 
@@ -16,7 +16,6 @@
 #include <map>
 #include <queue>
 #include <set>
-#include <sstream>
 #include <unordered_map>
 
 namespace crossroads::demand {
@@ -285,16 +284,17 @@ std::vector<Route> confirm_with_duarouter(const net::Network& net, const std::ve
     fs::create_directories(work_dir);
     fs::path trips = work_dir / "candidates.trips.xml";
     fs::path out = work_dir / "candidates.rou.xml";
-    std::ostringstream xml;
-    xml << "<routes>\n";
+    pugi::xml_document xml;
+    pugi::xml_node root = xml.append_child("routes");
     for (const auto& r : routes) {
-        xml << "    <trip id=\"" << xml_escape(r.id) << "\" depart=\"0\" from=\"" << xml_escape(r.edges.front())
-            << "\" to=\"" << xml_escape(r.edges.back()) << "\"";
-        if (r.edges.size() > 2) xml << " via=\"" << xml_escape(join(r.edges, 1, r.edges.size() - 1)) << "\"";
-        xml << "/>\n";
+        pugi::xml_node trip = root.append_child("trip");
+        trip.append_attribute("id") = r.id.c_str();
+        trip.append_attribute("depart") = "0";
+        trip.append_attribute("from") = r.edges.front().c_str();
+        trip.append_attribute("to") = r.edges.back().c_str();
+        if (r.edges.size() > 2) trip.append_attribute("via") = join(r.edges, 1, r.edges.size() - 1).c_str();
     }
-    xml << "</routes>\n";
-    write_file_atomic(trips, xml.str());
+    sumo::write_xml(xml, trips);
     auto run =
         sumo::run_tool("duarouter", {"-n", net.path().string(), "--route-files", trips.string(), "-o", out.string(),
                                      "--write-trips", "false", "--ignore-errors", "true", "--no-step-log", "true",

@@ -5,9 +5,9 @@
 #include "core/progress.hpp"
 #include "core/scenario.hpp"
 #include "core/text.hpp"
-#include "core/xml.hpp"
 #include "demand/graph.hpp"
 #include "sumo/tools.hpp"
+#include "sumo/xml.hpp"
 
 #include <pugixml.hpp>
 
@@ -15,7 +15,6 @@
 #include <iostream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <unordered_map>
 
 namespace crossroads::demand {
@@ -105,12 +104,18 @@ std::string fmt(double v) {
 
 // jtrrouter's turn ratios (edgeRelations), per interval: from the counts at every counted site,
 // straight on along the main road and the side-street chains elsewhere.
-std::string jtr_turns_xml(const net::Network& net, const CandidateSet& cand, const Targets& targets) {
+void jtr_turns_xml(const net::Network& net, const CandidateSet& cand, const Targets& targets, pugi::xml_document& doc) {
     EdgeGraph graph(net);
     const auto& corridor = cand.corridor;
     const auto n_iv = static_cast<Eigen::Index>(targets.intervals.size());
-    std::ostringstream turns;
-    turns << "<edgeRelations>\n";
+    pugi::xml_node root = doc.append_child("edgeRelations");
+    auto relation = [](pugi::xml_node interval, const std::string& from, const std::string& to,
+                       const std::string& probability) {
+        pugi::xml_node r = interval.append_child("edgeRelation");
+        r.append_attribute("from") = from.c_str();
+        r.append_attribute("to") = to.c_str();
+        r.append_attribute("probability") = probability.c_str();
+    };
     for (Eigen::Index k = 0; k < n_iv; ++k) {
         std::map<std::pair<std::string, std::string>, double> rel, period;
         for (const auto& p : cand.movement_paths) {
@@ -125,16 +130,16 @@ std::string jtr_turns_xml(const net::Network& net, const CandidateSet& cand, con
         std::map<std::string, double> from_total;
         for (const auto& [key, c] : rel) from_total[key.first] += c;
         const auto& iv = targets.intervals[static_cast<size_t>(k)];
-        turns << "    <interval begin=\"" << fmt(iv.begin) << "\" end=\"" << fmt(iv.end) << "\">\n";
+        pugi::xml_node interval = root.append_child("interval");
+        interval.append_attribute("begin") = fmt(iv.begin).c_str();
+        interval.append_attribute("end") = fmt(iv.end).c_str();
         std::set<std::string> decided;
         for (const auto& [key, c] : rel) {
             // An approach nobody used in this interval still passes on what arrives from
             // upstream, by the period's ratios.
             double p = from_total[key.first] > 0 ? c : period[key];
             decided.insert(key.first);
-            if (p > 0)
-                turns << "        <edgeRelation from=\"" << xml_escape(key.first) << "\" to=\""
-                      << xml_escape(key.second) << "\" probability=\"" << fmt(p) << "\"/>\n";
+            if (p > 0) relation(interval, key.first, key.second, fmt(p));
         }
         for (const auto& id : corridor.edges) {
             if (decided.count(id)) continue;
@@ -147,23 +152,17 @@ std::string jtr_turns_xml(const net::Network& net, const CandidateSet& cand, con
                 if (main && !(corridor.main_road.count(graph.id(n)) && graph.dir(*x, n) == 's')) continue;
                 next = n;
             }
-            if (next)
-                turns << "        <edgeRelation from=\"" << xml_escape(id) << "\" to=\"" << xml_escape(graph.id(*next))
-                      << "\" probability=\"1\"/>\n";
+            if (next) relation(interval, id, graph.id(*next), "1");
         }
-        turns << "    </interval>\n";
     }
-    turns << "</edgeRelations>\n";
-    return turns.str();
 }
 
 // jtrrouter's flows: at each counted entry of the corridor, per interval, the vehicles its
-// movements count. `flow_count` gets their number.
-std::string jtr_flows_xml(const movements::MovementTable& table, const Corridor& corridor, const Targets& targets,
-                          size_t& flow_count) {
-    std::ostringstream flows;
-    flows << "<routes>\n";
-    flow_count = 0;
+// movements count. Returns their number.
+size_t jtr_flows_xml(const movements::MovementTable& table, const Corridor& corridor, const Targets& targets,
+                     pugi::xml_document& doc) {
+    pugi::xml_node root = doc.append_child("routes");
+    size_t flow_count = 0;
     for (size_t k = 0; k < targets.intervals.size(); ++k) {
         const auto& iv = targets.intervals[k];
         for (const auto& ep : corridor.endpoints) {
@@ -174,12 +173,15 @@ std::string jtr_flows_xml(const movements::MovementTable& table, const Corridor&
                     volume += value(targets.counts, i, static_cast<Eigen::Index>(k));
             long n = std::lround(volume);
             if (n <= 0) continue;
-            flows << "    <flow id=\"f" << flow_count++ << "\" from=\"" << xml_escape(ep.edge) << "\" begin=\""
-                  << fmt(iv.begin) << "\" end=\"" << fmt(iv.end) << "\" number=\"" << n << "\"/>\n";
+            pugi::xml_node flow = root.append_child("flow");
+            flow.append_attribute("id") = ("f" + std::to_string(flow_count++)).c_str();
+            flow.append_attribute("from") = ep.edge.c_str();
+            flow.append_attribute("begin") = fmt(iv.begin).c_str();
+            flow.append_attribute("end") = fmt(iv.end).c_str();
+            flow.append_attribute("number") = std::to_string(n).c_str();
         }
     }
-    flows << "</routes>\n";
-    return flows.str();
+    return flow_count;
 }
 
 // jtrrouter's vehicles as distinct routes and vehicles per route and interval.
@@ -222,15 +224,15 @@ std::pair<std::vector<Route>, Eigen::MatrixXi> run_jtr(const net::Network& net, 
                                                        const CandidateSet& cand, const Targets& targets,
                                                        const DemandOptions& options, const fs::path& work_dir) {
     const auto& corridor = cand.corridor;
-    size_t flow_count = 0;
-    const std::string turns = jtr_turns_xml(net, cand, targets);
-    const std::string flows = jtr_flows_xml(table, corridor, targets, flow_count);
+    pugi::xml_document turns, flows;
+    jtr_turns_xml(net, cand, targets, turns);
+    const size_t flow_count = jtr_flows_xml(table, corridor, targets, flows);
     std::vector<std::string> sinks;
     for (const auto& ep : corridor.endpoints)
         if (!ep.entry) sinks.push_back(ep.edge);
     fs::create_directories(work_dir);
-    write_file_atomic(work_dir / "jtr.turns.xml", turns);
-    write_file_atomic(work_dir / "jtr.flows.xml", flows);
+    sumo::write_xml(turns, work_dir / "jtr.turns.xml");
+    sumo::write_xml(flows, work_dir / "jtr.flows.xml");
     fs::path out = work_dir / "jtr.rou.xml";
     if (flow_count == 0) return {{}, Eigen::MatrixXi::Zero(0, static_cast<Eigen::Index>(targets.intervals.size()))};
     std::vector<std::string> args{"-n",

@@ -1,3 +1,3 @@
 crossroads_module(sumo
-  SOURCES tools.cpp config.cpp simulation.cpp
+  SOURCES tools.cpp config.cpp simulation.cpp xml.cpp
   DEPS crossroads_core pugixml::pugixml libsumo::sumocpp)

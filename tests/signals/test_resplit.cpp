@@ -61,7 +61,7 @@ TEST(Resplit, APhaseHeldAtItsMinimumLeavesTheRestToTheOthers) {
     const signals::Intersection& in = *timing.find("7");
     // WBL 9 veh/h (ratio 0.005) would get 74 / 0.505 x 0.005 = 0.7 s: it keeps its 4 s minimum,
     // and the rest of its ring's green goes to D2.
-    signals::GroupVolumes flows{{"EBL", 180}, {"EBT", 720}, {"WBL", 9},   {"WBT", 540},
+    signals::GroupVolumes flows{{"EBL", 180}, {"EBT", 720}, {"WBL", 9}, {"WBT", 540},
                                 {"NBL", 60},  {"NBT", 120}, {"SBT", 90}};
     std::vector<std::string> notes;
     auto out = signals::resplit(in, flows, {}, notes);

@@ -1,1 +1,1 @@
-crossroads_unit_test(sumo SOURCES test_sumo.cpp LIBS crossroads_sumo crossroads_test_support)
+crossroads_unit_test(sumo SOURCES test_sumo.cpp test_xml.cpp LIBS crossroads_sumo crossroads_test_support)
