@@ -101,7 +101,12 @@ std::vector<double> share_by_ratio(double total, const std::vector<double>& rati
     for (bool changed = true; changed;) {
         changed = false;
         double rest = total, rate_sum = 0;
-        for (std::size_t i = 0; i < n; ++i) (at_floor[i] ? rest -= floor[i] : rate_sum += ratio[i]);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (at_floor[i])
+                rest -= floor[i];
+            else
+                rate_sum += ratio[i];
+        }
         if (rate_sum <= 0) break;
         double rate = rest / rate_sum;  // seconds of green per unit of flow ratio
         for (std::size_t i = 0; i < n; ++i) {
