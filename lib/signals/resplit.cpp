@@ -139,14 +139,19 @@ Intersection resplit(const Intersection& in, const GroupVolumes& volumes, const 
     const std::string where = "INTID " + in.id + ": ";
     auto ratio = phase_ratios(in, volumes, options);
     Rings rings = rings_of(in, ratio);
+    // Per barrier, in order: its critical ring's ratio and clearance, and its green's floor (the
+    // larger ring minimum less that clearance).
+    std::vector<double> barrier_ratios, barrier_floors, barrier_clearances;
     double total_ratio = 0, minimum_cycle = 0;
-    std::map<int, double> barrier_min, barrier_ratio, barrier_clearance;
     for (const auto& [b, by_ring] : rings) {
-        for (const auto& [r, ring] : by_ring) barrier_min[b] = std::max(barrier_min[b], ring.minimum);
-        barrier_ratio[b] = critical_ring(by_ring).ratio;
-        barrier_clearance[b] = critical_ring(by_ring).clearance;
-        minimum_cycle += barrier_min[b];
-        total_ratio += barrier_ratio[b];
+        double minimum = 0;
+        for (const auto& [r, ring] : by_ring) minimum = std::max(minimum, ring.minimum);
+        const Ring& critical = critical_ring(by_ring);
+        barrier_ratios.push_back(critical.ratio);
+        barrier_clearances.push_back(critical.clearance);
+        barrier_floors.push_back(minimum - critical.clearance);
+        minimum_cycle += minimum;
+        total_ratio += critical.ratio;
     }
     double spare = in.plan.cycle - minimum_cycle;
     if (total_ratio <= 0 || spare <= 0) {
@@ -155,21 +160,17 @@ Intersection resplit(const Intersection& in, const GroupVolumes& volumes, const 
                         "; the plan's splits are kept");
         return in;
     }
-    // The barriers' green (each less its critical ring's clearances) by their critical rings'
-    // ratios, then each ring's green by its phases' ratios.
-    std::vector<double> barrier_ratios, barrier_floors;
+    // The barriers' green (the cycle less their critical rings' clearances) by their critical
+    // rings' ratios, then each ring's green by its phases' ratios.
     double barrier_green = in.plan.cycle;
-    for (const auto& [b, by_ring] : rings) {
-        barrier_ratios.push_back(barrier_ratio[b]);
-        barrier_floors.push_back(barrier_min[b] - barrier_clearance[b]);
-        barrier_green -= barrier_clearance[b];
-    }
+    for (double c : barrier_clearances) barrier_green -= c;
     std::vector<double> barrier_greens = share_by_ratio(barrier_green, barrier_ratios, barrier_floors);
     Intersection out = in;
     std::string changes;
     std::size_t barrier_index = 0;
     for (const auto& [b, by_ring] : rings) {
-        double barrier = barrier_greens[barrier_index++] + barrier_clearance[b];
+        double barrier = barrier_greens[barrier_index] + barrier_clearances[barrier_index];
+        ++barrier_index;
         for (const auto& [r, ring] : by_ring) {
             std::vector<double> ratios, floors;
             for (int p : ring.phases) ratios.push_back(ratio[p]), floors.push_back(in.phases.at(p).min_green);
