@@ -21,24 +21,62 @@ std::vector<Eigen::Index> passive_indices(const std::vector<char>& passive) {
     return p;
 }
 
-// The variable with the largest dual above `tol` that is neither passive nor blocked; -1: none.
-Eigen::Index entering_variable(const Eigen::VectorXd& dual, const std::vector<char>& passive,
-                               const std::vector<char>& blocked, double tol) {
-    Eigen::Index best = -1;
-    double best_value = tol;
+// The rows (movements) each column (route) has a nonzero in.
+using ColumnRows = std::vector<std::vector<Eigen::Index>>;
+
+ColumnRows column_rows(const Eigen::SparseMatrix<double>& a) {
+    ColumnRows rows(static_cast<size_t>(a.cols()));
+    for (Eigen::Index j = 0; j < a.outerSize(); ++j)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(a, j); it; ++it)
+            if (it.value() != 0) rows[static_cast<size_t>(j)].push_back(it.row());
+    return rows;
+}
+
+ColumnRows column_rows(const Eigen::MatrixXd& a) {
+    ColumnRows rows(static_cast<size_t>(a.cols()));
+    for (Eigen::Index j = 0; j < a.cols(); ++j)
+        for (Eigen::Index i = 0; i < a.rows(); ++i)
+            if (a(i, j) != 0) rows[static_cast<size_t>(j)].push_back(i);
+    return rows;
+}
+
+// The variables that enter the passive set: those with a dual above `tol` that are neither
+// passive nor blocked, taken in falling order of their dual. Lawson-Hanson takes the first
+// alone. With `rows`, every further one whose rows none taken before it touches enters too:
+// routes through different movements do not compete for the same counts, so each is the step
+// Lawson-Hanson would take on its own part of the corridor, and a long corridor whose routes in
+// use change by hundreds between two intervals needs a few passive-set solves, not hundreds.
+std::vector<Eigen::Index> entering_variables(const Eigen::VectorXd& dual, const std::vector<char>& passive,
+                                             const std::vector<char>& blocked, double tol, const ColumnRows* rows) {
+    std::vector<Eigen::Index> candidates;
     for (Eigen::Index j = 0; j < dual.size(); ++j)
-        if (!passive[j] && !blocked[j] && dual(j) > best_value) {
-            best_value = dual(j);
-            best = j;
+        if (!passive[j] && !blocked[j] && dual(j) > tol) candidates.push_back(j);
+    // The first of equal duals is the lowest index, as Lawson-Hanson's scan finds it.
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [&](Eigen::Index i, Eigen::Index j) { return dual(i) > dual(j); });
+    if (!rows || candidates.size() <= 1) return {candidates.begin(), candidates.begin() + (candidates.empty() ? 0 : 1)};
+    std::vector<char> touched;
+    std::vector<Eigen::Index> entering;
+    for (Eigen::Index j : candidates) {
+        const auto& own = (*rows)[static_cast<size_t>(j)];
+        bool free = std::none_of(own.begin(), own.end(), [&](Eigen::Index i) {
+            return static_cast<size_t>(i) < touched.size() && touched[static_cast<size_t>(i)];
+        });
+        if (!free) continue;
+        for (Eigen::Index i : own) {
+            if (touched.size() <= static_cast<size_t>(i)) touched.resize(static_cast<size_t>(i) + 1, 0);
+            touched[static_cast<size_t>(i)] = 1;
         }
-    return best;
+        entering.push_back(j);
+    }
+    return entering;
 }
 
 // Lawson-Hanson's inner loop: solve on the passive set; while the solution z has a component at
 // or below zero, step from x towards z until the first passive variable reaches zero and drop it.
-// Returns whether x moved.
+// Returns whether the passive set ends with a solution (x moved, or stays where it was).
 template <class SolvePassive>
-bool inner_loop(Eigen::VectorXd& x, std::vector<char>& passive, SolvePassive&& solve_passive) {
+bool inner_loop(Eigen::VectorXd& x, std::vector<char>& passive, Eigen::Index strongest, SolvePassive&& solve_passive) {
     bool moved = false;
     const auto n = static_cast<int>(x.size());
     for (int inner = 0; inner <= n; ++inner) {
@@ -48,6 +86,28 @@ bool inner_loop(Eigen::VectorXd& x, std::vector<char>& passive, SolvePassive&& s
             for (size_t k = 0; k < p.size(); ++k) x(p[k]) = z(static_cast<Eigen::Index>(k));
             return true;
         }
+        // A variable that just entered (still at zero) whose solution is not positive leaves
+        // again, and the others are solved for without it: a step from it would have length zero.
+        // The strongest one stays. Alone, Lawson-Hanson's theorem gives it a positive solution;
+        // so if the others that entered with it hold it at or below zero, they all leave, and
+        // the search never returns to the passive set it started from.
+        std::vector<size_t> others_at_zero, others_not_positive;
+        bool strongest_not_positive = false;
+        for (size_t k = 0; k < p.size(); ++k) {
+            if (x(p[k]) != 0) continue;
+            const bool positive = z(static_cast<Eigen::Index>(k)) > 1e-12;
+            if (p[k] == strongest) {
+                strongest_not_positive = !positive;
+                continue;
+            }
+            others_at_zero.push_back(k);
+            if (!positive) others_not_positive.push_back(k);
+        }
+        const std::vector<size_t>& leaving = !others_not_positive.empty() ? others_not_positive
+                                             : strongest_not_positive     ? others_at_zero
+                                                                          : others_not_positive;
+        for (size_t k : leaving) passive[static_cast<size_t>(p[k])] = 0;
+        if (!leaving.empty()) continue;
         double alpha = 1.0;
         for (size_t k = 0; k < p.size(); ++k) {
             double zk = z(static_cast<Eigen::Index>(k)), xk = x(p[k]);
@@ -98,6 +158,7 @@ NnlsResult active_set(const Matrix& as, const Eigen::VectorXd& bs, const Eigen::
     std::vector<char> passive(n, 0);
     std::vector<char> blocked(n, 0);  // just added and immediately dropped: skip until x moves
     Eigen::VectorXd& x = result.x;
+    const ColumnRows rows = options.batch_entering ? column_rows(as) : ColumnRows{};
     if (static_cast<Eigen::Index>(start.size()) == n) {
         passive = start;
         warm_start(x, passive, solve_passive);
@@ -107,16 +168,18 @@ NnlsResult active_set(const Matrix& as, const Eigen::VectorXd& bs, const Eigen::
         // Dual: minus half the gradient of the objective.
         Eigen::VectorXd dual = as.transpose() * residual;
         dual.array() -= half_penalty;
-        Eigen::Index best = entering_variable(dual, passive, blocked, tol);
-        if (best < 0) {
+        std::vector<Eigen::Index> entering =
+            entering_variables(dual, passive, blocked, tol, options.batch_entering ? &rows : nullptr);
+        if (entering.empty()) {
             result.converged = true;
             break;
         }
-        passive[best] = 1;
-        bool moved = inner_loop(x, passive, solve_passive);
+        for (Eigen::Index j : entering) passive[j] = 1;
+        bool moved = inner_loop(x, passive, entering.front(), solve_passive);
         residual = bs - as * x;
         if (moved) std::fill(blocked.begin(), blocked.end(), 0);
-        if (!passive[best] && x(best) == 0 && !moved) blocked[best] = 1;
+        for (Eigen::Index j : entering)
+            if (!passive[j] && x(j) == 0 && !moved) blocked[j] = 1;
     }
     return result;
 }
@@ -130,9 +193,9 @@ Eigen::VectorXd passive_rhs(const Eigen::VectorXd& atb, const std::vector<Eigen:
 
 // Up to kDenseColumns routes (every field corridor so far: Chattanooga has 732 candidates): dense
 // matrices, As' As formed once, each passive system taken from its rows and columns.
-NnlsResult nnls_dense(const Eigen::MatrixXd& a, const Eigen::VectorXd& sw, const Eigen::VectorXd& bs, double penalty,
-                      const NnlsOptions& options, const std::vector<char>& start) {
-    const Eigen::MatrixXd as = sw.asDiagonal() * a;
+NnlsResult nnls_dense(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& sw, const Eigen::VectorXd& bs,
+                      double penalty, const NnlsOptions& options, const std::vector<char>& start) {
+    const Eigen::MatrixXd as = sw.asDiagonal() * Eigen::MatrixXd(a);
     const Eigen::VectorXd atb = as.transpose() * bs;
     const Eigen::MatrixXd gram_all = as.transpose() * as;
     auto solve_passive = [&](const std::vector<Eigen::Index>& p) {
@@ -153,9 +216,9 @@ NnlsResult nnls_dense(const Eigen::MatrixXd& a, const Eigen::VectorXd& sw, const
 // dense As' As grew as routes^2 x movements (a 48-signal corridor with a day of counts: 166 of
 // its 169 s), and even the sparse one, formed for every interval, cost more than the few
 // passive-set solves a warm start leaves.
-NnlsResult nnls_sparse(const Eigen::MatrixXd& a, const Eigen::VectorXd& sw, const Eigen::VectorXd& bs, double penalty,
-                       const NnlsOptions& options, const std::vector<char>& start) {
-    const Eigen::SparseMatrix<double> as = (sw.asDiagonal() * a).sparseView();
+NnlsResult nnls_sparse(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& sw, const Eigen::VectorXd& bs,
+                       double penalty, const NnlsOptions& options, const std::vector<char>& start) {
+    const Eigen::SparseMatrix<double> as = Eigen::SparseMatrix<double>(sw.asDiagonal() * a).pruned();
     const Eigen::VectorXd atb = as.transpose() * bs;
     auto solve_passive = [&](const std::vector<Eigen::Index>& p) {
         const auto np = static_cast<Eigen::Index>(p.size());
@@ -186,6 +249,11 @@ NnlsResult nnls_sparse(const Eigen::MatrixXd& a, const Eigen::VectorXd& sw, cons
 
 NnlsResult nnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& w, double penalty,
                 const NnlsOptions& options, const std::vector<char>& start) {
+    return nnls(Eigen::SparseMatrix<double>(a.sparseView()), b, w, penalty, options, start);
+}
+
+NnlsResult nnls(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& b, const Eigen::VectorXd& w,
+                double penalty, const NnlsOptions& options, const std::vector<char>& start) {
     if (a.cols() == 0) {
         NnlsResult empty;
         empty.converged = true;
@@ -299,12 +367,17 @@ FitSolution solve(const FitProblem& p, const Eigen::MatrixXd& targets, const Eig
     std::vector<char> in_use;
     if (options.warm_start) in_use.assign(used.size(), 0);
     for (Eigen::Index k = 0; k < n_iv; ++k) {
-        Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n_rows, static_cast<Eigen::Index>(used.size()));
+        // Built from the nonzeros alone: a dense rows x routes matrix per interval grew as the
+        // square of a corridor's length.
+        std::vector<Eigen::Triplet<double>> entries;
         for (size_t c = 0; c < used.size(); ++c)
             for (Eigen::Index i : rows_of[c])
-                a(i, static_cast<Eigen::Index>(c)) =
-                    p.incidence(i, used[c]) *
-                    overlap_share(p.intervals, static_cast<size_t>(k), static_cast<size_t>(k), delay_of(p, i, used[c]));
+                entries.emplace_back(
+                    i, static_cast<Eigen::Index>(c),
+                    p.incidence(i, used[c]) * overlap_share(p.intervals, static_cast<size_t>(k), static_cast<size_t>(k),
+                                                            delay_of(p, i, used[c])));
+        Eigen::SparseMatrix<double> a(n_rows, static_cast<Eigen::Index>(used.size()));
+        a.setFromTriplets(entries.begin(), entries.end());
         Eigen::VectorXd b(n_rows), w(n_rows);
         for (Eigen::Index i = 0; i < n_rows; ++i) {
             bool counted = !std::isnan(targets(i, k));

@@ -10,6 +10,7 @@
 #include "demand/candidates.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCore>
 
 #include <vector>
 
@@ -21,6 +22,13 @@ struct NnlsOptions {
     // diagonal. It keeps them solvable when routes are linear combinations of each other
     // (a long route = two short ones) and changes the answer by far less than a vehicle.
     double ridge = 1e-9;
+    // Every variable with a positive dual whose rows no stronger one touches enters at once,
+    // instead of the strongest alone (false: Lawson-Hanson's one at a time). Routes through
+    // different movements do not compete for the same counts, so a long corridor's fit takes
+    // one passive-set solve where it took one per route (48 signals, a day of random counts:
+    // 1,176 outer iterations instead of 20,700). The optimum is the same; where two route
+    // splits are equally good, the one chosen can differ.
+    bool batch_entering = true;
 };
 
 struct NnlsResult {
@@ -37,8 +45,13 @@ struct NnlsResult {
 // `start` (a guess at which variables are positive, e.g. the previous count interval's routes
 // in use; size a.cols(), or empty) starts the passive set there instead of empty: the answer
 // passes the same optimality test, in a few iterations instead of one per positive variable.
+// With `batch_entering` each outer iteration lets several variables enter (see NnlsOptions);
+// those the passive solution does not keep positive leave again before the step, except the
+// strongest, so each outer iteration still lowers the objective and the search ends.
 NnlsResult nnls(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& w, double penalty,
                 const NnlsOptions& options = {}, const std::vector<char>& start = {});
+NnlsResult nnls(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& b, const Eigen::VectorXd& w,
+                double penalty, const NnlsOptions& options = {}, const std::vector<char>& start = {});
 
 struct FitProblem {
     std::vector<Route> routes;

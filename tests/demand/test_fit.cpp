@@ -92,11 +92,16 @@ TEST(Nnls, MatchesExhaustiveSearchOnRandomProblems) {
             w(i) = 0.2 + std::abs(u(rng));
         }
         double penalty = trial % 2 ? 0.1 : 0.0;
-        auto r = nnls(a, b, w, penalty);
-        ASSERT_TRUE(r.converged) << "trial " << trial;
         Eigen::VectorXd ref = brute_force(a, b, w, penalty);
-        EXPECT_NEAR(objective(a, b, w, penalty, r.x), objective(a, b, w, penalty, ref), 1e-7) << "trial " << trial;
-        EXPECT_GE(r.x.minCoeff(), 0.0);
+        NnlsOptions one_at_a_time;
+        one_at_a_time.batch_entering = false;
+        for (const NnlsOptions& options : {NnlsOptions{}, one_at_a_time}) {
+            auto r = nnls(a, b, w, penalty, options);
+            ASSERT_TRUE(r.converged) << "trial " << trial;
+            EXPECT_NEAR(objective(a, b, w, penalty, r.x), objective(a, b, w, penalty, ref), 1e-7)
+                << "trial " << trial << (options.batch_entering ? "" : ", one at a time");
+            EXPECT_GE(r.x.minCoeff(), 0.0);
+        }
     }
 }
 
@@ -161,6 +166,30 @@ TEST(Nnls, AWarmStartReachesTheSameOptimumInFewerIterations) {
     EXPECT_GE(warm.x.minCoeff(), 0);
     EXPECT_GE(guessed.x.minCoeff(), 0);
     EXPECT_LT(warm.iterations * 4, cold.iterations) << warm.iterations << " against " << cold.iterations;
+}
+
+// The same corridor's problem solved letting every route whose movements no stronger one makes
+// enter at once (the default), and one route at a time as Lawson-Hanson does: the same optimum,
+// in a fraction of the iterations.
+TEST(Nnls, EnteringInBatchesReachesTheSameOptimumInFewerIterations) {
+    std::mt19937 rng(5);
+    const int rows = 240, cols = 1200;
+    Eigen::MatrixXd a = random_corridor(rng, rows, cols);
+    Eigen::VectorXd truth = Eigen::VectorXd::Zero(cols);
+    std::uniform_real_distribution<double> flow(0, 40);
+    for (int c = 0; c < cols; c += 3) truth(c) = flow(rng);
+    Eigen::VectorXd b = a * truth, w = Eigen::VectorXd::Ones(rows);
+    for (int r = 0; r < rows; ++r) b(r) = std::max(0.0, b(r) + flow(rng) / 4 - 5);
+    const double penalty = 0.1;
+    NnlsOptions one_at_a_time;
+    one_at_a_time.batch_entering = false;
+    auto single = nnls(a, b, w, penalty, one_at_a_time);
+    auto batched = nnls(a, b, w, penalty);
+    ASSERT_TRUE(single.converged && batched.converged);
+    double best = objective(a, b, w, penalty, single.x);
+    EXPECT_NEAR(objective(a, b, w, penalty, batched.x), best, 1e-6 * best);
+    EXPECT_GE(batched.x.minCoeff(), 0);
+    EXPECT_LT(batched.iterations * 4, single.iterations) << batched.iterations << " against " << single.iterations;
 }
 
 TEST(Nnls, PenaltyPrefersOneLongTripOverTwoShortOnes) {
