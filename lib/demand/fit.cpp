@@ -47,26 +47,23 @@ ColumnRows column_rows(const Eigen::MatrixXd& a) {
 // Lawson-Hanson would take on its own part of the corridor, and a long corridor whose routes in
 // use change by hundreds between two intervals needs a few passive-set solves, not hundreds.
 std::vector<Eigen::Index> entering_variables(const Eigen::VectorXd& dual, const std::vector<char>& passive,
-                                             const std::vector<char>& blocked, double tol, const ColumnRows* rows) {
+                                             const std::vector<char>& blocked, double tol, const ColumnRows* rows,
+                                             Eigen::Index n_rows) {
     std::vector<Eigen::Index> candidates;
     for (Eigen::Index j = 0; j < dual.size(); ++j)
         if (!passive[j] && !blocked[j] && dual(j) > tol) candidates.push_back(j);
     // The first of equal duals is the lowest index, as Lawson-Hanson's scan finds it.
     std::stable_sort(candidates.begin(), candidates.end(),
                      [&](Eigen::Index i, Eigen::Index j) { return dual(i) > dual(j); });
-    if (!rows || candidates.size() <= 1) return {candidates.begin(), candidates.begin() + (candidates.empty() ? 0 : 1)};
-    std::vector<char> touched;
+    if (candidates.empty()) return {};
+    if (!rows) return {candidates.front()};
+    std::vector<char> touched(static_cast<size_t>(n_rows), 0);
     std::vector<Eigen::Index> entering;
     for (Eigen::Index j : candidates) {
         const auto& own = (*rows)[static_cast<size_t>(j)];
-        bool free = std::none_of(own.begin(), own.end(), [&](Eigen::Index i) {
-            return static_cast<size_t>(i) < touched.size() && touched[static_cast<size_t>(i)];
-        });
-        if (!free) continue;
-        for (Eigen::Index i : own) {
-            if (touched.size() <= static_cast<size_t>(i)) touched.resize(static_cast<size_t>(i) + 1, 0);
-            touched[static_cast<size_t>(i)] = 1;
-        }
+        if (std::any_of(own.begin(), own.end(), [&](Eigen::Index i) { return touched[static_cast<size_t>(i)]; }))
+            continue;
+        for (Eigen::Index i : own) touched[static_cast<size_t>(i)] = 1;
         entering.push_back(j);
     }
     return entering;
@@ -74,7 +71,8 @@ std::vector<Eigen::Index> entering_variables(const Eigen::VectorXd& dual, const 
 
 // Lawson-Hanson's inner loop: solve on the passive set; while the solution z has a component at
 // or below zero, step from x towards z until the first passive variable reaches zero and drop it.
-// Returns whether the passive set ends with a solution (x moved, or stays where it was).
+// Returns true when it ends on a passive set whose solution is positive (x is that solution),
+// otherwise whether x moved at all.
 template <class SolvePassive>
 bool inner_loop(Eigen::VectorXd& x, std::vector<char>& passive, Eigen::Index strongest, SolvePassive&& solve_passive) {
     bool moved = false;
@@ -103,9 +101,8 @@ bool inner_loop(Eigen::VectorXd& x, std::vector<char>& passive, Eigen::Index str
             others_at_zero.push_back(k);
             if (!positive) others_not_positive.push_back(k);
         }
-        const std::vector<size_t>& leaving = !others_not_positive.empty() ? others_not_positive
-                                             : strongest_not_positive     ? others_at_zero
-                                                                          : others_not_positive;
+        std::vector<size_t> leaving = others_not_positive;
+        if (leaving.empty() && strongest_not_positive) leaving = others_at_zero;
         for (size_t k : leaving) passive[static_cast<size_t>(p[k])] = 0;
         if (!leaving.empty()) continue;
         double alpha = 1.0;
@@ -169,7 +166,7 @@ NnlsResult active_set(const Matrix& as, const Eigen::VectorXd& bs, const Eigen::
         Eigen::VectorXd dual = as.transpose() * residual;
         dual.array() -= half_penalty;
         std::vector<Eigen::Index> entering =
-            entering_variables(dual, passive, blocked, tol, options.batch_entering ? &rows : nullptr);
+            entering_variables(dual, passive, blocked, tol, options.batch_entering ? &rows : nullptr, as.rows());
         if (entering.empty()) {
             result.converged = true;
             break;
