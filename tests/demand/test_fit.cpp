@@ -55,6 +55,25 @@ Eigen::MatrixXd random_corridor(std::mt19937& rng, int rows, int cols) {
     return a;
 }
 
+// A long corridor's problem: 1,200 routes among 240 movements (more routes than the dense
+// solver takes: fit.cpp, kDenseColumns), every `stride`-th route carrying 0-40 vehicles, and the
+// movement totals they give (`b`, for the test to perturb).
+struct CorridorProblem {
+    Eigen::MatrixXd a;
+    Eigen::VectorXd b;
+    Eigen::VectorXd w;
+};
+
+CorridorProblem corridor_problem(std::mt19937& rng, int stride) {
+    const int rows = 240, cols = 1200;
+    CorridorProblem p{random_corridor(rng, rows, cols), {}, Eigen::VectorXd::Ones(rows)};
+    Eigen::VectorXd truth = Eigen::VectorXd::Zero(cols);
+    std::uniform_real_distribution<double> flow(0, 40);
+    for (int c = 0; c < cols; c += stride) truth(c) = flow(rng);
+    p.b = p.a * truth;
+    return p;
+}
+
 }  // namespace
 
 TEST(Nnls, ReturnsTheExactSolutionWhenItIsNonNegative) {
@@ -105,19 +124,14 @@ TEST(Nnls, MatchesExhaustiveSearchOnRandomProblems) {
     }
 }
 
-// A long corridor's problem: 1,200 routes of 2-6 consecutive movements among 240, more routes
-// than the dense solver takes (fit.cpp, kDenseColumns), so the sparse one runs; its answer must
-// meet the optimality conditions (KKT): x >= 0, zero gradient where x > 0, none pointing down
-// where x = 0.
+// A long corridor's problem (the sparse solver runs): its answer must meet the optimality
+// conditions (KKT): x >= 0, zero gradient where x > 0, none pointing down where x = 0.
 TEST(Nnls, ALongCorridorsProblemMeetsTheOptimalityConditions) {
     std::mt19937 rng(7);
-    const int rows = 240, cols = 1200;
-    Eigen::MatrixXd a = random_corridor(rng, rows, cols);
-    Eigen::VectorXd truth = Eigen::VectorXd::Zero(cols);
+    auto [a, b, w] = corridor_problem(rng, 2);
+    const auto rows = a.rows(), cols = a.cols();
     std::uniform_real_distribution<double> flow(0, 40);
-    for (int c = 0; c < cols; c += 2) truth(c) = flow(rng);
-    Eigen::VectorXd b = a * truth, w = Eigen::VectorXd::Ones(rows);
-    for (int r = 0; r < rows; ++r) b(r) += flow(rng) - 20;  // counts that no flows give exactly
+    for (Eigen::Index r = 0; r < rows; ++r) b(r) += flow(rng) - 20;  // counts that no flows give exactly
     b = b.cwiseMax(0);
     const double penalty = 0.1;
     auto result = nnls(a, b, w, penalty);
@@ -143,14 +157,11 @@ TEST(Nnls, ALongCorridorsProblemMeetsTheOptimalityConditions) {
 // ends at it.
 TEST(Nnls, AWarmStartReachesTheSameOptimumInFewerIterations) {
     std::mt19937 rng(11);
-    const int rows = 240, cols = 1200;  // above the dense limit: the sparse path
-    Eigen::MatrixXd a = random_corridor(rng, rows, cols);
-    Eigen::VectorXd truth = Eigen::VectorXd::Zero(cols);
-    std::uniform_real_distribution<double> flow(0, 40), noise(-5, 5);
-    for (int c = 0; c < cols; c += 3) truth(c) = flow(rng);
-    Eigen::VectorXd b1 = a * truth, w = Eigen::VectorXd::Ones(rows);
+    auto [a, b1, w] = corridor_problem(rng, 3);
+    const auto rows = a.rows(), cols = a.cols();
+    std::uniform_real_distribution<double> noise(-5, 5);
     Eigen::VectorXd b2 = b1;
-    for (int r = 0; r < rows; ++r) b2(r) = std::max(0.0, b2(r) + noise(rng));
+    for (Eigen::Index r = 0; r < rows; ++r) b2(r) = std::max(0.0, b2(r) + noise(rng));
     const double penalty = 0.1;
     auto first_interval = nnls(a, b1, w, penalty);
     ASSERT_TRUE(first_interval.converged);
@@ -173,13 +184,9 @@ TEST(Nnls, AWarmStartReachesTheSameOptimumInFewerIterations) {
 // in a fraction of the iterations.
 TEST(Nnls, EnteringInBatchesReachesTheSameOptimumInFewerIterations) {
     std::mt19937 rng(5);
-    const int rows = 240, cols = 1200;
-    Eigen::MatrixXd a = random_corridor(rng, rows, cols);
-    Eigen::VectorXd truth = Eigen::VectorXd::Zero(cols);
-    std::uniform_real_distribution<double> flow(0, 40);
-    for (int c = 0; c < cols; c += 3) truth(c) = flow(rng);
-    Eigen::VectorXd b = a * truth, w = Eigen::VectorXd::Ones(rows);
-    for (int r = 0; r < rows; ++r) b(r) = std::max(0.0, b(r) + flow(rng) / 4 - 5);
+    auto [a, b, w] = corridor_problem(rng, 3);
+    std::uniform_real_distribution<double> noise(-5, 5);
+    for (Eigen::Index r = 0; r < a.rows(); ++r) b(r) = std::max(0.0, b(r) + noise(rng));
     const double penalty = 0.1;
     NnlsOptions one_at_a_time;
     one_at_a_time.batch_entering = false;
