@@ -24,9 +24,9 @@ struct NnlsOptions {
     double ridge = 1e-9;
     // Every variable with a positive dual whose rows no stronger one touches enters at once,
     // instead of the strongest alone (false: Lawson-Hanson's one at a time). Routes through
-    // different movements do not compete for the same counts, so a long corridor's fit takes
-    // one passive-set solve where it took one per route (48 signals, a day of random counts:
-    // 1,176 outer iterations instead of 20,700). The optimum is the same; where two route
+    // different movements do not compete for the same counts, so a long corridor's fit takes a
+    // few passive-set solves where it took one per route (48 signals, a day of random counts:
+    // 1,199 outer iterations instead of 20,700). The optimum is the same; where two route
     // splits are equally good, the one chosen can differ.
     bool batch_entering = true;
 };
