@@ -21,7 +21,8 @@ std::vector<Eigen::Index> passive_indices(const std::vector<char>& passive) {
     return p;
 }
 
-// The rows (movements) each column (route) has a nonzero in.
+// The rows (movements) each column (route) has a nonzero in: what the batches of
+// entering_variables compare.
 using ColumnRows = std::vector<std::vector<Eigen::Index>>;
 
 ColumnRows column_rows(const Eigen::SparseMatrix<double>& a) {
@@ -29,14 +30,6 @@ ColumnRows column_rows(const Eigen::SparseMatrix<double>& a) {
     for (Eigen::Index j = 0; j < a.outerSize(); ++j)
         for (Eigen::SparseMatrix<double>::InnerIterator it(a, j); it; ++it)
             if (it.value() != 0) rows[static_cast<size_t>(j)].push_back(it.row());
-    return rows;
-}
-
-ColumnRows column_rows(const Eigen::MatrixXd& a) {
-    ColumnRows rows(static_cast<size_t>(a.cols()));
-    for (Eigen::Index j = 0; j < a.cols(); ++j)
-        for (Eigen::Index i = 0; i < a.rows(); ++i)
-            if (a(i, j) != 0) rows[static_cast<size_t>(j)].push_back(i);
     return rows;
 }
 
@@ -145,7 +138,8 @@ void warm_start(Eigen::VectorXd& x, std::vector<char>& passive, SolvePassive&& s
 // passive-set system (As_P' As_P + ridge) z = As_P' bs - penalty/2 is solved by `solve_passive`.
 template <class Matrix, class SolvePassive>
 NnlsResult active_set(const Matrix& as, const Eigen::VectorXd& bs, const Eigen::VectorXd& atb, double penalty,
-                      const NnlsOptions& options, const std::vector<char>& start, SolvePassive&& solve_passive) {
+                      const NnlsOptions& options, const std::vector<char>& start, const ColumnRows* rows,
+                      SolvePassive&& solve_passive) {
     const Eigen::Index n = as.cols();
     NnlsResult result;
     result.x = Eigen::VectorXd::Zero(n);
@@ -155,7 +149,6 @@ NnlsResult active_set(const Matrix& as, const Eigen::VectorXd& bs, const Eigen::
     std::vector<char> passive(n, 0);
     std::vector<char> blocked(n, 0);  // just added and immediately dropped: skip until x moves
     Eigen::VectorXd& x = result.x;
-    const ColumnRows rows = options.batch_entering ? column_rows(as) : ColumnRows{};
     if (static_cast<Eigen::Index>(start.size()) == n) {
         passive = start;
         warm_start(x, passive, solve_passive);
@@ -165,8 +158,7 @@ NnlsResult active_set(const Matrix& as, const Eigen::VectorXd& bs, const Eigen::
         // Dual: minus half the gradient of the objective.
         Eigen::VectorXd dual = as.transpose() * residual;
         dual.array() -= half_penalty;
-        std::vector<Eigen::Index> entering =
-            entering_variables(dual, passive, blocked, tol, options.batch_entering ? &rows : nullptr, as.rows());
+        std::vector<Eigen::Index> entering = entering_variables(dual, passive, blocked, tol, rows, as.rows());
         if (entering.empty()) {
             result.converged = true;
             break;
@@ -190,9 +182,9 @@ Eigen::VectorXd passive_rhs(const Eigen::VectorXd& atb, const std::vector<Eigen:
 
 // Up to kDenseColumns routes (every field corridor so far: Chattanooga has 732 candidates): dense
 // matrices, As' As formed once, each passive system taken from its rows and columns.
-NnlsResult nnls_dense(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& sw, const Eigen::VectorXd& bs,
-                      double penalty, const NnlsOptions& options, const std::vector<char>& start) {
-    const Eigen::MatrixXd as = sw.asDiagonal() * Eigen::MatrixXd(a);
+NnlsResult nnls_dense(const Eigen::SparseMatrix<double>& scaled, const Eigen::VectorXd& bs, double penalty,
+                      const NnlsOptions& options, const std::vector<char>& start, const ColumnRows* rows) {
+    const Eigen::MatrixXd as(scaled);
     const Eigen::VectorXd atb = as.transpose() * bs;
     const Eigen::MatrixXd gram_all = as.transpose() * as;
     auto solve_passive = [&](const std::vector<Eigen::Index>& p) {
@@ -205,7 +197,7 @@ NnlsResult nnls_dense(const Eigen::SparseMatrix<double>& a, const Eigen::VectorX
         gram.diagonal().array() += options.ridge * scale;
         return Eigen::VectorXd(gram.ldlt().solve(passive_rhs(atb, p, 0.5 * penalty)));
     };
-    return active_set(as, bs, atb, penalty, options, start, solve_passive);
+    return active_set(as, bs, atb, penalty, options, start, rows, solve_passive);
 }
 
 // More routes (a long corridor, a grid): the incidence is sparse (a route makes a few movements),
@@ -213,9 +205,8 @@ NnlsResult nnls_dense(const Eigen::SparseMatrix<double>& a, const Eigen::VectorX
 // dense As' As grew as routes^2 x movements (a 48-signal corridor with a day of counts: 166 of
 // its 169 s), and even the sparse one, formed for every interval, cost more than the few
 // passive-set solves a warm start leaves.
-NnlsResult nnls_sparse(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& sw, const Eigen::VectorXd& bs,
-                       double penalty, const NnlsOptions& options, const std::vector<char>& start) {
-    const Eigen::SparseMatrix<double> as = Eigen::SparseMatrix<double>(sw.asDiagonal() * a).pruned();
+NnlsResult nnls_sparse(const Eigen::SparseMatrix<double>& as, const Eigen::VectorXd& bs, double penalty,
+                       const NnlsOptions& options, const std::vector<char>& start, const ColumnRows* rows) {
     const Eigen::VectorXd atb = as.transpose() * bs;
     auto solve_passive = [&](const std::vector<Eigen::Index>& p) {
         const auto np = static_cast<Eigen::Index>(p.size());
@@ -239,7 +230,7 @@ NnlsResult nnls_sparse(const Eigen::SparseMatrix<double>& a, const Eigen::Vector
         Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(gram);
         return Eigen::VectorXd(factor.solve(passive_rhs(atb, p, 0.5 * penalty)));
     };
-    return active_set(as, bs, atb, penalty, options, start, solve_passive);
+    return active_set(as, bs, atb, penalty, options, start, rows, solve_passive);
 }
 
 }  // namespace
@@ -256,11 +247,15 @@ NnlsResult nnls(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& b, 
         empty.converged = true;
         return empty;
     }
-    // Scale rows by sqrt(w) so the weighted problem is an ordinary one.
-    Eigen::VectorXd sw = w.cwiseMax(0).cwiseSqrt();
-    Eigen::VectorXd bs = sw.cwiseProduct(b);
-    return a.cols() <= kDenseColumns ? nnls_dense(a, sw, bs, penalty, options, start)
-                                     : nnls_sparse(a, sw, bs, penalty, options, start);
+    // Scale rows by sqrt(w) so the weighted problem is an ordinary one; both paths and the
+    // batches' movement lists start from the same scaled matrix.
+    const Eigen::VectorXd sw = w.cwiseMax(0).cwiseSqrt();
+    const Eigen::VectorXd bs = sw.cwiseProduct(b);
+    const Eigen::SparseMatrix<double> scaled = Eigen::SparseMatrix<double>(sw.asDiagonal() * a).pruned();
+    const ColumnRows rows = options.batch_entering ? column_rows(scaled) : ColumnRows{};
+    const ColumnRows* batch = options.batch_entering ? &rows : nullptr;
+    return a.cols() <= kDenseColumns ? nnls_dense(scaled, bs, penalty, options, start, batch)
+                                     : nnls_sparse(scaled, bs, penalty, options, start, batch);
 }
 
 Eigen::MatrixXd geh_weights(const Eigen::MatrixXd& targets) {
