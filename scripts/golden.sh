@@ -88,10 +88,11 @@ outputs() {
 }
 
 # The lines that may differ between two builds of the same behaviour: netconvert's date, the
-# manifest's, the runner's wall times, and the process ids in the names of the staging directory
-# and of its hidden work files (netconvert's options header names them).
+# manifest's (and so eval's SHA-256 of the manifest), the runner's wall times, and the process ids
+# in the names of the staging directory and of its hidden work files (netconvert's options header
+# names them).
 normalise() {
-  sed -E -e '/generated on [0-9]{4}-[0-9]{2}-[0-9]{2}/d' -e '/"created": /d' \
+  sed -E -e '/generated on [0-9]{4}-[0-9]{2}-[0-9]{2}/d' -e '/"created": /d' -e '/manifest\.json": "[0-9a-f]{64}"/d' \
     -e '/(wall_seconds|steps_per_second|seconds_per_run|_seconds"?[:,])/d' \
     -e 's/\.partial-[0-9]+/.partial-PID/g' -e 's|/\.([a-z-]+)-[0-9]+\.|/.\1-PID.|g' "$1"
 }

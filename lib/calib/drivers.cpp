@@ -5,6 +5,7 @@
 #include "core/text.hpp"
 #include "report/csv.hpp"
 #include "sumo/tools.hpp"
+#include "sumo/xml.hpp"
 
 #include <pugixml.hpp>
 
@@ -26,17 +27,21 @@ fs::path test_net(const fs::path& dir, double speed) {
     fs::path net = dir / "queue.net.xml";
     if (fs::exists(net)) return net;
     const std::string speed_text = format_fixed(speed, 2);
-    write_file_atomic(dir / "queue.nod.xml",
-                      "<nodes>\n    <node id=\"A\" x=\"0\" y=\"0\"/>\n    <node id=\"B\" x=\"600\" y=\"0\" "
-                      "type=\"traffic_light\"/>\n    <node id=\"C\" x=\"900\" y=\"0\"/>\n</nodes>\n");
-    write_file_atomic(dir / "queue.edg.xml",
-                      std::string("<edges>\n    <edge id=\"AB\" from=\"A\" to=\"B\" numLanes=\"1\" speed=\"") +
-                          speed_text + "\"/>\n    <edge id=\"BC\" from=\"B\" to=\"C\" numLanes=\"1\" speed=\"" +
-                          speed_text + "\"/>\n</edges>\n");
-    write_file_atomic(dir / "queue.add.xml",
-                      "<additional>\n    <tlLogic id=\"B\" type=\"static\" programID=\"queue\" offset=\"0\">\n"
-                      "        <phase duration=\"200\" state=\"r\"/>\n        <phase duration=\"400\" state=\"G\"/>\n"
-                      "    </tlLogic>\n</additional>\n");
+    sumo::XmlWriter nodes("nodes");
+    nodes.add("node", {{"id", "A"}, {"x", "0"}, {"y", "0"}});
+    nodes.add("node", {{"id", "B"}, {"x", "600"}, {"y", "0"}, {"type", "traffic_light"}});
+    nodes.add("node", {{"id", "C"}, {"x", "900"}, {"y", "0"}});
+    nodes.write(dir / "queue.nod.xml");
+    sumo::XmlWriter edges("edges");
+    edges.add("edge", {{"id", "AB"}, {"from", "A"}, {"to", "B"}, {"numLanes", "1"}, {"speed", speed_text}});
+    edges.add("edge", {{"id", "BC"}, {"from", "B"}, {"to", "C"}, {"numLanes", "1"}, {"speed", speed_text}});
+    edges.write(dir / "queue.edg.xml");
+    sumo::XmlWriter programs("additional");
+    pugi::xml_node logic =
+        programs.add("tlLogic", {{"id", "B"}, {"type", "static"}, {"programID", "queue"}, {"offset", "0"}});
+    sumo::append_element(logic, "phase", {{"duration", "200"}, {"state", "r"}});
+    sumo::append_element(logic, "phase", {{"duration", "400"}, {"state", "G"}});
+    programs.write(dir / "queue.add.xml");
     fs::path tmp = dir / "queue.tmp.net.xml";
     sumo::run_tool("netconvert",
                    {"--node-files", (dir / "queue.nod.xml").string(), "--edge-files", (dir / "queue.edg.xml").string(),
@@ -49,12 +54,18 @@ fs::path test_net(const fs::path& dir, double speed) {
 
 double measure_saturation_flow(double sigma, const fs::path& work_dir, const SaturationOptions& options) {
     fs::path net = test_net(work_dir, options.speed);
-    std::string routes = "<routes>\n    <vType id=\"DEFAULT_VEHTYPE\" sigma=\"" + report::csv_number(sigma, 4) +
-                         "\"/>\n    <route id=\"r\" edges=\"AB BC\"/>\n    <flow id=\"f\" route=\"r\" begin=\"0\" "
-                         "end=\"190\" number=\"" +
-                         std::to_string(queued) + "\" departLane=\"best\" departSpeed=\"max\"/>\n</routes>\n";
+    sumo::XmlWriter routes("routes");
+    routes.add("vType", {{"id", "DEFAULT_VEHTYPE"}, {"sigma", report::csv_number(sigma, 4)}});
+    routes.add("route", {{"id", "r"}, {"edges", "AB BC"}});
+    routes.add("flow", {{"id", "f"},
+                        {"route", "r"},
+                        {"begin", "0"},
+                        {"end", "190"},
+                        {"number", std::to_string(queued)},
+                        {"departLane", "best"},
+                        {"departSpeed", "max"}});
     fs::path route_file = work_dir / "queue.rou.xml", out = work_dir / "queue.vehroute.xml";
-    write_file_atomic(route_file, routes);
+    routes.write(route_file);
     double sum = 0;
     for (int seed : options.seeds) {
         sumo::run_tool("sumo", {"--net-file", net.string(), "--route-files", route_file.string(), "--additional-files",
@@ -99,7 +110,9 @@ DriverCalibration calibrate_sigma(double target_flow, const fs::path& work_dir, 
 }
 
 std::string default_vtype_xml(const DriverCalibration& calibration) {
-    return "<vType id=\"DEFAULT_VEHTYPE\" sigma=\"" + report::csv_number(calibration.sigma, 3) + "\"/>";
+    pugi::xml_document doc;
+    return sumo::printed(sumo::append_element(
+        doc, "vType", {{"id", "DEFAULT_VEHTYPE"}, {"sigma", report::csv_number(calibration.sigma, 3)}}));
 }
 
 }  // namespace crossroads::calib

@@ -3,7 +3,7 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/text.hpp"
-#include "core/xml.hpp"
+#include "sumo/xml.hpp"
 
 #include <pugixml.hpp>
 
@@ -128,26 +128,25 @@ void write_routes(const std::filesystem::path& path, const RouteFile& file, cons
     for (const auto& v : file.vehicles) ++used[v.route];
     for (const auto& r : file.referenced_routes) ++used[r];
     auto is_vtype = [](const std::string& e) { return e.rfind("<vType", 0) == 0; };
-    std::ostringstream xml;
-    xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    if (!comment.empty()) xml << "<!-- " << xml_escape(comment) << " -->\n";
-    xml << "<routes>\n";
+    sumo::XmlWriter xml("routes", comment);
     for (const auto& e : file.other_elements)
-        if (is_vtype(e)) xml << "    " << e << "\n";  // types before the vehicles that use them
+        if (is_vtype(e)) xml.add_printed(e);  // types before the vehicles that use them
     for (const auto& r : file.routes)
-        if (used.count(r.id))
-            xml << "    <route id=\"" << xml_escape(r.id) << "\" edges=\"" << xml_escape(join(r.edges, " "))
-                << "\"/>\n";
+        if (used.count(r.id)) {
+            pugi::xml_node route = xml.add("route");
+            route.append_attribute("id") = r.id.c_str();
+            route.append_attribute("edges") = join(r.edges, " ").c_str();
+        }
     for (const auto& e : file.other_elements)
-        if (!is_vtype(e)) xml << "    " << e << "\n";
+        if (!is_vtype(e)) xml.add_printed(e);
     for (const auto& v : file.vehicles) {
-        xml << "    <vehicle id=\"" << xml_escape(v.id) << "\" route=\"" << xml_escape(v.route) << "\" depart=\""
-            << format_depart(v.depart) << "\"";
-        for (const auto& [name, value] : v.attributes) xml << " " << name << "=\"" << xml_escape(value) << "\"";
-        xml << "/>\n";
+        pugi::xml_node vehicle = xml.add("vehicle");
+        vehicle.append_attribute("id") = v.id.c_str();
+        vehicle.append_attribute("route") = v.route.c_str();
+        vehicle.append_attribute("depart") = format_depart(v.depart).c_str();
+        for (const auto& [name, value] : v.attributes) vehicle.append_attribute(name.c_str()) = value.c_str();
     }
-    xml << "</routes>\n";
-    write_file_atomic(path, xml.str());
+    xml.write(path);
 }
 
 long RouteDocument::line_of(const pugi::xml_node& node) const {
@@ -195,9 +194,7 @@ RouteFile read_routes(const RouteDocument& document) {
             // Kept as it is; a flow's vehicles still count for the report's vehicle total.
             if (tag == "flow") file.flow_vehicles += v.attribute("number").as_double();
             if (auto r = v.attribute("route")) file.referenced_routes.push_back(r.as_string());
-            std::ostringstream element;
-            v.print(element, "    ", pugi::format_raw);
-            file.other_elements.push_back(element.str());
+            file.other_elements.push_back(sumo::printed(v));
             continue;
         }
         Vehicle veh;

@@ -1,5 +1,4 @@
 #include "mapbuild/mapbuild.hpp"
-#include "core/xml.hpp"
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
@@ -8,6 +7,7 @@
 #include "report/csv.hpp"
 #include "sites/sites.hpp"
 #include "sumo/tools.hpp"
+#include "sumo/xml.hpp"
 
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
@@ -496,9 +496,7 @@ std::vector<bool> node_vertices(const VectorRoads& input, const std::vector<std:
 // gets the nodes they join.
 std::string plain_edges_xml(const VectorRoads& input, const VertexIndex& index, const std::vector<bool>& is_node,
                             std::set<size_t>& used_nodes) {
-    std::ostringstream edges;
-    edges << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- Written by crossroads mapbuild from road centre lines. "
-             "-->\n<edges>\n";
+    sumo::XmlWriter edges("edges", "Written by crossroads mapbuild from road centre lines.");
     auto shape_of = [&](const std::vector<size_t>& vs) {
         std::string s;
         for (size_t v : vs)
@@ -506,11 +504,14 @@ std::string plain_edges_xml(const VectorRoads& input, const VertexIndex& index, 
         return s;
     };
     auto edge_line = [&](const std::string& id, const Road& road, const std::vector<size_t>& vs, int lanes) {
-        edges << "    <edge id=\"" << id << "\" from=\"n" << vs.front() << "\" to=\"n" << vs.back() << "\" priority=\""
-              << road.priority << "\" numLanes=\"" << lanes << "\" speed=\"" << report::csv_number(road.speed, 2)
-              << "\"";
-        if (!road.name.empty()) edges << " name=\"" << xml_escape(road.name) << "\"";
-        edges << " shape=\"" << shape_of(vs) << "\"/>\n";
+        pugi::xml_node edge = edges.add("edge", {{"id", id},
+                                                 {"from", "n" + std::to_string(vs.front())},
+                                                 {"to", "n" + std::to_string(vs.back())},
+                                                 {"priority", std::to_string(road.priority)},
+                                                 {"numLanes", std::to_string(lanes)},
+                                                 {"speed", report::csv_number(road.speed, 2)}});
+        if (!road.name.empty()) sumo::append_attributes(edge, {{"name", road.name}});
+        sumo::append_attributes(edge, {{"shape", shape_of(vs)}});
     };
     for (const auto& road : input.roads) {
         std::vector<size_t> piece{road.vertices.empty() ? 0 : road.vertices.front()};
@@ -531,8 +532,7 @@ std::string plain_edges_xml(const VectorRoads& input, const VertexIndex& index, 
             piece = {road.vertices[i]};
         }
     }
-    edges << "</edges>\n";
-    return edges.str();
+    return edges.text();
 }
 
 // The plain nodes with the <location>: the UTM boundary of the nodes, the original one in
@@ -546,17 +546,19 @@ std::string plain_nodes_xml(const VertexIndex& index, const std::set<size_t>& us
         y_min = std::min(y_min, index.point(v).second);
         y_max = std::max(y_max, index.point(v).second);
     }
-    std::ostringstream nodes;
-    nodes << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- Written by crossroads mapbuild from road centre lines. "
-             "-->\n<nodes>\n"
-          << "    <location netOffset=\"0.00,0.00\" convBoundary=\"" << fixed2(x_min) << "," << fixed2(y_min) << ","
-          << fixed2(x_max) << "," << fixed2(y_max) << "\" origBoundary=\"" << lonlat_box[0] << "," << lonlat_box[1]
-          << "," << lonlat_box[2] << "," << lonlat_box[3] << "\" projParameter=\"" << utm << "\"/>\n";
+    auto degrees = [](double v) { return format_significant(v, 6); };
+    sumo::XmlWriter nodes("nodes", "Written by crossroads mapbuild from road centre lines.");
+    nodes.add("location",
+              {{"netOffset", "0.00,0.00"},
+               {"convBoundary", fixed2(x_min) + "," + fixed2(y_min) + "," + fixed2(x_max) + "," + fixed2(y_max)},
+               {"origBoundary", degrees(lonlat_box[0]) + "," + degrees(lonlat_box[1]) + "," + degrees(lonlat_box[2]) +
+                                    "," + degrees(lonlat_box[3])},
+               {"projParameter", utm}});
     for (size_t v : used_nodes)
-        nodes << "    <node id=\"n" << v << "\" x=\"" << fixed2(index.point(v).first) << "\" y=\""
-              << fixed2(index.point(v).second) << "\"/>\n";
-    nodes << "</nodes>\n";
-    return nodes.str();
+        nodes.add("node", {{"id", "n" + std::to_string(v)},
+                           {"x", fixed2(index.point(v).first)},
+                           {"y", fixed2(index.point(v).second)}});
+    return nodes.text();
 }
 
 // Writes SUMO plain nodes and edges in UTM metres with a <location> that names the projection,

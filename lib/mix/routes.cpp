@@ -70,19 +70,15 @@ std::string RouteFile::typed_xml(const VehicleType& hv, const VehicleType& rv, c
         if (!attr) attr = node.insert_attribute_after("type", node.attribute("id"));
         attr.set_value(is_rv[i] ? rv.id.c_str() : hv.id.c_str());
     }
-    std::ostringstream out;
-    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-           "<!-- written by crossroads mix: the pack's fitted demand with vehicle types hv and rv -->\n"
-           "<routes>\n"
-        << vtype_xml(hv) << vtype_xml(rv);
-    for (auto node : m_doc->parsed->xml.child("routes").children()) {
-        if (node.type() != pugi::node_element) continue;
-        node.print(out, "    ", pugi::format_default | pugi::format_no_declaration, pugi::encoding_utf8, 1);
-    }
-    out << "</routes>\n";
+    sumo::XmlWriter xml("routes", "written by crossroads mix: the pack's fitted demand with vehicle types hv and rv");
+    add_vtype(xml, hv);
+    add_vtype(xml, rv);
+    for (auto node : m_doc->parsed->xml.child("routes").children())
+        if (node.type() == pugi::node_element) xml.add_element(node);
+    std::string text = xml.text();
     // Leave the document as it was read, so a second call starts from the same state.
     for (auto node : m_doc->vehicle_nodes) node.remove_attribute("type");
-    return out.str();
+    return text;
 }
 
 }  // namespace crossroads::mix

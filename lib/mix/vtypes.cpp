@@ -2,7 +2,7 @@
 
 #include "core/errors.hpp"
 #include "core/text.hpp"
-#include "core/xml.hpp"
+#include "sumo/xml.hpp"
 
 #include <algorithm>
 #include <set>
@@ -115,10 +115,11 @@ void set_param(VehicleType& type, const std::string& assignment, const std::stri
     type.set(name, value);
 }
 
-std::string vtype_xml(const VehicleType& type) {
-    std::string out = "    <vType id=\"" + xml_escape(type.id) + "\"";
-    for (const auto& [name, value] : type.attributes) out += " " + name + "=\"" + xml_escape(value) + "\"";
-    return out + "/>\n";
+pugi::xml_node add_vtype(sumo::XmlWriter& xml, const VehicleType& type) {
+    pugi::xml_node vtype = xml.add("vType");
+    vtype.append_attribute("id") = type.id.c_str();
+    for (const auto& [name, value] : type.attributes) vtype.append_attribute(name.c_str()) = value.c_str();
+    return vtype;
 }
 
 }  // namespace crossroads::mix

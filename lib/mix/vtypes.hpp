@@ -2,6 +2,8 @@
 // The two vehicle types of a mixed-traffic pack: human-driven vehicles (`hv`) and robot
 // vehicles (`rv`). eval reads these ids, so they are fixed. Both follow the Intelligent Driver
 // Model; an RV only leaves IDM inside a control zone, where eval takes over.
+#include "sumo/xml.hpp"
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,7 +30,7 @@ VehicleType default_rv();
 // option when it is malformed, unknown or its value is not a number where one is needed.
 void set_param(VehicleType& type, const std::string& assignment, const std::string& option);
 
-// <vType .../> line.
-std::string vtype_xml(const VehicleType& type);
+// Adds `type` as a <vType> element to `xml`.
+pugi::xml_node add_vtype(sumo::XmlWriter& xml, const VehicleType& type);
 
 }  // namespace crossroads::mix

@@ -1,8 +1,8 @@
 #include "signals/lanes.hpp"
 
 #include "core/output.hpp"
-#include "core/xml.hpp"
 #include "sumo/tools.hpp"
+#include "sumo/xml.hpp"
 
 #include <unistd.h>
 #include <algorithm>
@@ -318,35 +318,30 @@ void relink_into(Relinking& r, const WidenedApproach& w) {
 // The edge file: each widened edge's lane count; new lanes take the permissions of the
 // edge's rightmost lane.
 std::string widened_edges_xml(const net::Network& net, const LanePlan& plan) {
-    std::ostringstream edges;
-    edges << "<edges>\n";
+    sumo::XmlWriter edges("edges");
     for (const auto& w : plan.approaches) {
-        const net::Edge* e = net.find_edge(w.edge);
-        edges << "    <edge id=\"" << xml_escape(w.edge) << "\" numLanes=\"" << w.lanes_after << "\">\n";
-        const net::Lane& model = e->lanes.front();
+        pugi::xml_node edge = edges.add("edge", {{"id", w.edge}, {"numLanes", std::to_string(w.lanes_after)}});
+        const net::Lane& model = net.find_edge(w.edge)->lanes.front();
         for (int i = w.lanes_before; i < w.lanes_after; ++i) {
-            edges << "        <lane index=\"" << i << "\"";
-            if (!model.allow.empty()) edges << " allow=\"" << xml_escape(model.allow) << "\"";
-            if (!model.disallow.empty()) edges << " disallow=\"" << xml_escape(model.disallow) << "\"";
-            edges << "/>\n";
+            pugi::xml_node lane = sumo::append_element(edge, "lane", {{"index", std::to_string(i)}});
+            if (!model.allow.empty()) sumo::append_attributes(lane, {{"allow", model.allow}});
+            if (!model.disallow.empty()) sumo::append_attributes(lane, {{"disallow", model.disallow}});
         }
-        edges << "    </edge>\n";
     }
-    edges << "</edges>\n";
-    return edges.str();
+    return edges.text();
 }
 
 std::string connections_xml(const Relinking& r) {
-    std::ostringstream con;
-    con << "<connections>\n";
-    auto attributes = [](const LaneLink& l) {
-        return "from=\"" + xml_escape(l.from) + "\" to=\"" + xml_escape(l.to) + "\" fromLane=\"" +
-               std::to_string(l.from_lane) + "\" toLane=\"" + std::to_string(l.to_lane) + "\"";
+    sumo::XmlWriter connections("connections");
+    auto add = [&connections](const char* tag, const LaneLink& l) {
+        connections.add(tag, {{"from", l.from},
+                              {"to", l.to},
+                              {"fromLane", std::to_string(l.from_lane)},
+                              {"toLane", std::to_string(l.to_lane)}});
     };
-    for (const auto& l : r.removed) con << "    <delete " << attributes(l) << "/>\n";
-    for (const auto& l : r.added) con << "    <connection " << attributes(l) << "/>\n";
-    con << "</connections>\n";
-    return con.str();
+    for (const auto& l : r.removed) add("delete", l);
+    for (const auto& l : r.added) add("connection", l);
+    return connections.text();
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 #include "signals/programs.hpp"
 
 #include "core/text.hpp"
-#include "core/xml.hpp"
+#include "sumo/xml.hpp"
 
 #include <algorithm>
 #include <set>
@@ -81,10 +81,9 @@ void relight(const net::Network& net, const std::vector<std::string>& signalise,
     if (!lights.empty() || !right_on_red.empty()) options.insert(options.end(), {"--tls.default-type", "actuated"});
     std::vector<NetworkPatch> patches;
     if (!right_on_red.empty()) {
-        std::string xml = "<nodes>\n";
-        for (const auto& id : right_on_red)
-            xml += "    <node id=\"" + xml_escape(id) + "\" type=\"traffic_light_right_on_red\"/>\n";
-        patches.push_back({"right-on-red", "--node-files", xml + "</nodes>\n"});
+        sumo::XmlWriter nodes("nodes");
+        for (const auto& id : right_on_red) nodes.add("node", {{"id", id}, {"type", "traffic_light_right_on_red"}});
+        patches.push_back({"right-on-red", "--node-files", nodes.text()});
     }
     rewrite_network(net.path(), options, out_net, patches);
 }

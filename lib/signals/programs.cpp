@@ -2,7 +2,7 @@
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
-#include "core/xml.hpp"
+#include "sumo/xml.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -691,35 +691,35 @@ ProgramSet build_programs(const net::Network& net, const std::vector<movements::
 }
 
 std::string to_xml(const ProgramSet& set) {
-    std::ostringstream out;
-    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    out << "<!-- Signal programs from " << xml_escape(set.made_from);
-    if (!set.source.empty()) out << " (" << xml_escape(fs::path(set.source).filename().string()) << ")";
-    out << ", written by Crossroads (lib/signals). Each tlLogic uses the net's tl id with a new\n"
-           "     programID; loaded as an additional file it is the last program of its tl and so the\n"
-           "     active one. Phase names give the NEMA phases that are green. -->\n";
-    out << "<additional>\n";
+    std::string header = "Signal programs from " + set.made_from;
+    if (!set.source.empty()) header += " (" + fs::path(set.source).filename().string() + ")";
+    header +=
+        ", written by Crossroads (lib/signals). Each tlLogic uses the net's tl id with a new\n"
+        "     programID; loaded as an additional file it is the last program of its tl and so the\n"
+        "     active one. Phase names give the NEMA phases that are green.";
+    sumo::XmlWriter xml("additional", header);
     for (const auto& p : set.programs) {
-        out << "    <!-- intersection " << xml_escape(p.intersection) << ", signal " << xml_escape(p.signal_id)
-            << ", junction " << xml_escape(p.junction) << ": cycle " << format_seconds(p.cycle) << " s, offset "
-            << format_seconds(p.offset) << " s. Links:";
+        std::string links;
         for (const auto& l : p.links)
-            out << " " << l.link_index << "=" << (l.movement.empty() ? "-" : xml_escape(l.movement))
-                << (l.follows ? "*" : "");
-        out << " (* follows that movement) -->\n";
-        out << "    <tlLogic id=\"" << xml_escape(p.tl_id) << "\" type=\"actuated\" programID=\""
-            << xml_escape(p.program_id) << "\" offset=\"" << format_seconds(p.offset) << "\">\n";
+            links += " " + std::to_string(l.link_index) + "=" + (l.movement.empty() ? "-" : l.movement) +
+                     (l.follows ? "*" : "");
+        xml.add_comment("intersection " + p.intersection + ", signal " + p.signal_id + ", junction " + p.junction +
+                        ": cycle " + format_seconds(p.cycle) + " s, offset " + format_seconds(p.offset) +
+                        " s. Links:" + links + " (* follows that movement)");
+        pugi::xml_node logic = xml.add(
+            "tlLogic",
+            {{"id", p.tl_id}, {"type", "actuated"}, {"programID", p.program_id}, {"offset", format_seconds(p.offset)}});
         for (const auto& [key, value] : p.params)
-            out << "        <param key=\"" << xml_escape(key) << "\" value=\"" << xml_escape(value) << "\"/>\n";
-        for (const auto& ph : p.phases) {
-            out << "        <phase duration=\"" << format_seconds(ph.duration) << "\" minDur=\""
-                << format_seconds(ph.min_duration) << "\" maxDur=\"" << format_seconds(ph.max_duration) << "\" state=\""
-                << ph.state << "\" name=\"" << xml_escape(ph.name) << "\"/>\n";
-        }
-        out << "    </tlLogic>\n";
+            sumo::append_element(logic, "param", {{"key", key}, {"value", value}});
+        for (const auto& ph : p.phases)
+            sumo::append_element(logic, "phase",
+                                 {{"duration", format_seconds(ph.duration)},
+                                  {"minDur", format_seconds(ph.min_duration)},
+                                  {"maxDur", format_seconds(ph.max_duration)},
+                                  {"state", ph.state},
+                                  {"name", ph.name}});
     }
-    out << "</additional>\n";
-    return out.str();
+    return xml.text();
 }
 
 void write_tls(const ProgramSet& set, const fs::path& path) {

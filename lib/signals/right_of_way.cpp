@@ -3,7 +3,7 @@
 #include "signals/lanes.hpp"
 #include "signals/lights.hpp"
 
-#include "core/xml.hpp"
+#include "sumo/xml.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -94,15 +94,14 @@ RightOfWayPlan plan_main_road_priority(const net::Network& net, const std::unord
 
 void apply_right_of_way(const net::Network& net, const RightOfWayPlan& plan, const std::filesystem::path& out_net) {
     std::vector<NetworkPatch> patches;
-    std::string edges = "<edges>\n";
+    sumo::XmlWriter edges("edges");
     for (const auto& [id, change] : plan.edge_priority)
-        edges += "    <edge id=\"" + xml_escape(id) + "\" priority=\"" + std::to_string(change.after) + "\"/>\n";
-    patches.push_back({"main-road-priority", "--edge-files", edges + "</edges>\n"});
+        edges.add("edge", {{"id", id}, {"priority", std::to_string(change.after)}});
+    patches.push_back({"main-road-priority", "--edge-files", edges.text()});
     if (!plan.priority_junctions.empty()) {
-        std::string nodes = "<nodes>\n";
-        for (const auto& id : plan.priority_junctions)
-            nodes += "    <node id=\"" + xml_escape(id) + "\" type=\"priority\"/>\n";
-        patches.push_back({"main-road-priority", "--node-files", nodes + "</nodes>\n"});
+        sumo::XmlWriter nodes("nodes");
+        for (const auto& id : plan.priority_junctions) nodes.add("node", {{"id", id}, {"type", "priority"}});
+        patches.push_back({"main-road-priority", "--node-files", nodes.text()});
     }
     rewrite_network(net.path(), {}, out_net, patches);
 }

@@ -3,7 +3,7 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/text.hpp"
-#include "core/xml.hpp"
+#include "sumo/xml.hpp"
 
 #include <pugixml.hpp>
 
@@ -47,40 +47,31 @@ std::string joined(const std::vector<fs::path>& files, const fs::path& base, con
     return out;
 }
 
+// As an ostream writes a double (six significant digits): the configurations' numbers as before.
 std::string number(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
+    return format_significant(v, 6);
 }
 }  // namespace
 
 std::string sumocfg_xml(const SimulationConfig& c, const fs::path& config_path) {
     fs::path base = config_path.parent_path().empty() ? fs::path(".") : config_path.parent_path();
-    auto attr = [](const std::string& v) { return xml_escape(v); };
-    std::ostringstream x;
-    x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<configuration>\n    <input>\n";
-    x << "        <net-file value=\"" << attr(relative_to(c.net_file, base, c.relative_root)) << "\"/>\n";
+    XmlWriter xml("configuration");
+    pugi::xml_node input = xml.add("input");
+    append_element(input, "net-file", {{"value", relative_to(c.net_file, base, c.relative_root)}});
     if (!c.route_files.empty())
-        x << "        <route-files value=\"" << attr(joined(c.route_files, base, c.relative_root)) << "\"/>\n";
+        append_element(input, "route-files", {{"value", joined(c.route_files, base, c.relative_root)}});
     if (!c.additional_files.empty())
-        x << "        <additional-files value=\"" << attr(joined(c.additional_files, base, c.relative_root))
-          << "\"/>\n";
-    x << "    </input>\n    <time>\n        <begin value=\"" << number(c.begin) << "\"/>\n";
-    if (c.end) x << "        <end value=\"" << number(*c.end) << "\"/>\n";
-    x << "        <step-length value=\"" << number(c.step_length) << "\"/>\n    </time>\n";
-    x << "    <processing>\n        <time-to-teleport value=\"" << number(c.time_to_teleport)
-      << "\"/>\n    </processing>\n";
-    x << "    <random_number>\n        <seed value=\"" << c.seed << "\"/>\n    </random_number>\n";
-    x << "    <report>\n        <no-step-log value=\"" << (c.no_step_log ? "true" : "false") << "\"/>\n    </report>\n";
-    x << "</configuration>\n";
+        append_element(input, "additional-files", {{"value", joined(c.additional_files, base, c.relative_root)}});
+    pugi::xml_node time = xml.add("time");
+    append_element(time, "begin", {{"value", number(c.begin)}});
+    if (c.end) append_element(time, "end", {{"value", number(*c.end)}});
+    append_element(time, "step-length", {{"value", number(c.step_length)}});
+    append_element(xml.add("processing"), "time-to-teleport", {{"value", number(c.time_to_teleport)}});
+    append_element(xml.add("random_number"), "seed", {{"value", std::to_string(c.seed)}});
+    append_element(xml.add("report"), "no-step-log", {{"value", c.no_step_log ? "true" : "false"}});
     // Extra options are not grouped: SUMO accepts them at top level inside <configuration>.
-    std::string text = x.str();
-    if (!c.extra.empty()) {
-        std::string extra;
-        for (const auto& [name, value] : c.extra) extra += "    <" + name + " value=\"" + attr(value) + "\"/>\n";
-        text.insert(text.rfind("</configuration>"), extra);
-    }
-    return text;
+    for (const auto& [name, value] : c.extra) xml.add(name.c_str(), {{"value", value}});
+    return xml.text();
 }
 
 void write_sumocfg(const SimulationConfig& config, const fs::path& config_path) {

@@ -1,15 +1,110 @@
 #include "sumo/xml.hpp"
 
+#include "core/errors.hpp"
 #include "core/output.hpp"
-
-#include <sstream>
 
 namespace crossroads::sumo {
 
+namespace {
+constexpr const char* declaration = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+
+// Prints `node` at `depth` as SUMO writes its own files: four spaces a level, one element a line,
+// an empty element closed by "/>". pugixml's indented format writes " />" and its raw format puts
+// a whole subtree on one line; so every tag is printed raw (pugixml escapes the values) and the
+// lines are laid out here.
+void print(const pugi::xml_node& node, std::ostream& out, unsigned depth) {
+    const std::string pad(4 * depth, ' ');
+    bool nested = node.type() == pugi::node_element && node.first_child();
+    for (pugi::xml_node child : node.children())
+        if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) nested = false;  // text: one line
+    if (!nested) {
+        out << pad;
+        node.print(out, "", pugi::format_raw);
+        out << "\n";
+        return;
+    }
+    pugi::xml_document start;  // the element without its children: "<name a=\"v\"/>"
+    pugi::xml_node alone = start.append_child(node.name());
+    for (pugi::xml_attribute a : node.attributes()) alone.append_copy(a);
+    std::ostringstream tag;
+    alone.print(tag, "", pugi::format_raw);
+    std::string text = tag.str();
+    out << pad << text.substr(0, text.size() - 2) << ">\n";
+    for (pugi::xml_node child : node.children()) print(child, out, depth + 1);
+    out << pad << "</" << node.name() << ">\n";
+}
+}  // namespace
+
 void write_xml(const pugi::xml_document& doc, const std::filesystem::path& path) {
     std::ostringstream text;
-    doc.save(text, "    ", pugi::format_default, pugi::encoding_utf8);
+    text << declaration;
+    for (pugi::xml_node node : doc.children())
+        if (node.type() != pugi::node_declaration) print(node, text, 0);
     write_file_atomic(path, text.str());
+}
+
+pugi::xml_node append_attributes(pugi::xml_node node, Attributes attributes) {
+    for (const auto& [name, value] : attributes) node.append_attribute(name) = value.c_str();
+    return node;
+}
+
+pugi::xml_node append_element(pugi::xml_node parent, const char* name, Attributes attributes) {
+    return append_attributes(parent.append_child(name), attributes);
+}
+
+std::string printed(const pugi::xml_node& node) {
+    std::ostringstream text;
+    node.print(text, "", pugi::format_raw);
+    return text.str();
+}
+
+XmlWriter::XmlWriter(std::string root, const std::string& comment) : m_root(std::move(root)) {
+    m_out << declaration;
+    if (!comment.empty()) {
+        pugi::xml_document doc;
+        doc.append_child(pugi::node_comment).set_value((" " + comment + " ").c_str());
+        print(doc.first_child(), m_out, 0);
+    }
+    m_out << "<" << m_root << ">\n";
+}
+
+void XmlWriter::flush() {
+    if (m_closed) throw Error("XmlWriter: an element added to <" + m_root + "> after its text was taken");
+    if (pugi::xml_node node = m_pending.first_child()) print(node, m_out, 1);
+    m_pending.reset();
+}
+
+pugi::xml_node XmlWriter::add(const char* name, Attributes attributes) {
+    flush();
+    return append_element(m_pending, name, attributes);
+}
+
+void XmlWriter::add_element(const pugi::xml_node& node) {
+    flush();
+    print(node, m_out, 1);
+}
+
+void XmlWriter::add_comment(const std::string& text) {
+    flush();
+    m_pending.append_child(pugi::node_comment).set_value((" " + text + " ").c_str());
+}
+
+void XmlWriter::add_printed(const std::string& element) {
+    flush();
+    m_out << "    " << element << "\n";
+}
+
+std::string XmlWriter::text() {
+    if (!m_closed) {
+        flush();
+        m_out << "</" << m_root << ">\n";
+        m_closed = true;
+    }
+    return m_out.str();
+}
+
+void XmlWriter::write(const std::filesystem::path& path) {
+    write_file_atomic(path, text());
 }
 
 }  // namespace crossroads::sumo

@@ -1,14 +1,71 @@
 #pragma once
-// Writing the XML files SUMO's programs read (jtrrouter's flows and turn ratios, duarouter's
-// trips) from a pugixml document, so that attribute values are escaped and elements nested by
-// one library instead of by hand in each writer.
+// Writing the XML files SUMO's programs read (the pack's routes, signal programs and
+// configurations, netconvert's patch files, jtrrouter's flows and turn ratios, duarouter's trips)
+// through pugixml, so that attribute values are escaped and elements nested by one library
+// instead of by hand in each writer.
 #include <pugixml.hpp>
 
 #include <filesystem>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+#include <utility>
 
 namespace crossroads::sumo {
 
-// Writes `doc` (indented four spaces, UTF-8 with its declaration) to `path` atomically.
+// Writes `doc` to `path` atomically: the UTF-8 declaration, then one element a line indented four
+// spaces a level, an empty element closed by "/>" (the layout of SUMO's own files, and of
+// XmlWriter's).
 void write_xml(const pugi::xml_document& doc, const std::filesystem::path& path);
+
+using Attributes = std::initializer_list<std::pair<const char*, std::string>>;
+
+// Appends each (name, value) to `node` in order, and returns `node`.
+pugi::xml_node append_attributes(pugi::xml_node node, Attributes attributes);
+// A new child `name` of `parent` with `attributes`.
+pugi::xml_node append_element(pugi::xml_node parent, const char* name, Attributes attributes = {});
+
+// `node` as one line of XML (pugixml's raw format), for an element kept as text and written
+// again with XmlWriter::add_printed.
+std::string printed(const pugi::xml_node& node);
+
+// A SUMO XML file written one top-level element at a time: the declaration, a comment, the root
+// element and, inside it, every element printed by pugixml as soon as the next one starts. Only
+// one element is held as a document, so a day's route file (tens of thousands of vehicles) is
+// never a DOM in memory; its text is, as it always was before the atomic write.
+//
+//   XmlWriter xml("routes", "written by ...");
+//   pugi::xml_node v = xml.add("vehicle");
+//   v.append_attribute("id") = "v0";
+//   xml.write(path);
+class XmlWriter {
+public:
+    // `comment` (when not empty) goes between the declaration and the root, as <!-- comment -->.
+    explicit XmlWriter(std::string root, const std::string& comment = {});
+    XmlWriter(const XmlWriter&) = delete;
+    XmlWriter& operator=(const XmlWriter&) = delete;
+
+    // A new element inside the root, after every one added before; fill it before the next add.
+    pugi::xml_node add(const char* name, Attributes attributes = {});
+    // `node` (an element of another document, with its children) printed inside the root.
+    void add_element(const pugi::xml_node& node);
+    // A comment inside the root, after every element added before.
+    void add_comment(const std::string& text);
+    // An element printed already (by pugixml, e.g. one kept as read from another file).
+    void add_printed(const std::string& element);
+
+    // The whole file; nothing can be added after it.
+    std::string text();
+    // text() written to `path` atomically.
+    void write(const std::filesystem::path& path);
+
+private:
+    void flush();
+
+    std::string m_root;
+    std::ostringstream m_out;
+    pugi::xml_document m_pending;  // the element (or comment) not printed yet
+    bool m_closed = false;
+};
 
 }  // namespace crossroads::sumo

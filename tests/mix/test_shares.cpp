@@ -84,11 +84,15 @@ TEST(VehicleTypes, DefaultsAreIdmWithThePapersRvLimits) {
     EXPECT_EQ(*rv.find("accel"), "2.6");
     EXPECT_EQ(*rv.find("decel"), "4.5");
     EXPECT_NE(*hv.find("color"), *rv.find("color"));
-    std::string xml = mix::vtype_xml(rv);
-    EXPECT_NE(xml.find("<vType id=\"rv\""), std::string::npos);
-    EXPECT_NE(xml.find("carFollowModel=\"IDM\""), std::string::npos);
-    EXPECT_NE(xml.find("accel=\"2.6\""), std::string::npos);
-    EXPECT_NE(xml.find("decel=\"4.5\""), std::string::npos);
+    sumo::XmlWriter file("routes");
+    mix::add_vtype(file, rv);
+    pugi::xml_document doc;
+    ASSERT_TRUE(doc.load_string(file.text().c_str()));
+    pugi::xml_node vtype = doc.child("routes").child("vType");
+    EXPECT_STREQ(vtype.attribute("id").as_string(), "rv");
+    EXPECT_STREQ(vtype.attribute("carFollowModel").as_string(), "IDM");
+    EXPECT_STREQ(vtype.attribute("accel").as_string(), "2.6");
+    EXPECT_STREQ(vtype.attribute("decel").as_string(), "4.5");
 }
 
 TEST(VehicleTypes, ParamsOverrideAndBadOnesAreUsageErrors) {
