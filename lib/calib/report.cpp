@@ -14,7 +14,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -250,7 +249,8 @@ Report evaluate(const GehReportConfig& config, const Scenario& scenario) {
     diagnosis_options.measure_from = report.begin;
     diagnosis_options.measure_until = report.end;
     std::vector<SimulatedCounts> per_seed;
-    fs::path stats_file = fs::temp_directory_path() / ("crossroads-geh-" + std::to_string(getpid()) + ".stats.xml");
+    TempDir scratch("geh");  // SUMO's statistic output and warnings, read back after each run
+    fs::path stats_file = scratch / "stats.xml";
     for (int k = 0; k < config.seeds; ++k) {
         sim.seed = config.seed + k;
         const bool measure = config.diagnose && k == 0;

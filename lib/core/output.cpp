@@ -300,6 +300,26 @@ void StagingDir::commit() {
     }
 }
 
+TempDir::TempDir(const std::string& what) {
+    std::string name = (fs::temp_directory_path() / ("crossroads-" + what + "-XXXXXX")).string();
+    std::vector<char> buffer(name.begin(), name.end());
+    buffer.push_back('\0');
+    // Registered before it exists and in one step with its creation, so an interrupt in between
+    // cannot leave it behind.
+    uninterrupted([&] {
+        if (::mkdtemp(buffer.data()) == nullptr)
+            throw Error("cannot create a temporary directory " + name + ": " + std::strerror(errno));
+        m_path = buffer.data();
+        remove_on_interrupt(m_path);
+    });
+}
+
+TempDir::~TempDir() {
+    std::error_code ec;
+    fs::remove_all(m_path, ec);
+    keep_on_interrupt(m_path);
+}
+
 std::string user_paths(std::string text) {
     std::lock_guard<std::mutex> hold(aliases_lock);
     for (const auto& [staging, target] : aliases())

@@ -84,6 +84,22 @@ private:
     bool m_committed = false;
 };
 
+// A private directory under the system's temporary one ("crossroads-<what>-XXXXXX"), for files a
+// command writes and reads back itself (SUMO's statistic output): removed with everything in it
+// when the object goes, and on Ctrl-C or SIGTERM.
+class TempDir {
+public:
+    explicit TempDir(const std::string& what);
+    ~TempDir();
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    const std::filesystem::path& path() const { return m_path; }
+    std::filesystem::path operator/(const std::string& name) const { return m_path / name; }
+
+private:
+    std::filesystem::path m_path;
+};
+
 // `text` with every staging path of this process replaced by its target, so that messages name
 // the directory the user asked for, not "DIR.partial-PID".
 std::string user_paths(std::string text);

@@ -73,6 +73,22 @@ TEST(Output, StagingDirIsRemovedWithoutCommit) {
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);  // nothing beside it
 }
 
+TEST(Output, TempDirIsPrivateAndGoesWithEverythingInIt) {
+    fs::path where;
+    {
+        TempDir scratch("test");
+        where = scratch.path();
+        EXPECT_EQ(where.parent_path(), fs::temp_directory_path());
+        EXPECT_EQ(where.filename().string().rfind("crossroads-test-", 0), 0u) << where;
+        ASSERT_TRUE(fs::is_directory(where));
+        EXPECT_EQ(fs::status(where).permissions() & fs::perms::all, fs::perms::owner_all);  // mkdtemp's 0700
+        write_file_atomic(scratch / "stats.xml", "<statistics/>\n");
+        TempDir other("test");
+        EXPECT_NE(other.path(), where);
+    }
+    EXPECT_FALSE(fs::exists(where));
+}
+
 // Finding 1 of issue 12: --out deleted what was there, even the input.
 TEST(Output, ClaimRefusesWhatTheCommandDidNotWrite) {
     fs::path dir = test::scratch_dir("claim_refuses");

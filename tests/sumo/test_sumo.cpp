@@ -24,6 +24,18 @@ TEST(Tools, ReportsExitCodeAndLastLines) {
     EXPECT_THROW(sumo::run_tool("no-such-program-crossroads", {}), ToolError);
 }
 
+// The tool's messages reach run_tool through a file that has no name while the tool runs (its
+// stdout is a deleted file), so nothing is left in /tmp even when this process is killed.
+TEST(Tools, CapturesBothStreamsThroughAFileWithoutAName) {
+    auto run = sumo::run_tool("sh", {"-c", "echo out; echo err >&2; readlink /proc/self/fd/1"});
+    ASSERT_EQ(run.output.size(), 3u);
+    EXPECT_EQ(run.output[0], "out");
+    EXPECT_EQ(run.output[1], "err");
+    EXPECT_NE(run.output[2].find("crossroads-tool-"), std::string::npos) << run.output[2];
+    EXPECT_NE(run.output[2].find("(deleted)"), std::string::npos) << run.output[2];
+    EXPECT_FALSE(std::filesystem::exists(run.output[2].substr(0, run.output[2].find(' '))));
+}
+
 TEST(Tools, KnowsTheSumoVersion) {
     EXPECT_EQ(sumo::version().substr(0, 4), "1.15");
 }
