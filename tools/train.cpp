@@ -6,6 +6,7 @@
 #include "core/text.hpp"
 #include "eval/options.hpp"
 #include "qnet/network.hpp"
+#include "qnet/workers.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -30,7 +31,8 @@ int main(int argc, char** argv) {
     using namespace crossroads;
     qnet::TrainConfig c;
     std::vector<std::string> scenarios;
-    std::string rates = "0.5:1:0.1", scales = "1", hidden = "512,512,512", worker;
+    std::string rates = "0.5:1:0.1", scales = "1", hidden = "512,512,512";
+    int worker_channel = -1;
     bool no_dueling = false, no_double = false;
     CLI::App app{
         "train: learns the RV policy (DQN with double Q, dueling head, prioritised replay and n-step returns) "
@@ -93,15 +95,15 @@ int main(int argc, char** argv) {
     app.add_option("--lambda-global", c.rollout.reward.lambda_global,
                    "reward: lambda_G of the zone's mean waiting (not in the paper; 0: the paper's reward)")
         ->capture_default_str();
-    app.add_option("--worker", worker, "(internal) run one rollout episode in DIR")->group("");
+    app.add_option("--worker-channel", worker_channel, "(internal) be a rollout worker on descriptor FD")->group("");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : static_cast<int>(ExitCode::usage);
     }
     try {
-        if (!worker.empty()) {
-            qnet::run_worker(worker);
+        if (worker_channel >= 0) {
+            qnet::serve_rollouts(worker_channel);
             return 0;
         }
         std::error_code ec;

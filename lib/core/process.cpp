@@ -6,6 +6,7 @@
 
 #include <fcntl.h>
 #include <sys/prctl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <cerrno>
@@ -66,6 +67,13 @@ void redirect(const char* file, int fd) {
         ::dup2(STDOUT_FILENO, STDERR_FILENO);
     else
         redirect(spec.stderr_file.c_str(), STDERR_FILENO);
+    if (spec.channel_fd >= 0) {
+        if (spec.channel_fd == kChildChannelFd) {
+            ::fcntl(kChildChannelFd, F_SETFD, 0);  // dup2 onto itself would keep close-on-exec
+        } else if (::dup2(spec.channel_fd, kChildChannelFd) < 0) {
+            child_fail("cannot pass the channel descriptor\n");
+        }
+    }
     if (!spec.working_dir.empty() && ::chdir(spec.working_dir.c_str()) != 0)
         child_fail("cannot enter the working directory\n");
     ::execve(path.c_str(), argv, envp);
@@ -73,6 +81,41 @@ void redirect(const char* file, int fd) {
 }
 
 }  // namespace
+
+UnnamedFile::UnnamedFile(const std::string& what) {
+    std::string name = "/tmp/crossroads-" + what + "-XXXXXX";
+    m_fd = ::mkostemp(name.data(), O_CLOEXEC);
+    if (m_fd < 0) throw Error("cannot create a file for " + what + ": " + std::strerror(errno));
+    ::unlink(name.c_str());
+}
+
+UnnamedFile::~UnnamedFile() {
+    ::close(m_fd);
+}
+
+std::string UnnamedFile::path() const {
+    return "/proc/self/fd/" + std::to_string(m_fd);
+}
+
+std::string UnnamedFile::tail(size_t bytes) const {
+    struct stat st {};
+    if (::fstat(m_fd, &st) != 0) return "";
+    off_t at = st.st_size > static_cast<off_t>(bytes) ? st.st_size - static_cast<off_t>(bytes) : 0;
+    std::string text;
+    char buffer[65536];
+    for (;;) {
+        ssize_t n = ::pread(m_fd, buffer, sizeof buffer, at);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        text.append(buffer, static_cast<size_t>(n));
+        at += n;
+    }
+    return text;
+}
+
+std::string UnnamedFile::text() const {
+    return tail(static_cast<size_t>(-1) / 2);
+}
 
 pid_t spawn_process(const ProcessSpec& spec) {
     std::string path = find_program(spec.program);

@@ -21,6 +21,30 @@ struct ProcessSpec {
     std::filesystem::path stdout_file = "/dev/null";
     std::filesystem::path stderr_file = "/dev/null";  // the same path as stdout_file: one stream
     std::filesystem::path working_dir;
+    // A descriptor of this process (e.g. one end of a socketpair) that the child gets as its fd 3,
+    // to talk with it beside its output; -1: none.
+    int channel_fd = -1;
+};
+
+// The descriptor a child started with ProcessSpec::channel_fd finds its channel at.
+constexpr int kChildChannelFd = 3;
+
+// A file without a name, for a child's output (ProcessSpec::stdout_file = path()): made in /tmp
+// and unlinked at once, handed to the child as /proc/self/fd/N (it inherits the descriptor until
+// its exec), read back from the descriptor. Nothing is left behind however the command ends,
+// even by SIGKILL.
+class UnnamedFile {
+public:
+    explicit UnnamedFile(const std::string& what);  // "what": the name it has for a moment
+    ~UnnamedFile();
+    UnnamedFile(const UnnamedFile&) = delete;
+    UnnamedFile& operator=(const UnnamedFile&) = delete;
+    std::string path() const;  // for the child, /proc/self/fd/N
+    std::string text() const;  // everything written to it so far
+    std::string tail(size_t bytes) const;
+
+private:
+    int m_fd = -1;
 };
 
 // Starts the process; throws Error when the program cannot be found or started.

@@ -2,13 +2,13 @@
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
-#include "core/process.hpp"
 #include "core/progress.hpp"
 #include "core/ranges.hpp"
 #include "eval/runner.hpp"
 #include "learn/replay.hpp"
 #include "policy/mlp.hpp"
 #include "qnet/report.hpp"
+#include "qnet/workers.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -18,8 +18,6 @@
 #include <fstream>
 #include <random>
 #include <sstream>
-
-extern char** environ;
 
 namespace crossroads::qnet {
 namespace fs = std::filesystem;
@@ -96,16 +94,6 @@ std::vector<learn::EpisodeSpec> sample_episodes(const TrainConfig& c, int round)
     return out;
 }
 
-std::string tail_of(const fs::path& log) {
-    std::string text;
-    try {
-        text = read_file(log);
-    } catch (...) {
-        return "";
-    }
-    return text.size() > 1500 ? text.substr(text.size() - 1500) : text;
-}
-
 class Trainer {
 public:
     explicit Trainer(const TrainConfig& c)
@@ -117,9 +105,8 @@ public:
 
 private:
     RoundStats round(int r, const fs::path& work);
-    std::vector<pid_t> spawn_workers(const std::vector<learn::EpisodeSpec>& episodes, const fs::path& work);
     void learn(int updates, int round);
-    void collect(const std::vector<pid_t>& pids, const fs::path& work, RoundStats& stats);
+    void collect(size_t episodes, const fs::path& work, RoundStats& stats);
     void checkpoint(StagingDir& staging, int next_round);
     void resume();
 
@@ -128,28 +115,10 @@ private:
     learn::PrioritizedReplay m_replay;
     std::mt19937_64 m_rng;
     std::vector<RoundStats> m_curve;
+    RolloutWorkers* m_workers = nullptr;  // run()'s, for the whole run
     int m_start = 0;
     double m_seconds_before = 0;  // of the run(s) this one resumes
 };
-
-std::vector<pid_t> Trainer::spawn_workers(const std::vector<learn::EpisodeSpec>& episodes, const fs::path& work) {
-    std::vector<std::string> env;
-    for (char** e = environ; *e; ++e)
-        if (std::string(*e).rfind("CROSSROADS_QUIET=", 0) != 0) env.emplace_back(*e);
-    env.emplace_back("CROSSROADS_QUIET=1");
-    env.emplace_back("OPENBLAS_NUM_THREADS=1");  // before the library starts its threads (use_one_thread)
-    std::vector<pid_t> pids;
-    for (size_t i = 0; i < episodes.size(); ++i) {
-        fs::path dir = work / ("episode-" + std::to_string(i));
-        fs::create_directories(dir);
-        learn::write_episode_spec(dir / "episode.json", episodes[i], m_c.rollout);
-        ProcessSpec spec(m_c.self.string(), {"--worker", dir.string()});
-        spec.env = env;
-        spec.stderr_file = dir / "worker.log";
-        pids.push_back(spawn_process(spec));
-    }
-    return pids;
-}
 
 // Adam steps on the replay as it is (the workers add this round's transitions afterwards).
 void Trainer::learn(int updates, int round) {
@@ -166,22 +135,11 @@ void Trainer::learn(int updates, int round) {
     }
 }
 
-void Trainer::collect(const std::vector<pid_t>& pids, const fs::path& work, RoundStats& stats) {
-    std::string failure;
-    int code = 0;
-    for (size_t i = 0; i < pids.size(); ++i) {
-        Exit exit = wait_process(pids[i]);
-        if (exit.code != 0 && failure.empty()) {
-            failure = "rollout worker " + std::to_string(i) + " failed (exit " + std::to_string(exit.code) + "):\n" +
-                      tail_of(work / ("episode-" + std::to_string(i)) / "worker.log");
-            code = exit.code;
-        }
-    }
-    if (!failure.empty())
-        throw Error(failure, code >= 2 && code <= 5 ? static_cast<ExitCode>(code) : ExitCode::external_tool);
+void Trainer::collect(size_t episodes, const fs::path& work, RoundStats& stats) {
+    for (size_t i = 0; i < episodes; ++i) m_workers->finish(i);
     learn::EpisodeStats sum;
     double waiting = 0;
-    for (size_t i = 0; i < pids.size(); ++i) {
+    for (size_t i = 0; i < episodes; ++i) {
         fs::path dir = work / ("episode-" + std::to_string(i));
         for (const auto& t : learn::read_transitions(dir / "transitions.bin")) m_replay.add(t);
         auto s = learn::read_stats(dir / "stats.json");
@@ -189,7 +147,7 @@ void Trainer::collect(const std::vector<pid_t>& pids, const fs::path& work, Roun
         sum.decisions += s.decisions;
         sum.conflicts += s.conflicts;
         sum.vehicle_steps += s.vehicle_steps;
-        waiting += s.avg_waiting_time / static_cast<double>(pids.size());
+        waiting += s.avg_waiting_time / static_cast<double>(episodes);
     }
     stats.mean_reward = sum.mean_reward();
     stats.conflict_rate = sum.conflict_rate();
@@ -203,14 +161,19 @@ RoundStats Trainer::round(int r, const fs::path& work) {
     fs::create_directories(work);
     m_learner.online().save(work / "policy.pt");
     auto episodes = sample_episodes(m_c, r);
-    auto pids = spawn_workers(episodes, work);
+    for (size_t i = 0; i < episodes.size(); ++i) {
+        fs::path dir = work / ("episode-" + std::to_string(i));
+        fs::create_directories(dir);
+        learn::write_episode_spec(dir / "episode.json", episodes[i], m_c.rollout);
+        m_workers->start(i, dir);
+    }
     auto learn_start = std::chrono::steady_clock::now();
     learn(m_c.updates_per_round, r);
     RoundStats stats;
     stats.learn_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - learn_start).count();
     stats.round = r + 1;
     stats.epsilon = episodes.front().epsilon;
-    collect(pids, work, stats);
+    collect(episodes.size(), work, stats);
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stats.steps_per_second = stats.seconds > 0 ? stats.vehicle_steps / stats.seconds : 0;
     stats.replay = static_cast<long>(m_replay.size());
@@ -284,6 +247,8 @@ void Trainer::run() {
     OutputClaim claim(m_c.out, "train", m_c.scenarios);
     if (m_c.resume) resume();
     auto staging = std::make_unique<StagingDir>(claim);
+    RolloutWorkers workers(m_c.self, m_c.jobs);
+    m_workers = &workers;
     const int end = m_c.stop_after > 0 ? std::min(m_c.rounds, m_start + m_c.stop_after) : m_c.rounds;
     for (int r = m_start; r < end; ++r) {
         m_curve.push_back(round(r, staging->path() / ".work"));

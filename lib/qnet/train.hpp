@@ -51,8 +51,8 @@ struct TrainConfig {
 // Throws crossroads::Error with the exit code to use.
 void train(const TrainConfig& config);
 
-// A worker: runs DIR/episode.json with the policy DIR/../policy.pt, writes DIR/transitions.bin and
-// DIR/stats.json (train --worker DIR).
+// One episode of a rollout worker (qnet/workers.hpp): runs DIR/episode.json with the policy
+// DIR/../policy.pt, writes DIR/transitions.bin and DIR/stats.json.
 void run_worker(const std::filesystem::path& dir);
 
 }  // namespace crossroads::qnet

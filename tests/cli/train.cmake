@@ -41,10 +41,18 @@ crossroads_cli_test(NAME train.reproducible-and-resumable
   FILES @TMP@/a/report.html @TMP@/a/train.json @TMP@/a/curve.csv @TMP@/a/checkpoint/state.json @TMP@/e/results.csv
   NO_FILES @TMP@/a.partial-* @TMP@/b.partial-*)
 
+# A rollout that fails inside SUMO (a route through an edge the net does not have, which only
+# loading the scenario finds): the worker's message and SUMO's exit code reach the user, the
+# workers are gone and nothing is written.
+crossroads_cli_test(NAME train.a-failing-rollout-names-its-cause EXIT 4
+  COMMAND sh -c "cp -r ${train_pack} @TMP@/bad && sed -i 's/edges=\"N2C C2S\"/edges=\"N2C NOSUCHEDGE\"/' @TMP@/bad/rv-100/flows.rou.xml && @BIN@/train --scenario @TMP@/bad --rv-rates 1 --episode-warmup 20 --hidden 16 --learn-start 50 --batch 8 --rounds 1 --episode-steps 40 --out @TMP@/out"
+  STDERR "rollout worker 0 failed \\(exit 4\\):.*The edge 'NOSUCHEDGE' within the route 'r0' is not known"
+  NO_FILES @TMP@/out @TMP@/out.partial-*)
+
 # Killed while its rollout workers run: the previous output stays, nothing partial after the next run.
 foreach(sig INT TERM KILL)
   crossroads_cli_test(NAME outputs.kill-train-${sig}
-    COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/interrupt.sh ${sig} @TMP@/out "@TMP@/out.partial-*/.work/episode-*/worker.log" --
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/interrupt.sh ${sig} @TMP@/out "@TMP@/out.partial-*/.work/episode-*/episode.json" --
             @BIN@/train ${train_base} --rounds 1 --episode-steps 100 --out @TMP@/out
     STDOUT "SIG${sig}: exit 1[0-9][0-9], previous output intact, nothing left after the next run")
 endforeach()

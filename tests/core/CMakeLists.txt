@@ -1,1 +1,1 @@
-crossroads_unit_test(core SOURCES test_text.cpp test_output.cpp test_interrupt.cpp test_file_kind.cpp LIBS crossroads_core crossroads_test_support)
+crossroads_unit_test(core SOURCES test_text.cpp test_output.cpp test_interrupt.cpp test_file_kind.cpp test_process.cpp LIBS crossroads_core crossroads_test_support)
