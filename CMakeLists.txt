@@ -80,6 +80,9 @@ if(CROSSROADS_HEADER_CHECK)
   # One translation unit per header that includes only it, compiled with the libraries' include
   # paths: a header that needs something it does not include fails here (make header-check).
   file(GLOB_RECURSE crossroads_headers RELATIVE ${PROJECT_SOURCE_DIR}/lib ${PROJECT_SOURCE_DIR}/lib/*.hpp)
+  if(NOT TARGET crossroads_qnet)
+    list(FILTER crossroads_headers EXCLUDE REGEX "^qnet/")  # libtorch's headers are not there
+  endif()
   set(header_units "")
   foreach(header IN LISTS crossroads_headers)
     string(MAKE_C_IDENTIFIER ${header} unit)
@@ -88,7 +91,8 @@ if(CROSSROADS_HEADER_CHECK)
     list(APPEND header_units ${unit_file})
   endforeach()
   add_library(header_check OBJECT EXCLUDE_FROM_ALL ${header_units})
-  target_link_libraries(header_check PRIVATE crossroads_reconstruct crossroads_eval crossroads_mix)
+  target_link_libraries(header_check PRIVATE crossroads_reconstruct crossroads_eval crossroads_mix
+                        crossroads_experiments crossroads_learn $<TARGET_NAME_IF_EXISTS:crossroads_qnet>)
 endif()
 if(CROSSROADS_FUZZ)
   add_subdirectory(fuzz)
