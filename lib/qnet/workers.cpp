@@ -55,33 +55,43 @@ RolloutWorkers::RolloutWorkers(const fs::path& program, int count) {
         if (std::string(*e).rfind("CROSSROADS_QUIET=", 0) != 0) env.emplace_back(*e);
     env.emplace_back("CROSSROADS_QUIET=1");
     env.emplace_back("OPENBLAS_NUM_THREADS=1");  // before the library starts its threads (use_one_thread)
-    for (int i = 0; i < count; ++i) {
-        int pair[2];
-        if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair) != 0)
-            throw Error(std::string("cannot make a channel for a rollout worker: ") + std::strerror(errno));
-        ProcessSpec spec(program.string(), {"--worker-channel", std::to_string(kChildChannelFd)});
-        spec.env = env;
-        m_logs.push_back(std::make_unique<UnnamedFile>("train-worker"));
-        spec.stderr_file = m_logs.back()->path();
-        spec.channel_fd = pair[1];
-        pid_t pid = -1;
-        try {
-            pid = spawn_process(spec);
-        } catch (...) {
-            ::close(pair[0]);
-            ::close(pair[1]);
-            throw;
-        }
-        ::close(pair[1]);  // the worker's end
-        m_pids.push_back(pid);
-        m_channels.push_back(pair[0]);
+    try {
+        for (int i = 0; i < count; ++i) start_worker(program, env);
+    } catch (...) {
+        stop(true);  // the destructor does not run for a constructor that throws
+        throw;
     }
 }
 
+void RolloutWorkers::start_worker(const fs::path& program, const std::vector<std::string>& env) {
+    int pair[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, pair) != 0)
+        throw Error(std::string("cannot make a channel for a rollout worker: ") + std::strerror(errno));
+    ProcessSpec spec(program.string(), {"--worker-channel", std::to_string(kChildChannelFd)});
+    spec.env = env;
+    m_logs.push_back(std::make_unique<UnnamedFile>("train-worker"));
+    spec.stderr_file = m_logs.back()->path();
+    spec.channel_fd = pair[1];
+    pid_t pid = -1;
+    try {
+        pid = spawn_process(spec);
+    } catch (...) {
+        ::close(pair[0]);
+        ::close(pair[1]);
+        throw;
+    }
+    ::close(pair[1]);  // the worker's end
+    m_pids.push_back(pid);
+    m_channels.push_back(pair[0]);
+}
+
 RolloutWorkers::~RolloutWorkers() {
-    const bool unwinding = std::uncaught_exceptions() > 0;
+    stop(std::uncaught_exceptions() > 0);
+}
+
+void RolloutWorkers::stop(bool kill) {
     for (size_t i = 0; i < m_pids.size(); ++i) {
-        if (unwinding && m_pids[i] > 0) ::kill(m_pids[i], SIGKILL);
+        if (kill && m_pids[i] > 0) ::kill(m_pids[i], SIGKILL);
         if (m_channels[i] >= 0) ::close(m_channels[i]);
     }
     for (pid_t pid : m_pids) {
@@ -91,6 +101,8 @@ RolloutWorkers::~RolloutWorkers() {
         } catch (...) {
         }
     }
+    m_pids.clear();
+    m_channels.clear();
 }
 
 void RolloutWorkers::fail(size_t i, const std::string& what, int code) {

@@ -32,6 +32,9 @@ public:
     void finish(size_t i);
 
 private:
+    void start_worker(const std::filesystem::path& program, const std::vector<std::string>& env);
+    // Closes the channels and waits for every worker, killing them first when `kill`.
+    void stop(bool kill);
     [[noreturn]] void fail(size_t i, const std::string& what, int code);
 
     std::vector<std::unique_ptr<UnnamedFile>> m_logs;
