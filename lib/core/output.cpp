@@ -300,8 +300,12 @@ void StagingDir::commit() {
     }
 }
 
+std::string temp_template(const std::string& what) {
+    return (fs::temp_directory_path() / ("crossroads-" + what + "-XXXXXX")).string();
+}
+
 TempDir::TempDir(const std::string& what) {
-    std::string name = (fs::temp_directory_path() / ("crossroads-" + what + "-XXXXXX")).string();
+    std::string name = temp_template(what);
     std::vector<char> buffer(name.begin(), name.end());
     buffer.push_back('\0');
     // Registered before it exists and in one step with its creation, so an interrupt in between

@@ -84,6 +84,10 @@ private:
     bool m_committed = false;
 };
 
+// "<temporary directory>/crossroads-<what>-XXXXXX": the mkstemp/mkdtemp template of every
+// temporary file or directory a command makes (TempDir, UnnamedFile); TMPDIR is honoured.
+std::string temp_template(const std::string& what);
+
 // A private directory under the system's temporary one ("crossroads-<what>-XXXXXX"), for files a
 // command writes and reads back itself (SUMO's statistic output): removed with everything in it
 // when the object goes, and on Ctrl-C or SIGTERM.

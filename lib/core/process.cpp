@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "core/interrupt.hpp"
+#include "core/output.hpp"
 #include "core/text.hpp"
 
 #include <fcntl.h>
@@ -13,6 +14,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 
 extern char** environ;
 
@@ -83,7 +85,7 @@ void redirect(const char* file, int fd) {
 }  // namespace
 
 UnnamedFile::UnnamedFile(const std::string& what) {
-    std::string name = "/tmp/crossroads-" + what + "-XXXXXX";
+    std::string name = temp_template(what);
     m_fd = ::mkostemp(name.data(), O_CLOEXEC);
     if (m_fd < 0) throw Error("cannot create a file for " + what + ": " + std::strerror(errno));
     ::unlink(name.c_str());
@@ -100,7 +102,8 @@ std::string UnnamedFile::path() const {
 std::string UnnamedFile::tail(size_t bytes) const {
     struct stat st {};
     if (::fstat(m_fd, &st) != 0) return "";
-    off_t at = st.st_size > static_cast<off_t>(bytes) ? st.st_size - static_cast<off_t>(bytes) : 0;
+    const auto size = static_cast<uintmax_t>(st.st_size);
+    auto at = static_cast<off_t>(size > bytes ? size - bytes : 0);
     std::string text;
     char buffer[65536];
     for (;;) {
@@ -114,7 +117,7 @@ std::string UnnamedFile::tail(size_t bytes) const {
 }
 
 std::string UnnamedFile::text() const {
-    return tail(static_cast<size_t>(-1) / 2);
+    return tail(std::numeric_limits<size_t>::max());
 }
 
 pid_t spawn_process(const ProcessSpec& spec) {

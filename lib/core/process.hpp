@@ -29,10 +29,10 @@ struct ProcessSpec {
 // The descriptor a child started with ProcessSpec::channel_fd finds its channel at.
 constexpr int kChildChannelFd = 3;
 
-// A file without a name, for a child's output (ProcessSpec::stdout_file = path()): made in /tmp
-// and unlinked at once, handed to the child as /proc/self/fd/N (it inherits the descriptor until
-// its exec), read back from the descriptor. Nothing is left behind however the command ends,
-// even by SIGKILL.
+// A file without a name, for a child's output (ProcessSpec::stdout_file = path()): made in the
+// temporary directory (temp_template) and unlinked at once, handed to the child as /proc/self/fd/N (it inherits the
+// descriptor until its exec), read back from the descriptor. Nothing is left behind however the command ends, even by
+// SIGKILL.
 class UnnamedFile {
 public:
     explicit UnnamedFile(const std::string& what);  // "what": the name it has for a moment

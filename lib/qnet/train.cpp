@@ -104,9 +104,9 @@ public:
     void run();
 
 private:
-    RoundStats round(int r, const fs::path& work);
+    RoundStats round(int r, const fs::path& work, RolloutWorkers& workers);
     void learn(int updates, int round);
-    void collect(size_t episodes, const fs::path& work, RoundStats& stats);
+    void collect(RolloutWorkers& workers, size_t episodes, const fs::path& work, RoundStats& stats);
     void checkpoint(StagingDir& staging, int next_round);
     void resume();
 
@@ -115,7 +115,6 @@ private:
     learn::PrioritizedReplay m_replay;
     std::mt19937_64 m_rng;
     std::vector<RoundStats> m_curve;
-    RolloutWorkers* m_workers = nullptr;  // run()'s, for the whole run
     int m_start = 0;
     double m_seconds_before = 0;  // of the run(s) this one resumes
 };
@@ -135,8 +134,8 @@ void Trainer::learn(int updates, int round) {
     }
 }
 
-void Trainer::collect(size_t episodes, const fs::path& work, RoundStats& stats) {
-    for (size_t i = 0; i < episodes; ++i) m_workers->finish(i);
+void Trainer::collect(RolloutWorkers& workers, size_t episodes, const fs::path& work, RoundStats& stats) {
+    for (size_t i = 0; i < episodes; ++i) workers.finish(i);
     learn::EpisodeStats sum;
     double waiting = 0;
     for (size_t i = 0; i < episodes; ++i) {
@@ -156,7 +155,7 @@ void Trainer::collect(size_t episodes, const fs::path& work, RoundStats& stats) 
     stats.vehicle_steps = sum.vehicle_steps;
 }
 
-RoundStats Trainer::round(int r, const fs::path& work) {
+RoundStats Trainer::round(int r, const fs::path& work, RolloutWorkers& workers) {
     auto start = std::chrono::steady_clock::now();
     fs::create_directories(work);
     m_learner.online().save(work / "policy.pt");
@@ -165,7 +164,7 @@ RoundStats Trainer::round(int r, const fs::path& work) {
         fs::path dir = work / ("episode-" + std::to_string(i));
         fs::create_directories(dir);
         learn::write_episode_spec(dir / "episode.json", episodes[i], m_c.rollout);
-        m_workers->start(i, dir);
+        workers.start(i, dir);
     }
     auto learn_start = std::chrono::steady_clock::now();
     learn(m_c.updates_per_round, r);
@@ -173,7 +172,7 @@ RoundStats Trainer::round(int r, const fs::path& work) {
     stats.learn_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - learn_start).count();
     stats.round = r + 1;
     stats.epsilon = episodes.front().epsilon;
-    collect(episodes.size(), work, stats);
+    collect(workers, episodes.size(), work, stats);
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stats.steps_per_second = stats.seconds > 0 ? stats.vehicle_steps / stats.seconds : 0;
     stats.replay = static_cast<long>(m_replay.size());
@@ -247,11 +246,11 @@ void Trainer::run() {
     OutputClaim claim(m_c.out, "train", m_c.scenarios);
     if (m_c.resume) resume();
     auto staging = std::make_unique<StagingDir>(claim);
+    // After the staging directory, so that on an error the workers writing into it stop first.
     RolloutWorkers workers(m_c.self, m_c.jobs);
-    m_workers = &workers;
     const int end = m_c.stop_after > 0 ? std::min(m_c.rounds, m_start + m_c.stop_after) : m_c.rounds;
     for (int r = m_start; r < end; ++r) {
-        m_curve.push_back(round(r, staging->path() / ".work"));
+        m_curve.push_back(round(r, staging->path() / ".work", workers));
         print_round(m_curve.back(), m_c.rounds);
         if ((r + 1) % m_c.checkpoint_every == 0 || r + 1 == end) {
             checkpoint(*staging, r + 1);

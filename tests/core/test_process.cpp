@@ -17,7 +17,8 @@ TEST(Process, UnnamedFileTakesAChildsOutputAndLeavesNoName) {
     spec.stdout_file = spec.stderr_file = log.path();
     EXPECT_EQ(wait_process(spawn_process(spec)).code, 0);
     const std::string text = log.text();
-    EXPECT_EQ(text.rfind("one\ntwo\n/tmp/crossroads-test-", 0), 0u) << text;
+    const std::string made_in = (std::filesystem::temp_directory_path() / "crossroads-test-").string();
+    EXPECT_EQ(text.rfind("one\ntwo\n" + made_in, 0), 0u) << text;
     EXPECT_NE(text.find(" (deleted)\n"), std::string::npos) << text;
     EXPECT_EQ(log.tail(8), text.substr(text.size() - 8));
     EXPECT_EQ(log.tail(100000), text);
