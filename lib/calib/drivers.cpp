@@ -109,10 +109,10 @@ DriverCalibration calibrate_sigma(double target_flow, const fs::path& work_dir, 
     return c;
 }
 
-std::string default_vtype_xml(const DriverCalibration& calibration) {
-    pugi::xml_document doc;
-    return sumo::printed(sumo::append_element(
-        doc, "vType", {{"id", "DEFAULT_VEHTYPE"}, {"sigma", report::csv_number(calibration.sigma, 3)}}));
+sumo::XmlElements default_vtype(const DriverCalibration& calibration) {
+    sumo::XmlElements vtype;
+    vtype.add("vType", {{"id", "DEFAULT_VEHTYPE"}, {"sigma", report::csv_number(calibration.sigma, 3)}});
+    return vtype;
 }
 
 }  // namespace crossroads::calib

@@ -13,6 +13,7 @@
 // 40th car (after the start-up loss), averaged over three seeds. Flow falls as sigma rises, so
 // sigma is found by bisection on [0, 1].
 #include "net/network.hpp"
+#include "sumo/xml.hpp"
 
 #include <filesystem>
 #include <vector>
@@ -40,7 +41,8 @@ struct DriverCalibration {
 DriverCalibration calibrate_sigma(double target_flow, const std::filesystem::path& work_dir,
                                   const SaturationOptions& options = {});
 
-// The vType element that applies a calibration to every vehicle without a type of its own.
-std::string default_vtype_xml(const DriverCalibration& calibration);
+// The vType element that applies a calibration to every vehicle without a type of its own
+// (DEFAULT_VEHTYPE), to be written into a route file.
+sumo::XmlElements default_vtype(const DriverCalibration& calibration);
 
 }  // namespace crossroads::calib

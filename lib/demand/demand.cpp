@@ -547,8 +547,7 @@ DemandResult run_demand(const DemandInputs& in, const DemandOptions& options, co
 
     fs::create_directories(out_dir);
     ScenarioPaths paths{out_dir};
-    result.routes.other_elements.insert(result.routes.other_elements.begin(), options.vtypes.begin(),
-                                        options.vtypes.end());
+    result.routes.other_elements.prepend(options.vtypes);
     write_routes(paths.routes(), result.routes,
                  std::string("crossroads demand: router ") + router_name(options.router) + ", endpoints " +
                      endpoints_name(options.candidates.endpoints) + ", seed " + std::to_string(options.seed));

@@ -7,6 +7,7 @@
 #include "demand/vehicles.hpp"
 #include "movements/movements.hpp"
 #include "net/network.hpp"
+#include "sumo/xml.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -35,7 +36,7 @@ struct DemandOptions {
     std::optional<double> begin;
     std::optional<double> end;
     // <vType> elements written first in routes.rou.xml (reconstruct's calibrated default drivers).
-    std::vector<std::string> vtypes;
+    sumo::XmlElements vtypes;
 };
 
 struct DemandInputs {

@@ -127,18 +127,18 @@ void write_routes(const std::filesystem::path& path, const RouteFile& file, cons
     std::unordered_map<std::string, size_t> used;
     for (const auto& v : file.vehicles) ++used[v.route];
     for (const auto& r : file.referenced_routes) ++used[r];
-    auto is_vtype = [](const std::string& e) { return e.rfind("<vType", 0) == 0; };
+    auto is_vtype = [](const pugi::xml_node& e) { return std::string(e.name()) == "vType"; };
     sumo::XmlWriter xml("routes", comment);
-    for (const auto& e : file.other_elements)
-        if (is_vtype(e)) xml.add_printed(e);  // types before the vehicles that use them
+    for (pugi::xml_node e : file.other_elements.nodes())
+        if (is_vtype(e)) xml.add_element(e);  // types before the vehicles that use them
     for (const auto& r : file.routes)
         if (used.count(r.id)) {
             pugi::xml_node route = xml.add("route");
             route.append_attribute("id") = r.id.c_str();
             route.append_attribute("edges") = join(r.edges, " ").c_str();
         }
-    for (const auto& e : file.other_elements)
-        if (!is_vtype(e)) xml.add_printed(e);
+    for (pugi::xml_node e : file.other_elements.nodes())
+        if (!is_vtype(e)) xml.add_element(e);
     for (const auto& v : file.vehicles) {
         pugi::xml_node vehicle = xml.add("vehicle");
         vehicle.append_attribute("id") = v.id.c_str();
@@ -194,7 +194,7 @@ RouteFile read_routes(const RouteDocument& document) {
             // Kept as it is; a flow's vehicles still count for the report's vehicle total.
             if (tag == "flow") file.flow_vehicles += v.attribute("number").as_double();
             if (auto r = v.attribute("route")) file.referenced_routes.push_back(r.as_string());
-            file.other_elements.push_back(sumo::printed(v));
+            file.other_elements.add_copy(v);
             continue;
         }
         Vehicle veh;

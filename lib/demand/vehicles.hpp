@@ -3,6 +3,7 @@
 // interval, and the route file (routes.rou.xml) with its one reader for later steps.
 #include "counts/counts.hpp"
 #include "demand/candidates.hpp"
+#include "sumo/xml.hpp"
 
 #include <Eigen/Dense>
 #include <pugixml.hpp>
@@ -50,9 +51,9 @@ std::vector<Vehicle> make_vehicles(const std::vector<Route>& routes, const Eigen
 struct RouteFile {
     std::vector<Route> routes;
     std::vector<Vehicle> vehicles;  // in file order (sorted by depart)
-    // Other elements of a file read_routes read (vTypes, flows, trips, ...), as XML text, so that
-    // calibration can rewrite a hand-made scenario's vehicles without losing them.
-    std::vector<std::string> other_elements;
+    // Other elements of a file read_routes read (vTypes, flows, trips, ...), as they were read,
+    // so that calibration can rewrite a hand-made scenario's vehicles without losing them.
+    sumo::XmlElements other_elements;
     std::vector<std::string> referenced_routes;  // route ids those elements name (written even without vehicles)
     double flow_vehicles = 0;                    // vehicles that <flow number=...> elements define
     const Route* find(const std::string& id) const;

@@ -560,7 +560,7 @@ void fit_demand(Work& w) {
     demand::DemandOptions options = w.config.demand;
     options.begin = w.config.begin;
     if (options.begin) *options.begin -= w.config.warmup;
-    if (w.result.drivers) options.vtypes = {calib::default_vtype_xml(*w.result.drivers)};
+    if (w.result.drivers) options.vtypes = calib::default_vtype(*w.result.drivers);
     options.end = w.config.end;
     stage(std::string("demand: ") + demand::router_name(options.router) + ", endpoints " +
           demand::endpoints_name(options.candidates.endpoints));

@@ -3,6 +3,8 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 
+#include <iterator>
+
 namespace crossroads::sumo {
 
 namespace {
@@ -52,10 +54,48 @@ pugi::xml_node append_element(pugi::xml_node parent, const char* name, Attribute
     return append_attributes(parent.append_child(name), attributes);
 }
 
-std::string printed(const pugi::xml_node& node) {
-    std::ostringstream text;
-    node.print(text, "", pugi::format_raw);
-    return text.str();
+XmlElements::XmlElements(const XmlElements& other) {
+    for (pugi::xml_node node : other.nodes()) add_copy(node);
+}
+
+XmlElements& XmlElements::operator=(const XmlElements& other) {
+    if (this != &other) {
+        XmlElements copy(other);
+        *this = std::move(copy);
+    }
+    return *this;
+}
+
+pugi::xml_node XmlElements::root() {
+    if (!m_doc) {
+        m_doc = std::make_unique<pugi::xml_document>();
+        m_doc->append_child("kept");
+    }
+    return m_doc->first_child();
+}
+
+pugi::xml_node XmlElements::add(const char* name, Attributes attributes) {
+    return append_element(root(), name, attributes);
+}
+
+pugi::xml_node XmlElements::add_copy(const pugi::xml_node& node) {
+    return root().append_copy(node);
+}
+
+void XmlElements::prepend(const XmlElements& other) {
+    if (other.size() == 0) return;
+    pugi::xml_node into = root();
+    pugi::xml_node first = into.first_child();
+    for (pugi::xml_node node : other.nodes()) first ? into.insert_copy_before(node, first) : into.append_copy(node);
+}
+
+pugi::xml_object_range<pugi::xml_node_iterator> XmlElements::nodes() const {
+    return m_doc ? m_doc->first_child().children() : pugi::xml_node().children();
+}
+
+size_t XmlElements::size() const {
+    auto range = nodes();
+    return static_cast<size_t>(std::distance(range.begin(), range.end()));
 }
 
 XmlWriter::XmlWriter(std::string root, const std::string& comment) : m_root(std::move(root)) {
@@ -87,11 +127,6 @@ void XmlWriter::add_element(const pugi::xml_node& node) {
 void XmlWriter::add_comment(const std::string& text) {
     flush();
     m_pending.append_child(pugi::node_comment).set_value((" " + text + " ").c_str());
-}
-
-void XmlWriter::add_printed(const std::string& element) {
-    flush();
-    m_out << "    " << element << "\n";
 }
 
 std::string XmlWriter::text() {

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <initializer_list>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -25,9 +26,32 @@ pugi::xml_node append_attributes(pugi::xml_node node, Attributes attributes);
 // A new child `name` of `parent` with `attributes`.
 pugi::xml_node append_element(pugi::xml_node parent, const char* name, Attributes attributes = {});
 
-// `node` as one line of XML (pugixml's raw format), for an element kept as text and written
-// again with XmlWriter::add_printed.
-std::string printed(const pugi::xml_node& node);
+// Elements kept from one file to be written into another (a route file's vTypes, flows and
+// trips, which the calibration loop writes again around the vehicles it refits), held as pugixml
+// nodes in a document of their own. A copy is deep: each copy owns its nodes.
+class XmlElements {
+public:
+    XmlElements() = default;
+    XmlElements(const XmlElements& other);
+    XmlElements& operator=(const XmlElements& other);
+    XmlElements(XmlElements&&) noexcept = default;
+    XmlElements& operator=(XmlElements&&) noexcept = default;
+
+    // A new element `name` after every one kept.
+    pugi::xml_node add(const char* name, Attributes attributes = {});
+    // A copy of `node` (with its children) after every one kept.
+    pugi::xml_node add_copy(const pugi::xml_node& node);
+    // Copies of every element of `other`, in their order, before every one kept.
+    void prepend(const XmlElements& other);
+
+    // The kept elements, in order.
+    pugi::xml_object_range<pugi::xml_node_iterator> nodes() const;
+    size_t size() const;
+
+private:
+    pugi::xml_node root();
+    std::unique_ptr<pugi::xml_document> m_doc;  // made with the first element: an empty set allocates nothing
+};
 
 // A SUMO XML file written one top-level element at a time: the declaration, a comment, the root
 // element and, inside it, every element printed by pugixml as soon as the next one starts. Only
@@ -51,8 +75,6 @@ public:
     void add_element(const pugi::xml_node& node);
     // A comment inside the root, after every element added before.
     void add_comment(const std::string& text);
-    // An element printed already (by pugixml, e.g. one kept as read from another file).
-    void add_printed(const std::string& element);
 
     // The whole file; nothing can be added after it.
     std::string text();

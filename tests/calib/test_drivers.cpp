@@ -24,7 +24,11 @@ TEST(Drivers, CalibratedSigmaDischargesAtTheTarget) {
     EXPECT_GT(c.sigma, 0.2);
     EXPECT_LT(c.sigma, 0.5);
     EXPECT_NEAR(c.measured, 1900, 0.02 * 1900);
-    EXPECT_EQ(calib::default_vtype_xml(c).rfind("<vType id=\"DEFAULT_VEHTYPE\" sigma=\"0.", 0), 0u);
+    sumo::XmlElements vtype = calib::default_vtype(c);
+    ASSERT_EQ(vtype.size(), 1u);
+    EXPECT_STREQ(vtype.nodes().begin()->name(), "vType");
+    EXPECT_STREQ(vtype.nodes().begin()->attribute("id").value(), "DEFAULT_VEHTYPE");
+    EXPECT_NEAR(vtype.nodes().begin()->attribute("sigma").as_double(), c.sigma, 0.0005);
     // Beyond reach: faster than drivers without imperfection.
     auto beyond = calib::calibrate_sigma(5000, dir);
     EXPECT_TRUE(beyond.clamped);

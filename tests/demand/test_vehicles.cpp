@@ -127,12 +127,13 @@ TEST(RouteFile, DuplicateVehicleIdsAreNeverWritten) {
 
 TEST(RouteFile, HandMadeFilesKeepTypesFlowsEmbeddedRoutesAndAttributes) {
     auto dir = test::scratch_dir("demand-routefile-handmade");
-    write_file_atomic(dir / "h.rou.xml",
-                      "<routes>\n  <vType id=\"car\" accel=\"2.6\"/>\n  <route id=\"r0\" edges=\"a  b\"/>\n"
-                      "  <route id=\"rf\" edges=\"c\"/>\n"
-                      "  <flow id=\"f\" route=\"rf\" begin=\"0\" end=\"100\" number=\"7\"/>\n"
-                      "  <vehicle id=\"v1\" route=\"r0\" depart=\"10\" type=\"car\"/>\n"
-                      "  <vehicle id=\"v2\" depart=\"50.5\"><route edges=\"x y\"/></vehicle>\n</routes>\n");
+    write_file_atomic(
+        dir / "h.rou.xml",
+        "<routes>\n  <vType id=\"car\" accel=\"2.6\"/>\n  <route id=\"r0\" edges=\"a  b\"/>\n"
+        "  <route id=\"rf\" edges=\"c\"/>\n"
+        "  <flow id=\"f\" route=\"rf\" begin=\"0\" end=\"100\" number=\"7\"><param key=\"k\" value=\"v\"/></flow>\n"
+        "  <vehicle id=\"v1\" route=\"r0\" depart=\"10\" type=\"car\"/>\n"
+        "  <vehicle id=\"v2\" depart=\"50.5\"><route edges=\"x y\"/></vehicle>\n</routes>\n");
     auto file = read_routes(dir / "h.rou.xml");
     ASSERT_EQ(file.vehicles.size(), 2u);
     EXPECT_EQ(file.vehicles[0].attributes, (std::vector<std::pair<std::string, std::string>>{{"type", "car"}}));
@@ -150,6 +151,9 @@ TEST(RouteFile, HandMadeFilesKeepTypesFlowsEmbeddedRoutesAndAttributes) {
     EXPECT_LT(text.find("<vType"), text.find("<vehicle"));
     EXPECT_LT(text.find("<route id=\"rf\""), text.find("<flow"));
     EXPECT_NE(text.find("depart=\"10.00\" type=\"car\"/>"), std::string::npos);
+    // A kept element keeps its children, laid out as SUMO writes them.
+    EXPECT_NE(text.find("number=\"7\">\n        <param key=\"k\" value=\"v\"/>\n    </flow>\n"), std::string::npos)
+        << text;
     auto back = read_routes(dir / "back.rou.xml");
     EXPECT_EQ(back.vehicles.size(), 2u);
     EXPECT_EQ(back.flow_vehicles, 7.0);

@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <iterator>
+#include <string>
+#include <vector>
+
 using namespace crossroads;
 
 TEST(Xml, WritesADocumentThatReadsBackWithItsValues) {
@@ -33,7 +37,6 @@ TEST(XmlWriter, WritesElementsInOrderWithTheDeclarationAndComment) {
     xml.add_comment("between");
     pugi::xml_node logic = xml.add("tlLogic", {{"id", "J"}});
     sumo::append_element(logic, "phase", {{"duration", "31"}, {"state", "Gr"}});
-    xml.add_printed("<flow id=\"f\" number=\"3\"/>");
     const std::string text = xml.text();
     EXPECT_EQ(text,
               "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -44,7 +47,6 @@ TEST(XmlWriter, WritesElementsInOrderWithTheDeclarationAndComment) {
               "    <tlLogic id=\"J\">\n"
               "        <phase duration=\"31\" state=\"Gr\"/>\n"
               "    </tlLogic>\n"
-              "    <flow id=\"f\" number=\"3\"/>\n"
               "</routes>\n");
     EXPECT_EQ(xml.text(), text);  // taken twice, the same
     EXPECT_THROW(xml.add("vehicle"), Error);
@@ -57,8 +59,11 @@ TEST(XmlWriter, PrintsAnElementOfAnotherDocumentAndReadsBack) {
                            "</vehicle></routes>"));
     sumo::XmlWriter xml("routes");
     xml.add_element(source.child("routes").child("vehicle"));
-    EXPECT_EQ(sumo::printed(source.child("routes").child("vehicle")),
-              "<vehicle id=\"v&amp;0\" depart=\"1.00\"><param key=\"k\" value=\"v\"/></vehicle>");
+    EXPECT_EQ(xml.text(),
+              "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<routes>\n"
+              "    <vehicle id=\"v&amp;0\" depart=\"1.00\">\n"
+              "        <param key=\"k\" value=\"v\"/>\n"
+              "    </vehicle>\n</routes>\n");
     auto dir = test::scratch_dir("sumo-xml-writer");
     xml.write(dir / "r.rou.xml");
     pugi::xml_document back;
@@ -66,4 +71,36 @@ TEST(XmlWriter, PrintsAnElementOfAnotherDocumentAndReadsBack) {
     pugi::xml_node vehicle = back.child("routes").child("vehicle");
     EXPECT_STREQ(vehicle.attribute("id").as_string(), "v&0");
     EXPECT_STREQ(vehicle.child("param").attribute("value").as_string(), "v");
+}
+
+TEST(XmlElements, KeepsCopiesInOrderAndCopiesDeeply) {
+    pugi::xml_document source;
+    ASSERT_TRUE(
+        source.load_string("<routes><flow id=\"f\" number=\"3\"><param key=\"k\" value=\"v\"/></flow>"
+                           "<trip id=\"t\"/></routes>"));
+    sumo::XmlElements kept;
+    for (pugi::xml_node node : source.child("routes").children()) kept.add_copy(node);
+    source.reset();  // the copies are the kept elements' own
+    sumo::XmlElements types;
+    types.add("vType", {{"id", "a"}});
+    types.add("vType", {{"id", "b"}});
+    kept.prepend(types);
+    std::vector<std::string> order;
+    for (pugi::xml_node node : kept.nodes())
+        order.push_back(std::string(node.name()) + ":" + node.attribute("id").value());
+    EXPECT_EQ(order, (std::vector<std::string>{"vType:a", "vType:b", "flow:f", "trip:t"}));
+    sumo::XmlElements copy = kept;
+    copy.add("vType", {{"id", "c"}});
+    copy.nodes().begin()->attribute("id") = "changed";
+    EXPECT_EQ(kept.size(), 4u);
+    EXPECT_EQ(copy.size(), 5u);
+    EXPECT_STREQ(kept.nodes().begin()->attribute("id").value(), "a");
+    EXPECT_STREQ(std::next(kept.nodes().begin(), 2)->child("param").attribute("value").value(), "v");
+    copy = kept;
+    EXPECT_EQ(copy.size(), 4u);
+    sumo::XmlElements empty;
+    kept.prepend(empty);
+    EXPECT_EQ(kept.size(), 4u);
+    empty.prepend(types);
+    EXPECT_EQ(empty.size(), 2u);
 }
