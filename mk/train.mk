@@ -9,7 +9,7 @@
 # 3-lane 1.5x, 4- and 7-lane 2x: reports/paper/congested_demand.csv), each drawn for every pack.
 # --lambda-global 1 adds the zone's waiting to the paper's reward (docs/train.md): with the
 # paper's reward alone 300 rounds gave a policy that waits more than go. The whole target takes
-# about 7.5 minutes here (2026-12-24). data/policies/$(TRAIN_NAME)/ is committed: it misses issue 16's bar
+# about 3.5 minutes here (2026-12-25: the rollout workers live for the run, docs/train.md). data/policies/$(TRAIN_NAME)/ is committed: it misses issue 16's bar
 # (docs/train.md), and is there so that make paper runs a learned policy.
 TRAIN          := $(BIN)/train
 TRAIN_PACKS    ?= demo $(GENERATED)
