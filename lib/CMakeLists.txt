@@ -2,7 +2,7 @@
 # Leaves: core, csv (every CSV read), report, sumo (sumo uses report only for XML escaping). Each module's DEPS name
 # every module whose headers it includes (movements before sites: a site resolves to a
 # movements::SiteJunction).
-set(CROSSROADS_MODULES core csv report sumo net counts movements sites mapbuild demand signals calib mix policy eval learn qnet reconstruct experiments)
+set(CROSSROADS_MODULES core csv report sumo net geom counts movements sites mapbuild demand signals calib mix policy eval learn qnet reconstruct experiments)
 foreach(module IN LISTS CROSSROADS_MODULES)
   add_subdirectory(${module})
 endforeach()

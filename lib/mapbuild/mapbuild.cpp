@@ -3,9 +3,9 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/text.hpp"
+#include "geom/projection.hpp"
 #include "net/network.hpp"
 #include "report/csv.hpp"
-#include "sites/sites.hpp"
 #include "sumo/tools.hpp"
 #include "sumo/xml.hpp"
 
@@ -457,7 +457,7 @@ std::string fixed2(double v) {
 
 // The roads' vertices in UTM metres, merged within `tolerance` (Road::vertices); returns, per
 // vertex, the roads that pass through it.
-std::vector<std::set<size_t>> snap_vertices(VectorRoads& input, const sites::Projector& projector, VertexIndex& index) {
+std::vector<std::set<size_t>> snap_vertices(VectorRoads& input, const geom::Projector& projector, VertexIndex& index) {
     std::vector<std::set<size_t>> users;
     for (size_t r = 0; r < input.roads.size(); ++r) {
         auto& road = input.roads[r];
@@ -584,8 +584,8 @@ void write_plain_xml(const fs::path& map, VectorRoads& input, double tolerance, 
         throw InputError(map.string(), "the map's coordinates are not on the UTM grid (mean lat " +
                                            std::to_string(lat0) + ", lon " + std::to_string(lon0) + ")");
     }
-    std::string utm = sites::utm_proj_string(lat0, lon0);
-    sites::Projector projector(utm, 0.0, 0.0);
+    std::string utm = geom::utm_proj_string(lat0, lon0);
+    geom::Projector projector(utm, 0.0, 0.0);
     VertexIndex index(tolerance);
     auto users = snap_vertices(input, projector, index);
     auto is_node = node_vertices(input, users, index.size());

@@ -53,8 +53,8 @@ std::size_t interval_of(const std::vector<counts::Interval>& intervals, double d
 // Groups: one per (route, count interval) that has vehicles. The interval is the one the
 // vehicle was fitted for: the one its departure lies in (demand::Vehicle). Returns each
 // vehicle's group; `groups` gets their number.
-std::vector<std::size_t> route_interval_groups(const RouteFile& routes, const std::vector<counts::Interval>& intervals,
-                                               std::size_t& groups) {
+std::vector<std::size_t> route_interval_groups(const FittedRoutes& routes,
+                                               const std::vector<counts::Interval>& intervals, std::size_t& groups) {
     std::map<std::pair<std::string, std::size_t>, std::size_t> group_index;
     std::vector<std::size_t> group_of;
     group_of.reserve(routes.vehicles().size());
@@ -105,7 +105,7 @@ MixResult run(const MixConfig& config) {
         if (!fs::is_regular_file(required))
             throw InputError(required.string(), "missing from the scenario pack (run reconstruct first)");
 
-    auto routes = RouteFile::read(pack.routes());
+    auto routes = FittedRoutes::read(pack.routes());
     auto intervals = counts::read_counts(pack.counts()).intervals();
     if (intervals.empty()) throw InputError(pack.counts().string(), "no count intervals");
 

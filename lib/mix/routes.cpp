@@ -12,19 +12,19 @@
 namespace crossroads::mix {
 namespace fs = std::filesystem;
 
-struct RouteFile::Document {
+struct FittedRoutes::Document {
     std::unique_ptr<demand::RouteDocument> parsed;  // the one parse of the file
     std::vector<pugi::xml_node> vehicle_nodes;
 };
 
-RouteFile::RouteFile() : m_doc(std::make_unique<Document>()) {}
-RouteFile::~RouteFile() = default;
-RouteFile::RouteFile(RouteFile&&) noexcept = default;
-RouteFile& RouteFile::operator=(RouteFile&&) noexcept = default;
+FittedRoutes::FittedRoutes() : m_doc(std::make_unique<Document>()) {}
+FittedRoutes::~FittedRoutes() = default;
+FittedRoutes::FittedRoutes(FittedRoutes&&) noexcept = default;
+FittedRoutes& FittedRoutes::operator=(FittedRoutes&&) noexcept = default;
 
-RouteFile RouteFile::read(const fs::path& path) {
+FittedRoutes FittedRoutes::read(const fs::path& path) {
     const std::string name = path.string();
-    RouteFile file;
+    FittedRoutes file;
     auto& doc = *file.m_doc;
     doc.parsed = demand::parse_route_document(path);
     // the facts (routes, vehicles, departures) from demand's reader, the elements from the same parse
@@ -62,7 +62,8 @@ RouteFile RouteFile::read(const fs::path& path) {
     return file;
 }
 
-std::string RouteFile::typed_xml(const VehicleType& hv, const VehicleType& rv, const std::vector<bool>& is_rv) const {
+std::string FittedRoutes::typed_xml(const VehicleType& hv, const VehicleType& rv,
+                                    const std::vector<bool>& is_rv) const {
     if (is_rv.size() != m_vehicles.size()) throw Error("typed_xml: one flag per vehicle needed");
     for (std::size_t i = 0; i < m_doc->vehicle_nodes.size(); ++i) {
         auto node = m_doc->vehicle_nodes[i];

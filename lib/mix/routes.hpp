@@ -19,7 +19,7 @@ struct RoutedVehicle {
     double depart = 0;  // inside the count interval it was fitted for (demand::Vehicle)
 };
 
-class RouteFile {
+class FittedRoutes {
 public:
     // Throws InputError (file, line, field) for what demand::read_routes rejects (XML errors, a
     // vehicle without a known route or a numeric depart) and for what mix cannot type exactly:
@@ -27,10 +27,10 @@ public:
     // DEFAULT_VEHTYPE that reconstruct's driver calibration writes (kept in the typed copy, where
     // every vehicle has type hv or rv and so does not use it), a vehicle that already has a type,
     // a file without vehicles.
-    static RouteFile read(const std::filesystem::path& path);
-    ~RouteFile();
-    RouteFile(RouteFile&&) noexcept;
-    RouteFile& operator=(RouteFile&&) noexcept;
+    static FittedRoutes read(const std::filesystem::path& path);
+    ~FittedRoutes();
+    FittedRoutes(FittedRoutes&&) noexcept;
+    FittedRoutes& operator=(FittedRoutes&&) noexcept;
 
     const std::vector<RoutedVehicle>& vehicles() const { return m_vehicles; }
     const std::vector<std::string>& route_ids() const { return m_route_ids; }
@@ -40,7 +40,7 @@ public:
     std::string typed_xml(const VehicleType& hv, const VehicleType& rv, const std::vector<bool>& is_rv) const;
 
 private:
-    RouteFile();
+    FittedRoutes();
     struct Document;
     std::unique_ptr<Document> m_doc;
     std::vector<RoutedVehicle> m_vehicles;

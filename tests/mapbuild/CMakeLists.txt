@@ -1,1 +1,1 @@
-crossroads_unit_test(mapbuild SOURCES test_mapbuild.cpp LIBS crossroads_mapbuild crossroads_net crossroads_sites crossroads_test_support)
+crossroads_unit_test(mapbuild SOURCES test_mapbuild.cpp LIBS crossroads_mapbuild crossroads_geom crossroads_net crossroads_test_support)

@@ -2,8 +2,8 @@
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
+#include "geom/projection.hpp"
 #include "net/network.hpp"
-#include "sites/sites.hpp"
 #include "sumo/tools.hpp"
 
 #include "support/fixtures.hpp"
@@ -45,7 +45,7 @@ void check_crossing(const net::Network& net) {
     ASSERT_NE(c, nullptr);
     EXPECT_EQ(c->incoming_edges.size(), 4u);
     EXPECT_EQ(c->outgoing_edges.size(), 4u);
-    net::Point expected = sites::project_to_network(net, 35.0, -85.0);
+    net::Point expected = geom::project_to_network(net, 35.0, -85.0);
     EXPECT_LT(std::hypot(c->position.x - expected.x, c->position.y - expected.y), 5.0);  // metres
     int main_street = 0;
     for (const auto& e : net.edges()) {

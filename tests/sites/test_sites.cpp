@@ -1,6 +1,7 @@
 #include "sites/sites.hpp"
 
 #include "core/errors.hpp"
+#include "geom/projection.hpp"
 
 #include "support/fixtures.hpp"
 
@@ -80,34 +81,10 @@ InputError read_error(const std::string& name, const std::string& text) {
 
 }  // namespace
 
-TEST(Projection, MatchesTheNetworkOffsetAndPROJ) {
-    // Tolerance 0.05 m: the reference positions have 8 decimals (about 1 mm).
-    net::Point a = project_to_network(corridor(), at_A.lat, at_A.lon);
-    EXPECT_NEAR(a.x, 200.0, 0.05);
-    EXPECT_NEAR(a.y, 150.0, 0.05);
-    const net::Junction* j = corridor().find_junction("A");
-    ASSERT_NE(j, nullptr);
-    EXPECT_NEAR(a.x, j->position.x, 0.05);
-    EXPECT_NEAR(a.y, j->position.y, 0.05);
-    Projector projector(corridor());
-    net::Point k = projector.to_network(at_K.lat, at_K.lon);
-    EXPECT_NEAR(k.x, 803.0, 0.05);
-    auto [lat, lon] = projector.to_geographic(k);
-    EXPECT_NEAR(lat, at_K.lat, 1e-7);
-    EXPECT_NEAR(lon, at_K.lon, 1e-7);
-    // Any target CRS with an offset: plain UTM without one.
-    Projector utm(utm_proj_string(at_A.lat, at_A.lon), 0, 0);
-    net::Point u = utm.to_network(at_A.lat, at_A.lon);
-    EXPECT_NEAR(u.x, 656800.0, 0.05);
-    EXPECT_NEAR(u.y, 3878000.0, 0.05);
-    EXPECT_EQ(utm_proj_string(35.0, -85.2), "+proj=utm +zone=16 +ellps=WGS84 +datum=WGS84 +units=m +no_defs");
-    EXPECT_EQ(utm_proj_string(-33.9, 151.2), "+proj=utm +zone=56 +south +ellps=WGS84 +datum=WGS84 +units=m +no_defs");
-}
-
 TEST(Projection, ANetWithoutProjectionCannotTakeLatLon) {
     net::Network cross = net::Network::load(test::fixture_net("cross"));
     ASSERT_FALSE(cross.location().georeferenced());
-    EXPECT_THROW(project_to_network(cross, 35.0, -85.0), InputError);
+    EXPECT_THROW(geom::project_to_network(cross, 35.0, -85.0), InputError);
     SitesFile sites = read_sites(write_file("latlon.csv", "intersection,lat,lon\n" + row("X", at_A)));
     InputError e = resolve_error(sites, counts_for({"X"}), cross);
     EXPECT_EQ(e.line(), 2);
@@ -328,7 +305,7 @@ void check_chattanooga_by_latlon(const fs::path& net_path, size_t expected_colum
         EXPECT_TRUE(holds) << sj.intersection << " snapped to " << sj.junction << ", expected " << node;
         EXPECT_EQ(sj.signal_id, intid);
         auto [lat, lon] = position[sj.intersection];
-        net::Point p = project_to_network(net, lat, lon);
+        net::Point p = geom::project_to_network(net, lat, lon);
         EXPECT_NEAR(std::hypot(p.x - j->position.x, p.y - j->position.y), offset[sj.intersection], 0.1)
             << sj.intersection;
     }

@@ -1,0 +1,1 @@
+crossroads_unit_test(geom SOURCES test_projection.cpp LIBS crossroads_geom crossroads_test_support)
