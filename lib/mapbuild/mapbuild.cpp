@@ -645,41 +645,98 @@ const std::vector<std::string>& unknown_vclasses() {
     return classes;
 }
 
+namespace {
+
+// The attributes of a .net.xml that hold a list of vClasses (lanes and edges: allow, disallow;
+// lanes: changeLeft, changeRight, the classes that may change lanes there).
+enum class ClassList { allow, disallow, change };
+struct ClassListAttribute {
+    std::string name;
+    ClassList kind;
+};
+const std::vector<ClassListAttribute>& class_list_attributes() {
+    static const std::vector<ClassListAttribute> attributes{{"allow", ClassList::allow},
+                                                            {"disallow", ClassList::disallow},
+                                                            {"changeLeft", ClassList::change},
+                                                            {"changeRight", ClassList::change}};
+    return attributes;
+}
+
+bool is_unknown_vclass(const std::string& word) {
+    return std::find(unknown_vclasses().begin(), unknown_vclasses().end(), word) != unknown_vclasses().end();
+}
+
+// The attribute as it is written again without the classes 1.15 lacks ("" when it goes).
+std::string without_unknown_classes(const ClassListAttribute& attribute, const std::string& value, char quote) {
+    std::string kept;
+    for (const auto& word : split(value, ' '))
+        if (!word.empty() && !is_unknown_vclass(word)) kept += (kept.empty() ? "" : " ") + word;
+    if (!kept.empty()) return " " + attribute.name + "=" + quote + kept + quote;
+    switch (attribute.kind) {
+        case ClassList::allow:
+            return " disallow=" + std::string(1, quote) + "all" + quote;  // only unknown classes
+        case ClassList::disallow:
+            return "";  // it disallowed nothing 1.15 knows
+        case ClassList::change:
+            // No class 1.15 knows may change there; SUMO refuses an empty list.
+            return " " + attribute.name + "=" + quote + "ignoring" + quote;
+    }
+    return "";
+}
+
+// The class-list attributes of a text in order: each ` NAME="` or ` NAME='`. Each pattern's next
+// place is kept and searched again only once passed, so a pattern that is rare (changeLeft) or
+// absent costs one scan of the text, not one per attribute found.
+class ClassListScanner {
+public:
+    struct Found {
+        size_t at = std::string::npos;
+        const ClassListAttribute* attribute = nullptr;
+        char quote = '"';
+    };
+    explicit ClassListScanner(const std::string& text) : m_text(text) {
+        for (const auto& attribute : class_list_attributes())
+            for (char quote : {'"', '\''}) {
+                std::string pattern = " " + attribute.name + "=" + quote;
+                m_patterns.push_back({pattern, {text.find(pattern), &attribute, quote}});
+            }
+    }
+    // The first at or after `from`.
+    Found next(size_t from) {
+        Found best;
+        for (auto& [pattern, found] : m_patterns) {
+            if (found.at < from) found.at = m_text.find(pattern, from);  // npos is never below
+            if (found.at < best.at) best = found;
+        }
+        return best;
+    }
+
+private:
+    const std::string& m_text;
+    std::vector<std::pair<std::string, Found>> m_patterns;
+};
+
+}  // namespace
+
 int strip_unknown_vclasses(std::string& text) {
     int changed = 0;
     std::string out;
     out.reserve(text.size());
     size_t pos = 0;
-    while (true) {
-        size_t allow = text.find(" allow=\"", pos);
-        size_t disallow = text.find(" disallow=\"", pos);
-        size_t at = std::min(allow, disallow);
-        if (at == std::string::npos) break;
-        bool is_allow = at == allow;
-        size_t value_start = at + (is_allow ? 8 : 11);
-        size_t value_end = text.find('"', value_start);
+    ClassListScanner scanner(text);
+    for (auto f = scanner.next(0); f.at != std::string::npos; f = scanner.next(pos)) {
+        size_t value_start = f.at + f.attribute->name.size() + 3;  // " name=" and the quote
+        size_t value_end = text.find(f.quote, value_start);
         if (value_end == std::string::npos) break;
         std::string value = text.substr(value_start, value_end - value_start);
-        std::string kept;
-        bool removed = false;
-        for (const auto& word : split(value, ' ')) {
-            if (word.empty()) continue;
-            if (std::find(unknown_vclasses().begin(), unknown_vclasses().end(), word) != unknown_vclasses().end()) {
-                removed = true;
-                continue;
-            }
-            kept += (kept.empty() ? "" : " ") + word;
-        }
-        out.append(text, pos, at - pos);
-        if (removed) {
+        out.append(text, pos, f.at - pos);
+        bool unknown = false;
+        for (const auto& word : split(value, ' ')) unknown = unknown || is_unknown_vclass(word);
+        if (unknown) {
             ++changed;
-            if (is_allow && kept.empty())
-                out += " disallow=\"all\"";
-            else if (!kept.empty())
-                out += (is_allow ? " allow=\"" : " disallow=\"") + kept + "\"";
-            // a disallow list of only unknown classes disallowed nothing 1.15 knows: drop it
+            out += without_unknown_classes(*f.attribute, value, f.quote);
         } else {
-            out.append(text, at, value_end + 1 - at);
+            out.append(text, f.at, value_end + 1 - f.at);
         }
         pos = value_end + 1;
     }

@@ -42,8 +42,11 @@ BuildResult build_network(const MapBuildOptions& options, const std::filesystem:
 
 // The vClasses SUMO 1.20+ writes that 1.15 does not know.
 const std::vector<std::string>& unknown_vclasses();
-// Removes those from every allow/disallow attribute of a .net.xml text; returns how many
-// attributes changed. An allow list left empty becomes disallow="all" (it allowed only them).
+// Removes those from every vClass list of a .net.xml text (allow, disallow, changeLeft,
+// changeRight; in double or single quotes); returns how many attributes changed. An allow list
+// left empty becomes disallow="all" (it allowed only them), a disallow list left empty goes, a
+// changeLeft/changeRight list left empty becomes "ignoring" (SVC_IGNORING: no class may change
+// there; SUMO refuses an empty list).
 int strip_unknown_vclasses(std::string& net_text);
 
 }  // namespace crossroads::mapbuild

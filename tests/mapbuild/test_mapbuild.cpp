@@ -240,6 +240,15 @@ TEST(MapBuild, ExistingNetLosesUnknownVehicleClasses) {
     EXPECT_TRUE(net.find_lane("N2C_0")->allows_passenger());
 }
 
+TEST(MapBuild, StripCoversLaneChangeListsAndSingleQuotes) {
+    // SUMO 1.20+ writes changeLeft/changeRight lists too, and a hand-edited net may quote with '.
+    std::string text =
+        "<lane allow='passenger scooter' changeLeft=\"scooter bicycle\" changeRight='drone'/>"
+        "<edge disallow='subway'/><lane allow=\"bus\"/>";
+    EXPECT_EQ(strip_unknown_vclasses(text), 4);
+    EXPECT_EQ(text, "<lane allow='passenger' changeLeft=\"bicycle\" changeRight='ignoring'/><edge/><lane allow=\"bus\"/>");
+}
+
 TEST(MapBuild, StripLeavesKnownClassesAlone) {
     std::string text = "<lane allow=\"passenger bus\"/><lane disallow=\"scooter\"/>";
     EXPECT_EQ(strip_unknown_vclasses(text), 1);
