@@ -67,7 +67,8 @@ def build_net(args, out):
     rows = str(args.signals) if args.grid else "1"
     run(["netgenerate", "--grid", "--grid.x-number", str(args.signals), "--grid.y-number", rows,
          "--grid.x-length", "250", "--grid.y-length", "250", "--grid.attach-length", "250", "--default-junction-type", "traffic_light",
-         "--no-turnarounds", "true", "--seed", str(args.seed), "-o", base], os.path.join(out, "netgenerate.log"))
+         "--no-turnarounds", "true", "--seed", str(args.seed), *(["--lefthand"] if args.lefthand else []),
+         "-o", base], os.path.join(out, "netgenerate.log"))
     root = ET.parse(base).getroot()
     signals = sorted((j for j in root.iter("junction") if j.get("type") == "traffic_light"),
                      key=lambda j: float(j.get("x")))
@@ -198,6 +199,7 @@ def main():
     p.add_argument("--signals", type=int, default=6)
     p.add_argument("--one-way", action="store_true")
     p.add_argument("--three-leg", action="store_true")
+    p.add_argument("--lefthand", action="store_true", help="vehicles drive on the left (netgenerate --lefthand)")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--hours", type=int, default=1)
     p.add_argument("--seeds", type=int, default=1, help="simulation seeds of the final comparison")
@@ -248,11 +250,11 @@ def main():
               "share_geh_below_5": s["share_geh_below_5"], "mean_geh": s["mean_geh"],
               "movement_intervals": s["movement_intervals"], "true_vehicles": true_vehicles,
               "fitted_vehicles": fit["vehicles"], "inserted": s["vehicles"]["inserted"], "backlog": s["vehicles"]["backlog"],
-              "teleports": s.get("teleports"), "chain": fit["main_road"]["chain"],
+              "teleports": s.get("teleports"), "lefthand": args.lefthand, "chain": fit["main_road"]["chain"],
               "fallbacks": len(fit.get("fallbacks", [])), "reconstruct_seconds": round(seconds, 2)}
     json.dump(result, open(os.path.join(out, "result.json"), "w"), indent=2)
     print(f"synthetic corridor {args.signals} signals{' one-way' if args.one_way else ''}"
-          f"{' 3-leg' if args.three_leg else ''} seed {args.seed}: GEH<5 {100 * result['share_geh_below_5']:.1f}% "
+          f"{' 3-leg' if args.three_leg else ''}{' left-hand' if args.lefthand else ''} seed {args.seed}: GEH<5 {100 * result['share_geh_below_5']:.1f}% "
           f"of {result['movement_intervals']}, mean GEH {result['mean_geh']:.2f}, vehicles {result['fitted_vehicles']} "
           f"(true {true_vehicles}), inserted {result['inserted']}, never inserted {result['backlog']}, "
           f"teleports {result['teleports']}, chain {len(result['chain'])} of {args.signals}, "

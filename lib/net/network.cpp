@@ -244,6 +244,7 @@ Network Network::parse(const std::string& text, const fs::path& path) {
     Network net;
     net.m_path = path;
     net.m_version = root.attribute("version").as_string();
+    net.m_lefthand = root.attribute("lefthand").as_bool();
     auto line_of = [&](const pugi::xml_node& node) { return line_at(text, node.offset_debug()); };
     if (auto loc = root.child("location")) net.m_location = parse_location(loc);
 

@@ -164,6 +164,10 @@ public:
     const std::filesystem::path& path() const { return m_path; }
     const Location& location() const { return m_location; }
     const std::string& version() const { return m_version; }
+    // Vehicles drive on the left (<net lefthand="true">: the UK, Japan, Australia, ...). Lane 0
+    // is the kerb lane either way, and turn letters stay geometric (L turns left), so on such a
+    // net the right turn is the one that crosses oncoming traffic.
+    bool lefthand() const { return m_lefthand; }
 
     const std::vector<Edge>& edges() const { return m_edges; }
     const std::vector<Junction>& junctions() const { return m_junctions; }
@@ -198,6 +202,7 @@ public:
 private:
     std::filesystem::path m_path;
     std::string m_version;
+    bool m_lefthand = false;
     Location m_location;
     std::vector<Edge> m_edges;
     std::vector<Junction> m_junctions;

@@ -494,6 +494,12 @@ void crop_corridor(Work& w) {
 // than the field are widened (edge ids are kept).
 void widen_to_timing_lanes(Work& w) {
     if (!w.timing || w.config.keep_map_lanes) return;
+    if (w.net.lefthand()) {
+        w.result.warnings.push_back(
+            "signals: the net drives on the left (lefthand=\"true\"); the stop-bar lanes of the timing file are not "
+            "added, since the lane layout (signals/lanes.hpp) puts right turns at the kerb (as --keep-map-lanes)");
+        return;
+    }
     signals::LanePlan lanes = signals::plan_stop_bar_lanes(w.net, w.result.sites, *w.timing, movements::classify_site);
     if (!lanes.empty()) {
         signals::apply_lane_plan(w.net, lanes, w.staged.net());
@@ -531,7 +537,7 @@ void add_counted_turn_lanes(Work& w, const signals::CountedTimingOptions& option
 // .net.xml: its junction logic and its other lights' programs are the user's (there a right
 // turn whose row lacks a green foe waits for its phase, programs.hpp).
 void right_turn_on_red(Work& w, bool counted_programs) {
-    if (!(w.timing || counted_programs) || !w.config.net_file.empty()) return;
+    if (!(w.timing || counted_programs) || !w.config.net_file.empty() || w.net.lefthand()) return;
     auto rtor = signals::right_on_red_junctions(w.net, w.result.sites, w.timing ? &*w.timing : nullptr);
     if (!rtor.empty()) {
         signals::relight(w.net, {}, true, w.staged.net(), rtor);
@@ -661,11 +667,25 @@ void calibrate_routes(Work& w, nlohmann::json manifest_json) {
           (calibrated.passed ? " (passes)" : " (acceptance not met)"));
 }
 
+// Whether the counted sites get programs timed for the counted flows (signals/counted.hpp): not
+// with a timing file or --keep-net-programs, and not on a left-hand net, since those programs,
+// the turn lanes they warrant and their lane layout take the left turn for the one that crosses
+// oncoming traffic and the right turn for the kerb's.
+bool use_counted_programs(Work& w) {
+    if (w.timing || w.config.keep_net_programs) return false;
+    if (!w.net.lefthand()) return true;
+    w.result.warnings.push_back(
+        "signals: the net drives on the left (lefthand=\"true\"); programs and turn lanes timed for the counted "
+        "flows assume right-hand traffic, so the net's own programs and lanes are kept (as --keep-net-programs "
+        "--keep-map-lanes)");
+    return false;
+}
+
 // The network stages: load, lights, sites, movements, crop, right of way, lanes (each may rewrite
-// the net).
-void build_network_stages(Work& w, const mapbuild::BuildResult& build, const signals::CountedTimingOptions& counted,
-                          bool counted_programs) {
+// the net). Returns whether the counted sites get programs timed for the counted flows.
+bool build_network_stages(Work& w, const mapbuild::BuildResult& build, const signals::CountedTimingOptions& counted) {
     load_network(w, build);
+    const bool counted_programs = use_counted_programs(w);
     light_timed_sites(w);
     if (counted_programs) light_overloaded_sites(w);
     w.result.movements = movements::map_movements(w.net, w.inputs.counts, w.result.sites);
@@ -674,6 +694,7 @@ void build_network_stages(Work& w, const mapbuild::BuildResult& build, const sig
     widen_to_timing_lanes(w);
     if (counted_programs && !w.config.keep_map_lanes) add_counted_turn_lanes(w, counted);
     right_turn_on_red(w, counted_programs);
+    return counted_programs;
 }
 
 }  // namespace
@@ -706,10 +727,9 @@ Result run(const ReconstructConfig& config) {
     mapbuild::BuildResult build = prepare_network(config, w.staged.net());
     result.warnings.insert(result.warnings.end(), build.warnings.begin(), build.warnings.end());
 
-    const bool counted_programs = !timing && !config.keep_net_programs;
     signals::CountedTimingOptions counted_options;
     if (config.saturation_flow.value_or(0) > 0) counted_options.saturation_per_lane = *config.saturation_flow;
-    build_network_stages(w, build, counted_options, counted_programs);
+    const bool counted_programs = build_network_stages(w, build, counted_options);
     calibrate_drivers(w);
     fit_demand(w);
     if (timing) {

@@ -476,6 +476,13 @@ void yield_to_foes(const SiteBuild& b, std::string& state) {
     }
 }
 
+// Right turn on red ('s') where the timing allows it. Not on a left-hand net: there the right
+// turn crosses oncoming traffic (SUMO refuses the program: two links that each yield to the
+// other), and turning on red is forbidden in most left-hand countries.
+bool turn_on_red(const SiteBuild& b) {
+    return b.options.right_turn_on_red && !b.net.lefthand();
+}
+
 // A right turn on red ('s') waits only for the foes its response row names, and those rows
 // come from netconvert's program: a foe it never shared a green with there (the cross
 // street's through, into the same exit) it would not see. No RTOR in that stage (greens.hpp
@@ -495,8 +502,7 @@ void drop_unseen_rtor(const SiteBuild& b, std::string& state) {
 std::string stage_state(const SiteBuild& b, const Stage& s) {
     std::string state(static_cast<size_t>(b.n_links), 'r');
     for (int i = 0; i < b.n_links; ++i)
-        state[static_cast<size_t>(i)] =
-            green_state(b.plan[static_cast<size_t>(i)], s.phases, b.options.right_turn_on_red);
+        state[static_cast<size_t>(i)] = green_state(b.plan[static_cast<size_t>(i)], s.phases, turn_on_red(b));
     if (b.requests) {
         yield_to_foes(b, state);
         drop_unseen_rtor(b, state);

@@ -95,6 +95,15 @@ crossroads_cli_test(NAME reconstruct.synthetic_corridor_known_answer
   STDOUT "synthetic corridor 3 signals seed 1: GEH<5 (99\\.[0-9]|100\\.0)% .* teleports 0(\\.0)?, chain 3 of 3"
   FILES @TMP@/syn/result.json @TMP@/syn/scenario/routes.rou.xml)
 
+# The same driving on the left (netgenerate --lefthand): the counts-timed programs and turn lanes
+# assume right-hand traffic, so reconstruct keeps the net's own and says so; before, it gave the
+# right turn (there the one across oncoming traffic) a turn on red, and SUMO refused the programs.
+crossroads_cli_test(NAME reconstruct.synthetic_corridor_left_hand_known_answer
+  COMMAND python3 @SRC@/bench/synthetic_corridor.py --bin @BIN@ --out @TMP@/syn --signals 3 --lefthand --check
+  STDOUT "synthetic corridor 3 signals left-hand seed 1: GEH<5 (99\\.[0-9]|100\\.0)% .* teleports 0(\\.0)?, chain 3 of 3"
+  FILES @TMP@/syn/result.json @TMP@/syn/scenario/routes.rou.xml
+  NO_FILES @TMP@/syn/scenario/tls.add.xml)
+
 # The same with a one-way main road: netconvert --remove-edges leaves the lights' link numbers
 # with gaps, so a light's links are no longer the junction's in order; the counts-timed programs
 # map one to the other (signals/programs.cpp request_index). They assumed them equal, gave a right

@@ -112,3 +112,14 @@ TEST(Network, BadFilesAreLocatedErrors) {
     EXPECT_THROW(Network::load(dir / "empty.net.xml"), InputError);
     EXPECT_THROW(Network::load(dir / "missing.net.xml"), InputError);
 }
+
+TEST(Network, ReadsWhichSideVehiclesDriveOn) {
+    auto dir = test::scratch_dir("net-lefthand");
+    const std::string edge =
+        "<edge id=\"e\" from=\"a\" to=\"b\"><lane id=\"e_0\" index=\"0\" speed=\"13.89\" "
+        "length=\"100\" shape=\"0,0 100,0\"/></edge>";
+    write_file_atomic(dir / "left.net.xml", "<net version=\"1.16\" lefthand=\"true\">" + edge + "</net>");
+    write_file_atomic(dir / "right.net.xml", "<net version=\"1.16\">" + edge + "</net>");
+    EXPECT_TRUE(net::Network::load(dir / "left.net.xml").lefthand());
+    EXPECT_FALSE(net::Network::load(dir / "right.net.xml").lefthand());
+}
