@@ -455,6 +455,20 @@ void light_overloaded_sites(Work& w) {
     make_lights(w, lights);
 }
 
+// Stage, when reconstruct writes the counted sites' programs (a timing file's, or timed for the
+// counted flows): a counted light SUMO runs without right of way (traffic_light_unregulated)
+// becomes an ordinary traffic light, or its permitted turns would drive through their foes.
+void regulate_counted_lights(Work& w, bool counted_programs) {
+    if (!(w.timing || counted_programs)) return;
+    std::vector<std::string> unregulated = signals::unregulated_lights(w.net, w.result.sites);
+    if (unregulated.empty()) return;
+    signals::regulate(w.net, unregulated, w.staged.net());
+    reload_network(w, false);
+    w.result.warnings.push_back("signals: junction(s) " + join(unregulated, ", ") +
+                                " of type traffic_light_unregulated (SUMO gives their links no right of way) are "
+                                "made traffic_light for the programs reconstruct writes");
+}
+
 // Stage: the main road's right of way (signals/right_of_way.hpp) at the corridor's uncounted
 // junctions, where the map makes it yield to a side street. The main road is the demand's
 // (demand::find_corridor: the path that links the counted intersections, found from topology).
@@ -688,6 +702,7 @@ bool build_network_stages(Work& w, const mapbuild::BuildResult& build, const sig
     const bool counted_programs = use_counted_programs(w);
     light_timed_sites(w);
     if (counted_programs) light_overloaded_sites(w);
+    regulate_counted_lights(w, counted_programs);
     w.result.movements = movements::map_movements(w.net, w.inputs.counts, w.result.sites);
     crop_corridor(w);
     give_main_road_right_of_way(w);

@@ -66,6 +66,15 @@ std::vector<std::string> right_on_red_junctions(const net::Network& net,
     return out;
 }
 
+namespace {
+// A netconvert node patch that gives each of `junctions` the junction type `type`.
+NetworkPatch node_type_patch(const std::string& name, const std::vector<std::string>& junctions, const char* type) {
+    sumo::XmlWriter nodes("nodes");
+    for (const auto& id : junctions) nodes.add("node", {{"id", id}, {"type", type}});
+    return {name, "--node-files", nodes.text()};
+}
+}  // namespace
+
 void relight(const net::Network& net, const std::vector<std::string>& signalise, bool reguess,
              const std::filesystem::path& out_net, const std::vector<std::string>& right_on_red) {
     std::set<std::string> lights(signalise.begin(), signalise.end());
@@ -80,12 +89,22 @@ void relight(const net::Network& net, const std::vector<std::string>& signalise,
     if (!lights.empty()) options.insert(options.end(), {"--tls.set", join({lights.begin(), lights.end()}, ",")});
     if (!lights.empty() || !right_on_red.empty()) options.insert(options.end(), {"--tls.default-type", "actuated"});
     std::vector<NetworkPatch> patches;
-    if (!right_on_red.empty()) {
-        sumo::XmlWriter nodes("nodes");
-        for (const auto& id : right_on_red) nodes.add("node", {{"id", id}, {"type", "traffic_light_right_on_red"}});
-        patches.push_back({"right-on-red", "--node-files", nodes.text()});
-    }
+    if (!right_on_red.empty())
+        patches.push_back(node_type_patch("right-on-red", right_on_red, "traffic_light_right_on_red"));
     rewrite_network(net.path(), options, out_net, patches);
+}
+
+std::vector<std::string> unregulated_lights(const net::Network& net,
+                                            const std::vector<movements::SiteJunction>& sites) {
+    std::set<std::string> out;
+    for (const auto& site : sites)
+        if (const net::Junction* j = net.find_junction(site.junction); j && j->type == "traffic_light_unregulated")
+            out.insert(j->id);
+    return {out.begin(), out.end()};
+}
+
+void regulate(const net::Network& net, const std::vector<std::string>& junctions, const fs::path& out_net) {
+    rewrite_network(net.path(), {}, out_net, {node_type_patch("regulated", junctions, "traffic_light")});
 }
 
 }  // namespace crossroads::signals

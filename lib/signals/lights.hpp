@@ -53,4 +53,13 @@ std::vector<std::string> right_on_red_junctions(const net::Network& net,
                                                 const std::vector<movements::SiteJunction>& sites,
                                                 const Timing* timing);
 
+// The sites' junctions of type traffic_light_unregulated: SUMO runs their lights without any
+// right of way, so under programs with permitted turns ('g') their vehicles drive through each
+// other (netedit makes them; a hand-made net may count one).
+std::vector<std::string> unregulated_lights(const net::Network& net, const std::vector<movements::SiteJunction>& sites);
+
+// Writes `net` to `out_net` (netconvert) with `junctions` given the type traffic_light, so that
+// their links keep the junction's right of way under any program; their programs are kept.
+void regulate(const net::Network& net, const std::vector<std::string>& junctions, const std::filesystem::path& out_net);
+
 }  // namespace crossroads::signals

@@ -310,6 +310,24 @@ TEST(Lights, RightTurnsOnRedYieldWhereTheJunctionHasRightOnRedLogic) {
     EXPECT_EQ(sbr_in_main_street_phase(rtor), 's');
 }
 
+TEST(Lights, AnUnregulatedCountedLightGetsTheJunctionsRightOfWay) {
+    // netedit can make a light of type traffic_light_unregulated: SUMO then gives its links no
+    // right of way, and a permitted turn of our programs would drive through its foes.
+    fs::path dir = test::scratch_dir("lights-unregulated");
+    fs::path unregulated =
+        test::write_edited(test::fixture_net("cross"), dir / "unregulated.net.xml",
+                           {{"id=\"C\" type=\"traffic_light\"", "id=\"C\" type=\"traffic_light_unregulated\""}});
+    auto net = net::Network::load(unregulated);
+    ASSERT_EQ(net.find_junction("C")->type, "traffic_light_unregulated");
+    EXPECT_EQ(signals::unregulated_lights(net, {kSite}), std::vector<std::string>{"C"});
+    EXPECT_TRUE(signals::unregulated_lights(net::Network::load(test::fixture_net("cross")), {kSite}).empty());
+    signals::regulate(net, {"C"}, dir / "regulated.net.xml");
+    auto regulated = net::Network::load(dir / "regulated.net.xml");
+    EXPECT_EQ(regulated.find_junction("C")->type, "traffic_light");
+    EXPECT_TRUE(signals::has_light(regulated, "C"));
+    EXPECT_TRUE(signals::unregulated_lights(regulated, {kSite}).empty());
+}
+
 // Flows the map's lanes cannot carry within the longest cycle: lanes are added one at a time
 // where they lower the critical flow ratio most, until Webster's optimum fits 150 s.
 TEST(CountedTiming, LanesAreAddedUntilWebstersCycleFits) {
