@@ -109,6 +109,15 @@ Table read_counts(const Sources& sources, const ReadOptions& options) {
                    std::tie(b.intersection, b.begin, b.end, b.approach, b.movement);
         });
     }
+    // Nothing to reconstruct: a scenario without a vehicle would "pass" every GEH test.
+    if (std::all_of(all.rows.begin(), all.rows.end(), [](const CountRow& r) { return r.count == 0; })) {
+        std::string period =
+            format_time_of_day(options.begin.value_or(0)) + "-" + format_time_of_day(options.end.value_or(86400));
+        throw InputError(all.source, 0, "",
+                         "every count " + (options.begin || options.end ? "inside the period " + period + " " : "") +
+                             "is zero (" + std::to_string(all.rows.size()) +
+                             " movement-intervals): there is no demand to reconstruct or compare");
+    }
     return all;
 }
 

@@ -81,6 +81,27 @@ TEST(Counts, ReadsTheLongForm) {
     EXPECT_TRUE(t.warnings.empty());
 }
 
+TEST(Counts, CountsThatAreAllZeroAreAnInputError) {
+    // Nothing to reconstruct: such a pack had no vehicle and passed every GEH test.
+    auto p = write_csv("zero.csv",
+                       "intersection,approach,movement,begin,end,count\n"
+                       "A,NB,L,08:00,08:15,0\nA,NB,T,08:00,08:15,0\nA,NB,T,09:00,09:15,5\n");
+    ReadOptions morning;
+    morning.begin = 8 * 3600;
+    morning.end = 9 * 3600;
+    try {
+        read_counts(p, morning);
+        FAIL() << "no InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), p.string());
+        EXPECT_NE(
+            std::string(e.what()).find("every count inside the period 08:00-09:00 is zero (2 movement-intervals)"),
+            std::string::npos)
+            << e.what();
+    }
+    EXPECT_DOUBLE_EQ(read_counts(p).total("A"), 5);  // the whole file has a count
+}
+
 TEST(Counts, LongCsvRoundTrips) {
     auto p = write_csv("round.csv",
                        "site,approach,movement,start,end,volume\n"
