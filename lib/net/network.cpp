@@ -151,6 +151,16 @@ Location parse_location(const pugi::xml_node& loc) {
 
 // An <edge> with its lanes (the edge's shape: its own, else its first lane's). The id is checked
 // by the caller.
+// SUMO separates ids by spaces (a route's edges, a junction's incLanes), so no tool can refer to
+// an id that holds one: netconvert and duarouter fail later on names they cannot find.
+void check_id(const std::string& id, const char* element, const fs::path& path, long line) {
+    if (id.find_first_of(" \t\r\n") != std::string::npos)
+        throw InputError(path.string(), line, "id",
+                         std::string("<") + element + "> id '" + id +
+                             "' contains white space; SUMO separates ids by spaces (routes, incLanes), so no tool "
+                             "can refer to it: rename it");
+}
+
 Edge parse_edge(const pugi::xml_node& e) {
     Edge edge;
     edge.id = e.attribute("id").as_string();
@@ -251,6 +261,7 @@ Network Network::parse(const std::string& text, const fs::path& path) {
     for (pugi::xml_node e : root.children("edge")) {
         Edge edge = parse_edge(e);
         if (edge.id.empty()) throw InputError(path.string(), line_of(e), "id", "<edge> without an id");
+        check_id(edge.id, "edge", path, line_of(e));
         net.m_edge_index[edge.id] = net.m_edges.size();
         for (size_t i = 0; i < edge.lanes.size(); ++i) net.m_lane_index[edge.lanes[i].id] = {net.m_edges.size(), i};
         net.m_edges.push_back(std::move(edge));
@@ -260,6 +271,7 @@ Network Network::parse(const std::string& text, const fs::path& path) {
 
     for (pugi::xml_node j : root.children("junction")) {
         Junction junction = parse_junction(j);
+        check_id(junction.id, "junction", path, line_of(j));
         net.m_junction_index[junction.id] = net.m_junctions.size();
         if (!junction.is_internal())
             for (const auto& id : junction.original_ids) net.m_original_id_index.emplace(id, net.m_junctions.size());

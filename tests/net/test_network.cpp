@@ -123,3 +123,21 @@ TEST(Network, ReadsWhichSideVehiclesDriveOn) {
     EXPECT_TRUE(net::Network::load(dir / "left.net.xml").lefthand());
     EXPECT_FALSE(net::Network::load(dir / "right.net.xml").lefthand());
 }
+
+TEST(Network, AnIdWithASpaceIsAnInputErrorWithItsLine) {
+    // SUMO separates ids by spaces: such a net fails later in netconvert or duarouter, far from
+    // the cause.
+    auto dir = test::scratch_dir("net-space-id");
+    write_file_atomic(dir / "space.net.xml",
+                      "<net version=\"1.16\">\n"
+                      "<edge id=\"-103 #0\" from=\"a\" to=\"b\"><lane id=\"-103 #0_0\" index=\"0\" speed=\"13.89\" "
+                      "length=\"100\" shape=\"0,0 100,0\"/></edge>\n</net>\n");
+    try {
+        net::Network::load(dir / "space.net.xml");
+        FAIL() << "no InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.line(), 2);
+        EXPECT_EQ(e.field(), "id");
+        EXPECT_NE(std::string(e.what()).find("'-103 #0' contains white space"), std::string::npos) << e.what();
+    }
+}
