@@ -3,6 +3,7 @@
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
+#include "core/progress.hpp"
 #include "core/ranges.hpp"
 #include "core/scenario.hpp"
 #include "core/text.hpp"
@@ -144,6 +145,21 @@ std::pair<std::string, double> interval_summary(const Report& r, const Compariso
     return {std::to_string(pass) + "/" + std::to_string(n), worst};
 }
 
+double uncompared_total(const Report& r) {
+    double total = 0;
+    for (const auto& [movement, vehicles] : r.uncompared) total += vehicles;
+    return total;
+}
+
+// "48 counted vehicles in 1 movement (J2 NBU 48)".
+std::string uncompared_text(const Report& r) {
+    std::string list;
+    for (const auto& [movement, vehicles] : r.uncompared)
+        list += (list.empty() ? "" : ", ") + movement + " " + report::csv_number(vehicles, 0);
+    return report::csv_number(uncompared_total(r), 0) + " counted vehicles in " + std::to_string(r.uncompared.size()) +
+           " movement(s) (" + list + ")";
+}
+
 std::string plausibility_lines(const Report& r, const char* row_start, const char* sep, const char* row_end) {
     std::ostringstream s;
     auto row = [&](const std::string& a, const std::string& b) { s << row_start << a << sep << b << row_end; };
@@ -153,6 +169,7 @@ std::string plausibility_lines(const Report& r, const char* row_start, const cha
     row("vehicles inserted (mean over seeds; the warm-up's included)", fixed(inserted, 1));
     row("sum of the compared counts (a vehicle is counted at every site it passes)", fixed(r.counts_total, 0));
     row("inserted per counted vehicle", r.counts_total > 0 ? fixed(inserted / r.counts_total, 3) : "-");
+    if (!r.uncompared.empty()) row("counted but not compared (the scenario has no such movement)", uncompared_text(r));
     row("insertion backlog (never inserted, " + fixed(r.drain, 0) + " s after the period)",
         fixed(mean_of(r.runs, &RunStats::backlog), 1));
     row("teleports", fixed(mean_of(r.runs, &RunStats::teleports), 1));
@@ -273,6 +290,9 @@ Report evaluate(const GehReportConfig& config, const Scenario& scenario) {
         static_cast<double>(routes.vehicles_between(report.begin, report.end)) + routes.flow_vehicles;
     report.warmup_vehicles = static_cast<double>(routes.vehicles_between(0, report.begin));
     report.counts_total = report.overall.observed_vehicles;
+    for (const auto& r : period.rows)
+        if (r.count > 0 && !table.find(r.key()))
+            report.uncompared[r.intersection + " " + r.approach + r.movement] += r.count;
     report.verdict = judge(report.overall, config.acceptance);
     if (measured) report.diagnosis = diagnose(plan, *measured, report.rows, diagnosis_options);
     return report;
@@ -302,6 +322,7 @@ std::string summary_json(const Report& r) {
         {"warmup", r.warmup_vehicles},
         {"inserted", mean_of(r.runs, &RunStats::inserted)},
         {"counts_total", r.counts_total},
+        {"counted_not_compared", uncompared_total(r)},
         {"inserted_per_counted", r.counts_total > 0 ? mean_of(r.runs, &RunStats::inserted) / r.counts_total : 0},
         {"backlog", mean_of(r.runs, &RunStats::backlog)},
         {"drain_seconds", r.drain},
@@ -464,6 +485,9 @@ int run_geh_report(const GehReportConfig& config) {
                  seeds ? 1 : 0, mean_of(report.runs, &RunStats::inserted), seeds ? 1 : 0,
                  mean_of(report.runs, &RunStats::backlog), seeds ? 1 : 0, mean_of(report.runs, &RunStats::teleports),
                  seeds ? (" per run (" + std::to_string(report.runs.size()) + " seeds)").c_str() : "", out.c_str());
+    if (!report.uncompared.empty())
+        warn("geh-report", "not compared, since the scenario has no such movement (reconstruct.json \"unmatched\"): " +
+                               uncompared_text(report));
     for (const auto& f : report.verdict.failures)
         std::fprintf(stderr, "geh-report: acceptance failed: %s\n", f.c_str());
     return static_cast<int>(report.verdict.passed ? ExitCode::ok : ExitCode::acceptance);

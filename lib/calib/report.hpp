@@ -10,6 +10,7 @@
 #include "core/output.hpp"
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <unordered_set>
@@ -69,6 +70,10 @@ struct Report {
     double drain = 0;                          // s simulated after the period (GehReportConfig::drain)
     double warmup_vehicles = 0;                // vehicles in the route file departing before the period (a warm-up)
     double counts_total = 0;                   // sum of the compared counts (each vehicle counted at every site)
+    // Counted movements in the period that the scenario has no movement for (reconstruct found
+    // none in the net, e.g. a U-turn it lacks: reconstruct.json "unmatched"): "SITE BOUND+TURN"
+    // -> vehicles. No figure above includes them, so a pass says nothing about them.
+    std::map<std::string, double> uncompared;
     Verdict verdict;
     std::optional<Diagnosis> diagnosis;  // from the first seed's run, when asked
     MapGeometry map;                     // the corridor map's geometry, from the net

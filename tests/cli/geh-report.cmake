@@ -19,6 +19,14 @@ crossroads_cli_test(NAME geh-report.fail
   STDERR "acceptance failed: GEH < 5 for 75.0% of movement-intervals; at least 85.0% required"
   FILES @TMP@/report/summary.json @TMP@/report/report.md)
 
+# A counted movement the scenario has no movement for (reconstruct found none in the net) is in
+# no figure: the pass stands, and geh-report says which counts it could not compare.
+crossroads_cli_test(NAME geh-report.counts-without-a-movement-are-named
+  COMMAND sh -c "cp -r ${calib_fixture}/cross @TMP@/s && printf 'X1,NB,U,08:00,08:05,7\\nX1,NB,U,08:05,08:10,5\\n' >> @TMP@/s/counts.csv && ${calib_bin}/geh-report --scenario @TMP@/s --out @TMP@/report"
+  EXIT 0
+  STDERR "GEH < 5 for 100.0% of 8 movement-intervals.*warning: not compared, since the scenario has no such movement [^:]*: 12 counted vehicles in 1 movement\\(s\\) \\(X1 NBU 12\\)"
+  FILES @TMP@/report/summary.json)
+
 crossroads_cli_test(NAME geh-report.threshold-option
   COMMAND sh -c "cp -r ${calib_fixture}/cross @TMP@/s && cp ${calib_fixture}/counts-far.csv @TMP@/s/counts.csv && ${calib_bin}/geh-report --scenario @TMP@/s --out @TMP@/report --min-share-geh5 0.7 --max-total-geh 20"
   EXIT 0
