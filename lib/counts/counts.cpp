@@ -179,11 +179,27 @@ struct Accumulator {
     }
 
     void drop(const std::string& site, const std::string& label, const std::string& column, double begin, double end,
-              double count, long line) {
+              double count, long line, const char* why = nullptr) {
         if (!in_period(begin, end)) return;
         auto [it, inserted] = dropped.try_emplace({site, label});
         if (inserted) it->second = DroppedLabel{site, label, column, 0, line};
+        if (inserted && why) it->second.why = why;
         it->second.vehicles += count;
+    }
+
+    // Why a row's vehicle class is not counted (a total of the others, or not motor vehicles),
+    // or null. A class the user selected (ReadOptions::vehicle_class) is counted whatever it is.
+    const char* class_not_counted(const RowTag& tag) const {
+        if (tag.vehicle_class.empty() || options->vehicle_class) return nullptr;
+        switch (class_kind(tag.vehicle_class)) {
+            case ClassKind::total:
+                return "a total of the other classes";
+            case ClassKind::not_vehicles:
+                return "not motor vehicles";
+            case ClassKind::vehicles:
+                return nullptr;
+        }
+        return nullptr;
     }
 };
 
@@ -369,6 +385,11 @@ struct Labelled {
 // Every row, dropped or added, goes through the duplicate check (Accumulator::check_unique).
 void add_labelled(Accumulator& acc, const Labelled& r, const std::string& approach_column,
                   const std::string& movement_column, const std::string& count_column) {
+    if (const char* why = acc.class_not_counted(r.tag)) {
+        const std::string label = "class " + r.tag.vehicle_class;
+        acc.check_unique(r.site, r.approach + " " + r.movement, r.begin, r.end, r.tag, r.line, count_column);
+        return acc.drop(r.site, label, "vehicle_class", r.begin, r.end, r.count, r.line, why);
+    }
     auto approach = parse_approach(r.approach);
     if (!approach) {
         if (is_non_movement_label(r.approach)) {
@@ -432,7 +453,7 @@ void finish_table(const Accumulator& acc, const Finish& f, const ReadOptions& op
     for (auto& [key, d] : acc.dropped) {
         table.warnings.push_back("intersection '" + d.intersection + "': dropped " + report::csv_number(d.vehicles, 0) +
                                  " vehicles counted under '" + d.label + "' (column '" + d.column + "', from line " +
-                                 std::to_string(d.first_line) + "): it names no movement");
+                                 std::to_string(d.first_line) + "): " + d.why);
         table.dropped.push_back(d);
     }
     if (table.rows.empty()) {
@@ -556,7 +577,11 @@ void add_row_counts(const csv::File& csv, const csv::HeaderColumns& map, const s
         if (text.empty()) continue;
         const std::string& column = csv.header()[w.index];
         double count = parse_count(file, line, column, text, hours);
-        if (w.movement) {
+        if (const char* why = acc.class_not_counted(row.tag)) {
+            acc.check_unique(row.site, column, row.begin, row.end, row.tag, line, column);
+            acc.drop(row.site, "class " + row.tag.vehicle_class, header_name(c_class), row.begin, row.end, count, line,
+                     why);
+        } else if (w.movement) {
             acc.add(row.site, w.movement->first, w.movement->second, row.begin, row.end, count, line, row.tag, column);
         } else {
             acc.check_unique(row.site, column, row.begin, row.end, row.tag, line, column);

@@ -66,6 +66,7 @@ struct DroppedLabel {
     std::string column;   // the column it was found in
     double vehicles = 0;  // in the period read
     long first_line = 0;
+    std::string why = "it names no movement";  // why its vehicles are not counted
 };
 
 // One file read and the layout it was read as: "long", "wide", "gridsmart-xls" or

@@ -54,4 +54,15 @@ std::string closest_name(const std::string& text, const std::vector<std::string>
     return best;
 }
 
+ClassKind class_kind(const std::string& label) {
+    const std::string l = to_lower(trim(label));
+    auto has = [&](const char* part) { return l.find(part) != std::string::npos; };
+    if (has("motor")) return ClassKind::vehicles;  // motorcycles, motorbikes, motor vehicles
+    if (has("total") || l == "all" || l.rfind("all ", 0) == 0) return ClassKind::total;
+    if (has("pedestrian") || l == "ped" || l == "peds" || l.rfind("ped ", 0) == 0 || has("bicycl") || has("bike") ||
+        has("cyclist"))
+        return ClassKind::not_vehicles;
+    return ClassKind::vehicles;
+}
+
 }  // namespace crossroads::counts

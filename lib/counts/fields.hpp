@@ -11,6 +11,12 @@ namespace crossroads::counts {
 double parse_degrees(const std::string& file, long line, const std::string& column, const std::string& text,
                      double limit);
 
+// What a vehicle-class label names: vehicles to count, a total of the other classes ("Total",
+// "All", "App. Total"), or road users that are not motor vehicles (pedestrians, bicycles, bikes,
+// cyclists). Only the first are counted: the others would add vehicles twice or add people.
+enum class ClassKind { vehicles, total, not_vehicles };
+ClassKind class_kind(const std::string& label);
+
 // Levenshtein distance, case-insensitive (for "did you mean" hints).
 size_t edit_distance(const std::string& a, const std::string& b);
 // The candidate closest to `text` if it is close enough to be a plausible misspelling

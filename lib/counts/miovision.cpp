@@ -66,7 +66,7 @@ bool contains(const std::string& text, const std::string& part) {
 
 bool not_a_vehicle(const std::string& movement, const std::string& vehicle_class) {
     return iequals(movement, "peds") || iequals(movement, "ped") || contains(movement, "pedestrian") ||
-           contains(vehicle_class, "pedestrian") || contains(vehicle_class, "bicycle");
+           class_kind(vehicle_class) == ClassKind::not_vehicles;
 }
 
 // "07:00", "7:00 AM", "2024-05-14 07:00", "5/14/2024 7:00:00 PM": the seconds since midnight and

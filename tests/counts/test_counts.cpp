@@ -102,6 +102,31 @@ TEST(Counts, CountsThatAreAllZeroAreAnInputError) {
     EXPECT_DOUBLE_EQ(read_counts(p).total("A"), 5);  // the whole file has a count
 }
 
+TEST(Counts, ClassTotalsAndRoadUsersThatAreNotVehiclesAreNotCounted) {
+    // A vendor export with a class column: Cars and Heavy are the vehicles; Total is their sum,
+    // Peds and Bikes are not motor vehicles, Motorcycles are. Summing every class read 2.3 times
+    // the traffic.
+    auto p = write_csv("classes.csv",
+                       "intersection,approach,movement,begin,end,vehicle_class,count\n"
+                       "A,NB,T,08:00,08:15,Cars,10\nA,NB,T,08:00,08:15,Heavy,2\nA,NB,T,08:00,08:15,Total,12\n"
+                       "A,NB,T,08:00,08:15,Peds,5\nA,NB,T,08:00,08:15,Bikes,3\nA,NB,T,08:00,08:15,Motorcycles,1\n");
+    Table t = read_counts(p);
+    EXPECT_DOUBLE_EQ(t.total("A"), 13);
+    std::string warnings = join(t.warnings, "\n");
+    EXPECT_NE(warnings.find("dropped 12 vehicles counted under 'class Total'"), std::string::npos) << warnings;
+    EXPECT_NE(warnings.find("a total of the other classes"), std::string::npos) << warnings;
+    EXPECT_NE(warnings.find("'class Peds'"), std::string::npos) << warnings;
+    EXPECT_NE(warnings.find("'class Bikes'"), std::string::npos) << warnings;
+    // A class the user selects is counted whatever it is.
+    ReadOptions totals;
+    totals.vehicle_class = "Total";
+    EXPECT_DOUBLE_EQ(read_counts(p, totals).total("A"), 12);
+    EXPECT_EQ(class_kind("All Vehicles"), ClassKind::total);
+    EXPECT_EQ(class_kind("Bicycles on Road"), ClassKind::not_vehicles);
+    EXPECT_EQ(class_kind("Motorbikes"), ClassKind::vehicles);
+    EXPECT_EQ(class_kind("Single-Unit Trucks"), ClassKind::vehicles);
+}
+
 TEST(Counts, LongCsvRoundTrips) {
     auto p = write_csv("round.csv",
                        "site,approach,movement,start,end,volume\n"
