@@ -121,7 +121,7 @@ std::vector<LegLink> links_by_lane(const net::Network& net, const net::Junction&
         if (l < 0) continue;
         leg_edges[size_t(l)] = leg.edge;
         for (const net::Connection* c : net.connections_from(leg.edge)) {
-            int turn = turn_from_dir(c->dir);
+            int turn = turn_from_dir(c->dir, net.lefthand());
             if (turn < 0) continue;
             auto order = lane_order.find(lane_id(c->from, c->from_lane));
             links.push_back({c, l, turn, order == lane_order.end() ? 1 << 20 : order->second});
@@ -155,9 +155,9 @@ std::vector<int> append_chain(const net::Network& net, const std::vector<std::st
 
 // Streams a and b conflict: by the paper's table, or where any of their links are foes in the net.
 bool streams_conflict(const net::Junction& junction, const Stream& a, const Stream& b, int sa, int sb,
-                      const StreamOptions& options) {
+                      const StreamOptions& options, bool lefthand) {
     if (sa == sb || !a.present || !b.present) return false;
-    if (options.conflicts == ConflictSource::paper) return paper_conflicts(sa, sb, options.control_right);
+    if (options.conflicts == ConflictSource::paper) return paper_conflicts(sa, sb, options.control_right, lefthand);
     for (int la : a.link_indices)
         for (int lb : b.link_indices)
             if (junction.foes(la, lb)) return true;
@@ -179,17 +179,19 @@ int stream_from_name(std::string_view name) {
     return -1;
 }
 
-int turn_from_dir(char dir) {
+int turn_from_dir(char dir, bool lefthand) {
+    const int across = static_cast<int>(TurnId::L), kerb = static_cast<int>(TurnId::R);
     switch (dir) {
         case 's':
             return static_cast<int>(TurnId::C);
         case 'l':
         case 'L':
+            return lefthand ? kerb : across;
         case 't':
-            return static_cast<int>(TurnId::L);
+            return across;
         case 'r':
         case 'R':
-            return static_cast<int>(TurnId::R);
+            return lefthand ? across : kerb;
         default:
             return -1;
     }
@@ -218,7 +220,7 @@ bool paper_conflict_free(int a, int b) {
     return false;
 }
 
-bool paper_conflicts(int a, int b, bool control_right) {
+bool paper_conflicts(int a, int b, bool control_right, bool lefthand) {
     const int right = static_cast<int>(TurnId::R);
     bool ra = stream_turn(a) == right, rb = stream_turn(b) == right;
     if (ra || rb) {
@@ -227,9 +229,10 @@ bool paper_conflicts(int a, int b, bool control_right) {
         if (!control_right || a == b) return false;
         if (ra && rb) return false;  // right turns never meet each other
         int r = ra ? a : b, o = ra ? b : a;
-        // A right turn from leg k exits where leg k+1's crossing and leg k+2's left turn exit.
+        // A right turn from leg k exits where leg k+1's crossing and leg k+2's left turn exit
+        // (mirrored on a left-hand net: the kerb's turn from k exits where k+3's crossing does).
         int k = stream_leg(r);
-        return o == stream_index((k + 1) % kLegs, static_cast<int>(TurnId::C)) ||
+        return o == stream_index((k + (lefthand ? 3 : 1)) % kLegs, static_cast<int>(TurnId::C)) ||
                o == stream_index((k + 2) % kLegs, static_cast<int>(TurnId::L));
     }
     return !paper_conflict_free(a, b);
@@ -259,7 +262,7 @@ Controllability controllability(const net::Network& net, const std::string& junc
     for (const auto& leg : legs) {
         bool any = false;
         for (const net::Connection* c : net.connections_from(leg.edge)) {
-            int turn = turn_from_dir(c->dir);
+            int turn = turn_from_dir(c->dir, net.lefthand());
             if (turn == static_cast<int>(TurnId::C) || turn == static_cast<int>(TurnId::L)) any = true;
         }
         if (any) ++crossing_legs;
@@ -342,7 +345,8 @@ ControlledJunction ControlledJunction::build(const net::Network& net, const std:
 
     for (int a = 0; a < kStreams; ++a)
         for (int b = 0; b < kStreams; ++b)
-            cj.m_conflicts[a][b] = streams_conflict(junction, cj.m_streams[a], cj.m_streams[b], a, b, options);
+            cj.m_conflicts[a][b] =
+                streams_conflict(junction, cj.m_streams[a], cj.m_streams[b], a, b, options, net.lefthand());
     return cj;
 }
 

@@ -18,8 +18,10 @@ const char* stream_name(int stream);
 const char* leg_name(int leg);
 // Inverse of stream_name ("S-C" -> 6); -1 when it names no stream.
 int stream_from_name(std::string_view name);
-// SUMO connection dir -> turn: s -> C; l, L, t -> L; r, R -> R; -1 for anything else.
-int turn_from_dir(char dir);
+// SUMO connection dir -> turn: s -> C; l, L, t -> L; r, R -> R; -1 for anything else. The turns
+// are roles: L the one across oncoming traffic (with the U-turn), R the kerb's. So on a left-hand
+// net (`lefthand`) r, R and t are L, and l, L are R.
+int turn_from_dir(char dir, bool lefthand = false);
 // Leg of an incoming edge from its approach bound (net::Leg::bound): NB arrives on S, EB on W,
 // SB on N, WB on E. -1 for an unknown bound.
 int leg_from_bound(std::string_view bound);
@@ -117,8 +119,9 @@ bool paper_conflict_free(int a, int b);
 // `--conflicts paper`: among the 8 streams, every pair outside C conflicts. Right turns are outside
 // the paper's set: uncontrolled (default) they conflict with nothing; with control_right a right
 // turn conflicts with the two streams that exit into the same road (from the right-turner's leg k:
-// leg k+1's crossing and leg k+2's left turn, e.g. N-R with E-C and S-L).
-bool paper_conflicts(int a, int b, bool control_right);
+// leg k+1's crossing and leg k+2's left turn, e.g. N-R with E-C and S-L; on a left-hand net,
+// where the kerb's turn goes the other way, leg k+3's crossing and leg k+2's L).
+bool paper_conflicts(int a, int b, bool control_right, bool lefthand = false);
 
 // Whether a junction can be controlled, and why not.
 struct Controllability {

@@ -42,6 +42,11 @@ TEST(Streams, NamesAndTurns) {
     EXPECT_EQ(turn_from_dir('r'), 2);
     EXPECT_EQ(turn_from_dir('R'), 2);
     EXPECT_EQ(turn_from_dir('i'), -1);
+    // Driving on the left the turn across oncoming traffic is the right one (with the U-turn).
+    EXPECT_EQ(turn_from_dir('r', true), 1);
+    EXPECT_EQ(turn_from_dir('t', true), 1);
+    EXPECT_EQ(turn_from_dir('l', true), 2);
+    EXPECT_EQ(turn_from_dir('s', true), 0);
     // Travelling north means arriving on the south leg.
     EXPECT_EQ(leg_from_bound("NB"), int(LegId::S));
     EXPECT_EQ(leg_from_bound("EB"), int(LegId::W));
@@ -259,4 +264,18 @@ TEST(Conflicts, NetFoes) {
     // Symmetric, although SUMO's foe rows are written per link.
     for (int a = 0; a < kStreams; ++a)
         for (int b = 0; b < kStreams; ++b) EXPECT_EQ(j.conflicts(a, b), j.conflicts(b, a));
+}
+
+TEST(Streams, TheKerbTurnMeetsTheStreamsIntoItsExitOnEitherSide) {
+    const int n_kerb = stream_from_name("N-R");
+    // Right-hand: a southbound right turn exits west, where E-C and S-L exit.
+    EXPECT_TRUE(paper_conflicts(n_kerb, stream_from_name("E-C"), true));
+    EXPECT_TRUE(paper_conflicts(n_kerb, stream_from_name("S-L"), true));
+    EXPECT_FALSE(paper_conflicts(n_kerb, stream_from_name("W-C"), true));
+    // Left-hand: the southbound kerb turn goes left, east, where W-C and S's turn across exit.
+    EXPECT_TRUE(paper_conflicts(n_kerb, stream_from_name("W-C"), true, true));
+    EXPECT_TRUE(paper_conflicts(n_kerb, stream_from_name("S-L"), true, true));
+    EXPECT_FALSE(paper_conflicts(n_kerb, stream_from_name("E-C"), true, true));
+    // Uncontrolled (8 streams) it conflicts with none, on either side.
+    EXPECT_FALSE(paper_conflicts(n_kerb, stream_from_name("W-C"), false, true));
 }
