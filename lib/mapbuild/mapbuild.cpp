@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
+#include "core/quote.hpp"
 #include "core/text.hpp"
 #include "geom/projection.hpp"
 #include "net/network.hpp"
@@ -283,11 +284,25 @@ struct FeatureRoad {
     int total_lanes = 0;
     std::optional<long long> forward_lanes, backward_lanes;
     int direction = 0;
+    std::string unknown_oneway;  // a oneway value read as nothing (the class's default), as written
     double kmh = 0;
 };
 
+// The direction a oneway value gives (1 along the line, -1 against it, 0 both), or nothing.
+// OSM's values, Esri's and TIGER's FT/TF/N, and Geofabrik's shapefiles (`geofabrik`: a layer with
+// an fclass field), where F is one way along the line, T against it, B both.
+std::optional<int> oneway_direction(const std::string& value, bool geofabrik) {
+    const std::string v = to_lower(trim(value));
+    if (v == "yes" || v == "true" || v == "1" || v == "ft") return 1;
+    if (v == "-1" || v == "reverse" || v == "tf") return -1;
+    if (v == "no" || v == "false" || v == "0" || v == "n" || v == "b") return 0;
+    if (geofabrik && v == "f") return 1;
+    if (geofabrik && v == "t") return -1;
+    return std::nullopt;
+}
+
 FeatureRoad feature_road(const std::string& highway, const RoadClass& cls,
-                         const std::function<std::string(const char*)>& attribute) {
+                         const std::function<std::string(const char*)>& attribute, bool geofabrik) {
     FeatureRoad f;
     f.highway = highway;
     f.cls = &cls;
@@ -301,11 +316,12 @@ FeatureRoad feature_road(const std::string& highway, const RoadClass& cls,
     f.total_lanes = static_cast<int>(lanes_of("lanes").value_or(0));
     f.forward_lanes = lanes_of("lanes:forward");
     f.backward_lanes = lanes_of("lanes:backward");
-    std::string oneway = to_lower(attribute("oneway"));
+    const std::string oneway = attribute("oneway");
     f.direction = cls.oneway ? 1 : 0;
-    if (oneway == "yes" || oneway == "true" || oneway == "1") f.direction = 1;
-    if (oneway == "-1" || oneway == "reverse") f.direction = -1;
-    if (oneway == "no" || oneway == "false" || oneway == "0") f.direction = 0;
+    if (auto direction = oneway_direction(oneway, geofabrik))
+        f.direction = *direction;
+    else if (!trim(oneway).empty())
+        f.unknown_oneway = oneway;
     if (attribute("junction") == "roundabout" && oneway.empty()) f.direction = 1;
     f.kmh = parse_maxspeed_kmh(attribute("maxspeed")).value_or(cls.kmh);
     return f;
@@ -357,6 +373,41 @@ std::string unique_feature_id(std::string base, std::set<std::string>& used_ids)
     return base;
 }
 
+// What read_vector_roads read past, for its warnings.
+struct SkippedFeatures {
+    int not_car_roads = 0, parking_aisles = 0, unclassed = 0;
+    std::map<std::string, int> unknown_oneway;  // value as written -> features
+};
+
+// The road class of a feature: OSM's highway, else Geofabrik's fclass; "road" (and counted as
+// unclassed) when it has neither.
+std::string highway_of(const std::function<std::string(const char*)>& attribute, SkippedFeatures& skipped) {
+    std::string highway = to_lower(attribute("highway"));
+    if (highway.empty()) highway = to_lower(attribute("fclass"));
+    if (highway.empty()) {
+        ++skipped.unclassed;
+        highway = "road";
+    }
+    return highway;
+}
+
+void skipped_warnings(const SkippedFeatures& skipped, std::vector<std::string>& warnings) {
+    if (skipped.not_car_roads)
+        warnings.push_back(std::to_string(skipped.not_car_roads) +
+                           " features that are not car roads (footway, cycleway, ...) were left out");
+    if (skipped.parking_aisles)
+        warnings.push_back(std::to_string(skipped.parking_aisles) +
+                           " parking aisles (service=parking_aisle) were left out");
+    if (skipped.unclassed)
+        warnings.push_back(std::to_string(skipped.unclassed) +
+                           " features have no highway (or fclass) attribute and are read as roads of class 'road' "
+                           "(its default lanes and speed, unless lanes and maxspeed say otherwise)");
+    for (const auto& [value, n] : skipped.unknown_oneway)
+        warnings.push_back(std::to_string(n) + " features have oneway " + quoted_value(value) +
+                           ", which is not understood (yes/no/-1, true/false, 1/0, FT/TF/B/N): read as their road "
+                           "class's default");
+}
+
 VectorRoads read_vector_roads(const fs::path& map) {
     GDALAllRegister();
     std::unique_ptr<GDALDataset> ds(static_cast<GDALDataset*>(
@@ -371,10 +422,11 @@ VectorRoads read_vector_roads(const fs::path& map) {
     // x = longitude, y = latitude whatever the CRS's official axis order (GDAL 3 honours EPSG's
     // lat/lon order otherwise, and the roads would land in the wrong place).
     wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    int skipped_class = 0, skipped_aisle = 0;
+    SkippedFeatures skipped;
     std::set<std::string> used_ids;
     for (OGRLayer* layer : ds->GetLayers()) {
         auto to_wgs84 = to_wgs84_of(*layer, wgs84, map, out);
+        const bool geofabrik = layer->GetLayerDefn()->GetFieldIndex("fclass") >= 0;  // its F/T oneway values
         layer->ResetReading();
         OGRFeature* raw = nullptr;
         while ((raw = layer->GetNextFeature()) != nullptr) {
@@ -392,29 +444,26 @@ VectorRoads read_vector_roads(const fs::path& map) {
                 }
                 return v;
             };
-            std::string highway = to_lower(attribute("highway"));
-            if (highway.empty()) highway = "road";
+            std::string highway = highway_of(attribute, skipped);
             auto cls = road_classes().find(highway);
             if (cls == road_classes().end()) {
-                ++skipped_class;
+                ++skipped.not_car_roads;
                 continue;
             }
             if (highway == "service" && is_parking_aisle(attribute("service"))) {
-                ++skipped_aisle;
+                ++skipped.parking_aisles;
                 continue;
             }
             std::string base = attribute("osm_id");
             if (base.empty()) base = attribute("id");
             if (base.empty()) base = std::string(layer->GetName()) + "_" + std::to_string(feature->GetFID());
             base = unique_feature_id(base, used_ids);
-            add_roads(feature_road(highway, cls->second, attribute), base, lines, to_wgs84.get(), map, out);
+            FeatureRoad road = feature_road(highway, cls->second, attribute, geofabrik);
+            if (!road.unknown_oneway.empty()) ++skipped.unknown_oneway[road.unknown_oneway];
+            add_roads(road, base, lines, to_wgs84.get(), map, out);
         }
     }
-    if (skipped_class)
-        out.warnings.push_back(std::to_string(skipped_class) +
-                               " features that are not car roads (footway, cycleway, ...) were left out");
-    if (skipped_aisle)
-        out.warnings.push_back(std::to_string(skipped_aisle) + " parking aisles (service=parking_aisle) were left out");
+    skipped_warnings(skipped, out.warnings);
     if (out.roads.empty()) {
         throw InputError(
             map.string(), 0, "highway",

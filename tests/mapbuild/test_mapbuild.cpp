@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "core/output.hpp"
+#include "core/text.hpp"
 #include "geom/projection.hpp"
 #include "net/network.hpp"
 #include "sumo/tools.hpp"
@@ -183,6 +184,57 @@ TEST(MapBuild, CentreLineAttributesAndRepeatedIds) {
     EXPECT_EQ(unnamed, 2);
 }
 
+TEST(MapBuild, OnewayValuesOfOtherSchemasAndGeofabriksFclass) {
+    // Esri/TIGER write FT/TF; a Geofabrik shapefile has fclass instead of highway and F/T/B for
+    // oneway (F along the line, T against it). Read as two-way before, with no word; a value still
+    // not understood is now named.
+    fs::path dir = test::scratch_dir("mapbuild_oneway_schemas");
+    auto line = [](double x0, double y0, double x1, double y1) {
+        return "\"geometry\": {\"type\": \"LineString\", \"coordinates\": [[" + std::to_string(x0) + ", " +
+               std::to_string(y0) + "], [" + std::to_string(x1) + ", " + std::to_string(y1) + "]]}}";
+    };
+    write_file_atomic(
+        dir / "esri.geojson",
+        "{\"type\": \"FeatureCollection\", \"features\": [\n"
+        "{\"type\": \"Feature\", \"properties\": {\"id\": \"a\", \"highway\": \"primary\", \"oneway\": \"FT\"}, " +
+            line(-85.002, 35.0, -85.0, 35.0) +
+            ",\n{\"type\": \"Feature\", \"properties\": {\"id\": \"b\", \"highway\": \"primary\", \"oneway\": "
+            "\"TF\"}, " +
+            line(-85.0, 35.0, -84.998, 35.0) +
+            ",\n{\"type\": \"Feature\", \"properties\": {\"id\": \"c\", \"highway\": \"residential\", "
+            "\"oneway\": \"sometimes\"}, " +
+            line(-85.0, 35.0, -85.0, 35.0015) + "]}\n");
+    auto esri = build_network({dir / "esri.geojson", {}, 0.5}, dir / "esri.net.xml");
+    net::Network e = net::Network::load(dir / "esri.net.xml");
+    EXPECT_NE(e.find_edge("a#0"), nullptr);
+    EXPECT_EQ(e.find_edge("-a#0"), nullptr);
+    EXPECT_EQ(e.find_edge("b#0"), nullptr);
+    EXPECT_NE(e.find_edge("-b#0"), nullptr);
+    EXPECT_NE(e.find_edge("-c#0"), nullptr);  // not understood: the class's default, two-way
+    std::string warnings = join(esri.warnings, "\n");
+    EXPECT_NE(warnings.find("oneway 'sometimes', which is not understood"), std::string::npos) << warnings;
+
+    write_file_atomic(
+        dir / "geofabrik.geojson",
+        "{\"type\": \"FeatureCollection\", \"features\": [\n"
+        "{\"type\": \"Feature\", \"properties\": {\"osm_id\": \"1\", \"fclass\": \"primary\", \"oneway\": \"T\"}, " +
+            line(-85.002, 35.0, -85.0, 35.0) +
+            ",\n{\"type\": \"Feature\", \"properties\": {\"osm_id\": \"2\", \"fclass\": \"primary\", \"oneway\": "
+            "\"B\"}, " +
+            line(-85.0, 35.0, -84.998, 35.0) +
+            ",\n{\"type\": \"Feature\", \"properties\": {\"osm_id\": \"3\", \"fclass\": \"footway\", \"oneway\": "
+            "\"B\"}, " +
+            line(-85.0, 35.0, -85.0, 35.0015) + "]}\n");
+    auto geofabrik = build_network({dir / "geofabrik.geojson", {}, 0.5}, dir / "geofabrik.net.xml");
+    net::Network g = net::Network::load(dir / "geofabrik.net.xml");
+    EXPECT_EQ(g.find_edge("1#0"), nullptr);  // T: one way against the line
+    EXPECT_NE(g.find_edge("-1#0"), nullptr);
+    EXPECT_NE(g.find_edge("2#0"), nullptr);
+    EXPECT_NE(g.find_edge("-2#0"), nullptr);
+    EXPECT_EQ(g.find_edge("3#0"), nullptr);  // fclass footway: not a car road
+    EXPECT_EQ(g.find_edge("-3#0"), nullptr);
+}
+
 TEST(MapBuild, CentreLinesWithoutRoadsAreAnInputError) {
     fs::path dir = test::scratch_dir("mapbuild_geojson_noroads");
     write_file_atomic(dir / "paths.geojson",
@@ -246,7 +298,8 @@ TEST(MapBuild, StripCoversLaneChangeListsAndSingleQuotes) {
         "<lane allow='passenger scooter' changeLeft=\"scooter bicycle\" changeRight='drone'/>"
         "<edge disallow='subway'/><lane allow=\"bus\"/>";
     EXPECT_EQ(strip_unknown_vclasses(text), 4);
-    EXPECT_EQ(text, "<lane allow='passenger' changeLeft=\"bicycle\" changeRight='ignoring'/><edge/><lane allow=\"bus\"/>");
+    EXPECT_EQ(text,
+              "<lane allow='passenger' changeLeft=\"bicycle\" changeRight='ignoring'/><edge/><lane allow=\"bus\"/>");
 }
 
 TEST(MapBuild, StripLeavesKnownClassesAlone) {
