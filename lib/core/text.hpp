@@ -10,6 +10,10 @@ namespace crossroads {
 
 std::string trim(std::string_view text);
 std::string to_lower(std::string_view text);
+// `text` when it is valid UTF-8; else read as Latin-1 (ISO 8859-1: each byte its own code
+// point) and written as UTF-8, so that an 8-bit export ("Straße" in Latin-1) keeps its letters and
+// every JSON or XML output stays valid UTF-8.
+std::string as_utf8(std::string_view text);
 std::vector<std::string> split(std::string_view text, char separator);
 // The items with `separator` between them (the inverse of split).
 std::string join(const std::vector<std::string>& items, std::string_view separator);

@@ -62,7 +62,7 @@ bool Records::next(std::vector<std::string>& fields) {
         if (!line) break;
         m_line = static_cast<long>(m_reader->lines.get_file_line());
         if (trim(line).empty()) continue;
-        fields = split_line(line, m_file, m_line);
+        fields = split_line(as_utf8(line), m_file, m_line);
         return true;
     }
     return false;

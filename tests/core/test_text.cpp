@@ -71,3 +71,18 @@ TEST(Text, NumbersAreFormattedOneWay) {
     EXPECT_EQ(format_exact(30), "30");
     EXPECT_EQ(parse_double(format_exact(1.0 / 3)), 1.0 / 3);  // reads back exactly
 }
+
+TEST(Text, EightBitTextBecomesUtf8AndUtf8StaysAsItIs) {
+    EXPECT_EQ(as_utf8("Stra\xdf"
+                      "e"),
+              "Stra\xc3\x9f"
+              "e");  // Latin-1 ß
+    EXPECT_EQ(as_utf8("Stra\xc3\x9f"
+                      "e"),
+              "Stra\xc3\x9f"
+              "e");                                          // UTF-8 already
+    EXPECT_EQ(as_utf8("\xe2\x82\xac 5"), "\xe2\x82\xac 5");  // a three-byte sequence
+    EXPECT_EQ(as_utf8("caf\xc3"), "caf\xc3\x83");            // cut short: read as Latin-1
+    EXPECT_EQ(as_utf8("\xc0\xaf"), "\xc3\x80\xc2\xaf");      // an overlong form is not UTF-8
+    EXPECT_EQ(as_utf8("plain"), "plain");
+}
