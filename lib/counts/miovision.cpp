@@ -13,6 +13,7 @@
 #include "counts/fields.hpp"
 #include "csv/reader.hpp"
 
+#include <cmath>
 #include <map>
 #include <optional>
 
@@ -158,19 +159,37 @@ VendorTable miovision_rows(const fs::path& path) {
     VendorTable out;
     std::vector<Column> columns = columns_of(file, lines, header, out.notes);
 
+    // The table's rows: those whose start time continues the ones before by the same step. A row
+    // that is no time (an hourly subtotal, a blank row) is passed over, so the hours after it are
+    // read too; after such a row a time that does not continue (a peak-hour table below) ends the
+    // table. Right after a time it is taken, and interval_from_starts says what is wrong with it
+    // (a day past midnight).
     std::vector<double> starts;
     std::vector<long> numbers;
     std::vector<std::string> dates;
-    size_t first = header + 1, last = first;
-    for (; last < lines.size(); ++last) {
-        auto start = lines[last].fields.empty() ? std::nullopt : start_of(lines[last].fields[0]);
-        if (!start) break;  // the total rows, or the end of the table
+    std::vector<size_t> table_rows;
+    bool passed_over = false;
+    for (size_t i = header + 1; i < lines.size(); ++i) {
+        auto start = lines[i].fields.empty() ? std::nullopt : start_of(lines[i].fields[0]);
+        if (!start) {
+            passed_over = true;
+            continue;
+        }
+        if (!starts.empty() && passed_over) {
+            const bool later = start->first > starts.back();
+            const bool in_step =
+                starts.size() < 2 || std::fabs(start->first - 2 * starts.back() + starts[starts.size() - 2]) < 0.5;
+            if (!later || !in_step) break;
+        }
         starts.push_back(start->first);
-        numbers.push_back(lines[last].number);
+        numbers.push_back(lines[i].number);
         dates.push_back(start->second.empty() ? field("start date") : start->second);
+        table_rows.push_back(i);
+        passed_over = false;
     }
     double step = interval_from_starts(file, lines[header].fields[0], starts, numbers);
-    for (size_t i = first; i < last; ++i) {
+    for (size_t r = 0; r < table_rows.size(); ++r) {
+        const size_t i = table_rows[r];
         const Line& l = lines[i];
         if (l.fields.size() > lines[header].fields.size())
             throw InputError(file, l.number, "", "the row has more fields than the header (an unquoted comma?)");
@@ -182,9 +201,9 @@ VendorTable miovision_rows(const fs::path& path) {
                 throw InputError(file, l.number, c.label,
                                  "expected a non-negative integer number of vehicles, got '" + text + "'");
             double count = checked_count(file, l.number, c.label, *value, text);
-            double begin = starts[i - first];
-            out.rows.push_back({site, name, dates[i - first], c.approach, c.movement, c.vehicle_class, begin,
-                                begin + step, count, l.number, c.label});
+            double begin = starts[r];
+            out.rows.push_back({site, name, dates[r], c.approach, c.movement, c.vehicle_class, begin, begin + step,
+                                count, l.number, c.label});
         }
     }
     return out;

@@ -304,6 +304,24 @@ TEST(Vendor, MiovisionTmcCsv) {
               std::string::npos);
 }
 
+TEST(Vendor, MiovisionHoursAfterASubtotalRowAreRead) {
+    // Exports with an hourly subtotal (or a blank row) between the hours: the table used to end
+    // there, and the second hour was lost without a word. A peak-hour table below still ends it.
+    fs::path dir = test::scratch_dir("vendor-miovision-subtotal");
+    const std::string head =
+        "Study Name,T\nSite Code,7\nStart Date,2024-05-14\n\n,Southbound,,\n,Right,Thru,Left\n"
+        "Start Time,Lights,Lights,Lights\n";
+    std::string hour;
+    for (const char* t : {"07:00", "07:15", "07:30", "07:45"}) hour += std::string(t) + ",1,2,3\n";
+    std::string second;
+    for (const char* t : {"08:00", "08:15", "08:30", "08:45"}) second += std::string(t) + ",1,2,3\n";
+    write_file_atomic(dir / "tmc.csv", head + hour + "Hourly Total,4,8,12\n" + second + "\nGrand Total,8,16,24\n" +
+                                           "Peak Hour,,,\n07:15,1,2,3\n");
+    Table t = read_counts(dir / "tmc.csv");
+    EXPECT_EQ(t.intervals().size(), 8u);
+    EXPECT_DOUBLE_EQ(t.total("7"), 48);  // 8 intervals x 6, the subtotals and the peak hour not read
+}
+
 // --counts DIR and several files: merged, a site in two files refused.
 TEST(Vendor, SeveralFiles) {
     fs::path dir = test::scratch_dir("vendor-several");
