@@ -125,7 +125,7 @@ std::optional<double> parse_time_of_day(std::string_view text) {
     std::string t = trim(text);
     if (t.find(':') == std::string::npos) {
         auto seconds = parse_double(t);
-        if (!seconds || *seconds < 0) return std::nullopt;
+        if (!seconds || *seconds < 0 || *seconds > 24 * 3600.0) return std::nullopt;
         return seconds;
     }
     auto parts = split(t, ':');

@@ -113,6 +113,9 @@ double parse_count(const std::string& file, long line, const std::string& column
     return check_cap(file, line, column, checked_count(file, line, column, *value, text), text, hours);
 }
 
+// The shortest count interval read (s): a turning-movement count is binned by the minute at least.
+constexpr double kShortestInterval = 60;
+
 double parse_time(const std::string& file, long line, const std::string& column, const std::string& text) {
     auto value = parse_time_of_day(text);
     if (!value)
@@ -630,6 +633,13 @@ Table read_csv_counts(const fs::path& path, const ReadOptions& options) {
             throw InputError(file, line, header_name(c_end),
                              "the interval ends at " + field(fields, map, c_end) + ", not after its begin " +
                                  field(fields, map, c_begin) + " (write 24:00 for midnight)");
+        // Times without a colon are seconds: "0700,0715" (HHMM) would be a 15-second interval.
+        if (end - begin < kShortestInterval)
+            throw InputError(file, line, header_name(c_begin),
+                             "the interval " + field(fields, map, c_begin) + "-" + field(fields, map, c_end) + " is " +
+                                 format_fixed(end - begin, 0) +
+                                 " s long; counts come in minutes (times without a colon are seconds: write "
+                                 "07:00, not 0700)");
         acc.add_interval(site, begin, end, line);
         const RowTag tag{field(fields, map, c_class), field(fields, map, c_date)};
         if (map.has(c_name) && !field(fields, map, c_name).empty())

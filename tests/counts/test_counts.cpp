@@ -127,6 +127,25 @@ TEST(Counts, ClassTotalsAndRoadUsersThatAreNotVehiclesAreNotCounted) {
     EXPECT_EQ(class_kind("Single-Unit Trucks"), ClassKind::vehicles);
 }
 
+TEST(Counts, TimesWrittenAsHhmmAreRefusedNotReadAsSeconds) {
+    // "0700" is 700 s: the rows were read as 15-second intervals after midnight.
+    auto hhmm = write_csv("hhmm.csv", "intersection,approach,movement,begin,end,count\nA,NB,T,0700,0715,3\n");
+    try {
+        read_counts(hhmm);
+        FAIL() << "no InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.line(), 2);
+        EXPECT_EQ(e.field(), "begin");
+        EXPECT_NE(std::string(e.what()).find("is 15 s long"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("write 07:00, not 0700"), std::string::npos) << e.what();
+    }
+    // Seconds past a day are no time of day.
+    auto late = write_csv("late.csv", "intersection,approach,movement,begin,end,count\nA,NB,T,90000,90900,3\n");
+    EXPECT_THROW(read_counts(late), InputError);
+    auto seconds = write_csv("seconds.csv", "intersection,approach,movement,begin,end,count\nA,NB,T,25200,26100,3\n");
+    EXPECT_DOUBLE_EQ(read_counts(seconds).rows.front().begin, 7 * 3600);
+}
+
 TEST(Counts, LongCsvRoundTrips) {
     auto p = write_csv("round.csv",
                        "site,approach,movement,start,end,volume\n"
