@@ -695,6 +695,19 @@ bool use_counted_programs(Work& w) {
     return false;
 }
 
+// A site whose counts mostly find no movement at its junction is most likely placed on the wrong
+// junction (a dead-end stub beside a crossing, a map cut short): the scenario would leave its
+// traffic out and still pass, so it is said.
+void warn_poorly_mapped_sites(Work& w) {
+    for (const auto& s : w.result.movements.summary)
+        if (s.counted > 0 && s.share() < 0.5)
+            w.result.warnings.push_back("intersection " + s.intersection + " (junction " + s.junction + "): only " +
+                                        report::csv_number(100 * s.share(), 1) + "% of its " +
+                                        report::csv_number(s.counted, 0) +
+                                        " counted vehicles map to a movement of that junction; is the site on "
+                                        "the right junction? (reconstruct.json \"unmatched\" says why)");
+}
+
 // The network stages: load, lights, sites, movements, crop, right of way, lanes (each may rewrite
 // the net). Returns whether the counted sites get programs timed for the counted flows.
 bool build_network_stages(Work& w, const mapbuild::BuildResult& build, const signals::CountedTimingOptions& counted) {
@@ -745,6 +758,7 @@ Result run(const ReconstructConfig& config) {
     signals::CountedTimingOptions counted_options;
     if (config.saturation_flow.value_or(0) > 0) counted_options.saturation_per_lane = *config.saturation_flow;
     const bool counted_programs = build_network_stages(w, build, counted_options);
+    warn_poorly_mapped_sites(w);
     calibrate_drivers(w);
     fit_demand(w);
     if (timing) {

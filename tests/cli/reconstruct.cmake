@@ -83,6 +83,13 @@ crossroads_cli_test(NAME reconstruct.existing_net_newer_sumo
   STDERR "4 allow/disallow lists of .*cross_sumo120.net.xml named vehicle classes SUMO 1.15[.0-9]* does not know.*X1 junction C: 100.00% of 651 counted vehicles mapped"
   FILES ${scenario_files})
 
+# A site placed on the wrong junction (a leg's dead end): its counts find no movement there, and
+# the pack would leave its traffic out and still pass, so reconstruct says so.
+crossroads_cli_test(NAME reconstruct.site_on_the_wrong_junction_is_warned
+  COMMAND sh -c "printf 'intersection,junction\\nX1,N\\n' > @TMP@/sites.csv && ${CMAKE_BINARY_DIR}/bin/reconstruct -n ${PROJECT_SOURCE_DIR}/data/fixtures/cross_sumo120.net.xml --counts ${PROJECT_SOURCE_DIR}/data/fixtures/crossing_counts.csv --sites @TMP@/sites.csv --out @TMP@/out"
+  STDERR "warning: intersection X1 \\(junction N\\): only 0\\.5% of its 651 counted vehicles map to a movement of that junction; is the site on the right junction"
+  FILES ${scenario_files})
+
 # A synthetic corridor with a known answer (bench/synthetic_corridor.py): three signals in a row
 # from netgenerate, counts simulated from random route flows; reconstruct, given only the net,
 # the sites and those counts, must find the whole chain from topology (netgenerate's edges have
