@@ -236,7 +236,29 @@ struct Road {
 struct VectorRoads {
     std::vector<Road> roads;
     std::vector<std::string> warnings;
+    std::set<std::string> travelled;  // travel_key of every road kept
+    int repeated = 0;                 // roads left out: another one already drives the same line
 };
+
+// Where a road can be driven, as text: each direction it allows as its points in driving order
+// (to 1e-7 degrees, about 1 cm), sorted. Two features with one key are the same road twice (a
+// layer exported twice, a feature copied), which would double its lanes; two one-way features
+// on one line in opposite directions (a dual carriageway drawn on its centre line) differ.
+std::string travel_key(const Road& road) {
+    auto points = [&](bool reversed) {
+        std::string s;
+        for (size_t k = 0; k < road.lonlat.size(); ++k) {
+            const auto& [x, y] = road.lonlat[reversed ? road.lonlat.size() - 1 - k : k];
+            s += format_fixed(x, 7) + "," + format_fixed(y, 7) + " ";
+        }
+        return s;
+    };
+    std::vector<std::string> ways;
+    if (road.direction >= 0) ways.push_back(points(false));
+    if (road.direction <= 0) ways.push_back(points(true));
+    std::sort(ways.begin(), ways.end());
+    return join(ways, "|");
+}
 
 std::string field_text(OGRFeature& feature, const char* name) {
     int index = feature.GetFieldIndex(name);
@@ -358,7 +380,12 @@ void add_roads(const FeatureRoad& f, const std::string& base, const std::vector<
                 throw InputError(map.string(), "feature " + base + ": a point cannot be converted to WGS 84");
             road.lonlat.emplace_back(x, y);
         }
-        if (road.lonlat.size() >= 2) out.roads.push_back(std::move(road));
+        if (road.lonlat.size() < 2) continue;
+        if (!out.travelled.insert(travel_key(road)).second) {
+            ++out.repeated;
+            continue;
+        }
+        out.roads.push_back(std::move(road));
     }
 }
 
@@ -464,6 +491,10 @@ VectorRoads read_vector_roads(const fs::path& map) {
         }
     }
     skipped_warnings(skipped, out.warnings);
+    if (out.repeated)
+        out.warnings.push_back(std::to_string(out.repeated) +
+                               " features repeat a road another feature already gives (the same line, driven the "
+                               "same way): left out, or their road would have twice its lanes");
     if (out.roads.empty()) {
         throw InputError(
             map.string(), 0, "highway",

@@ -235,6 +235,36 @@ TEST(MapBuild, OnewayValuesOfOtherSchemasAndGeofabriksFclass) {
     EXPECT_EQ(g.find_edge("-3#0"), nullptr);
 }
 
+TEST(MapBuild, ARoadGivenTwiceIsReadOnce) {
+    // The same line twice (a feature copied) doubled the road; two one-way features on one line in
+    // opposite directions are a dual carriageway and stay.
+    fs::path dir = test::scratch_dir("mapbuild_repeated");
+    const std::string east = R"("geometry": {"type": "LineString", "coordinates": [[-85.002, 35.0], [-85.0, 35.0]]}})";
+    const std::string west = R"("geometry": {"type": "LineString", "coordinates": [[-85.0, 35.0], [-85.002, 35.0]]}})";
+    const std::string north =
+        R"("geometry": {"type": "LineString", "coordinates": [[-85.0, 35.0], [-85.0, 35.0015]]}})";
+    write_file_atomic(dir / "roads.geojson",
+                      R"({"type": "FeatureCollection", "features": [
+{"type": "Feature", "properties": {"id": "a", "highway": "primary"}, )" +
+                          east + R"(,
+{"type": "Feature", "properties": {"id": "b", "highway": "primary"}, )" +
+                          west + R"(,
+{"type": "Feature", "properties": {"id": "c", "highway": "secondary", "oneway": "yes"}, )" +
+                          north + R"(,
+{"type": "Feature", "properties": {"id": "d", "highway": "secondary", "oneway": "-1"}, )" +
+                          north + R"(]}
+)");
+    auto result = build_network({dir / "roads.geojson", {}, 0.5}, dir / "net.net.xml");
+    EXPECT_EQ(result.roads, 3);  // b is a, drawn the other way
+    std::string warnings = join(result.warnings, "\n");
+    EXPECT_NE(warnings.find("1 features repeat a road"), std::string::npos) << warnings;
+    net::Network net = net::Network::load(dir / "net.net.xml");
+    EXPECT_EQ(net.find_edge("b#0"), nullptr);
+    EXPECT_EQ(net.find_edge("-b#0"), nullptr);
+    EXPECT_NE(net.find_edge("c#0"), nullptr);
+    EXPECT_NE(net.find_edge("-d#0"), nullptr);
+}
+
 TEST(MapBuild, CentreLinesWithoutRoadsAreAnInputError) {
     fs::path dir = test::scratch_dir("mapbuild_geojson_noroads");
     write_file_atomic(dir / "paths.geojson",
