@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 using namespace crossroads;
@@ -189,21 +190,19 @@ TEST(MapBuild, OnewayValuesOfOtherSchemasAndGeofabriksFclass) {
     // oneway (F along the line, T against it). Read as two-way before, with no word; a value still
     // not understood is now named.
     fs::path dir = test::scratch_dir("mapbuild_oneway_schemas");
-    auto line = [](double x0, double y0, double x1, double y1) {
-        return "\"geometry\": {\"type\": \"LineString\", \"coordinates\": [[" + std::to_string(x0) + ", " +
-               std::to_string(y0) + "], [" + std::to_string(x1) + ", " + std::to_string(y1) + "]]}}";
+    // Three roads from (-85, 35): west, east and north of it, with the properties given.
+    auto three_roads = [](const fs::path& file, const std::array<std::string, 3>& properties) {
+        const char* lines[] = {"[[-85.002, 35.0], [-85.0, 35.0]]", "[[-85.0, 35.0], [-84.998, 35.0]]",
+                               "[[-85.0, 35.0], [-85.0, 35.0015]]"};
+        std::string text = "{\"type\": \"FeatureCollection\", \"features\": [";
+        for (size_t i = 0; i < 3; ++i)
+            text += std::string(i ? "," : "") + "\n{\"type\": \"Feature\", \"properties\": {" + properties[i] +
+                    "}, \"geometry\": {\"type\": \"LineString\", \"coordinates\": " + lines[i] + "}}";
+        write_file_atomic(file, text + "]}\n");
     };
-    write_file_atomic(
-        dir / "esri.geojson",
-        "{\"type\": \"FeatureCollection\", \"features\": [\n"
-        "{\"type\": \"Feature\", \"properties\": {\"id\": \"a\", \"highway\": \"primary\", \"oneway\": \"FT\"}, " +
-            line(-85.002, 35.0, -85.0, 35.0) +
-            ",\n{\"type\": \"Feature\", \"properties\": {\"id\": \"b\", \"highway\": \"primary\", \"oneway\": "
-            "\"TF\"}, " +
-            line(-85.0, 35.0, -84.998, 35.0) +
-            ",\n{\"type\": \"Feature\", \"properties\": {\"id\": \"c\", \"highway\": \"residential\", "
-            "\"oneway\": \"sometimes\"}, " +
-            line(-85.0, 35.0, -85.0, 35.0015) + "]}\n");
+    three_roads(dir / "esri.geojson", {R"("id": "a", "highway": "primary", "oneway": "FT")",
+                                       R"("id": "b", "highway": "primary", "oneway": "TF")",
+                                       R"("id": "c", "highway": "residential", "oneway": "sometimes")"});
     auto esri = build_network({dir / "esri.geojson", {}, 0.5}, dir / "esri.net.xml");
     net::Network e = net::Network::load(dir / "esri.net.xml");
     EXPECT_NE(e.find_edge("a#0"), nullptr);
@@ -214,17 +213,9 @@ TEST(MapBuild, OnewayValuesOfOtherSchemasAndGeofabriksFclass) {
     std::string warnings = join(esri.warnings, "\n");
     EXPECT_NE(warnings.find("oneway 'sometimes', which is not understood"), std::string::npos) << warnings;
 
-    write_file_atomic(
-        dir / "geofabrik.geojson",
-        "{\"type\": \"FeatureCollection\", \"features\": [\n"
-        "{\"type\": \"Feature\", \"properties\": {\"osm_id\": \"1\", \"fclass\": \"primary\", \"oneway\": \"T\"}, " +
-            line(-85.002, 35.0, -85.0, 35.0) +
-            ",\n{\"type\": \"Feature\", \"properties\": {\"osm_id\": \"2\", \"fclass\": \"primary\", \"oneway\": "
-            "\"B\"}, " +
-            line(-85.0, 35.0, -84.998, 35.0) +
-            ",\n{\"type\": \"Feature\", \"properties\": {\"osm_id\": \"3\", \"fclass\": \"footway\", \"oneway\": "
-            "\"B\"}, " +
-            line(-85.0, 35.0, -85.0, 35.0015) + "]}\n");
+    three_roads(dir / "geofabrik.geojson", {R"("osm_id": "1", "fclass": "primary", "oneway": "T")",
+                                            R"("osm_id": "2", "fclass": "primary", "oneway": "B")",
+                                            R"("osm_id": "3", "fclass": "footway", "oneway": "B")"});
     auto geofabrik = build_network({dir / "geofabrik.geojson", {}, 0.5}, dir / "geofabrik.net.xml");
     net::Network g = net::Network::load(dir / "geofabrik.net.xml");
     EXPECT_EQ(g.find_edge("1#0"), nullptr);  // T: one way against the line
