@@ -26,6 +26,7 @@
 #include <set>
 #include <sstream>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace crossroads::mapbuild {
 namespace fs = std::filesystem;
@@ -123,6 +124,9 @@ OsmPrepared prepare_osm(const fs::path& map, const fs::path& filtered, Temporary
     OsmPrepared out;
     out.input = map;
     std::vector<pugi::xml_node> aisles;
+    std::unordered_set<std::string> nodes;
+    for (pugi::xml_node node : root.children("node")) nodes.insert(node.attribute("id").as_string());
+    int drawable = 0;  // road ways with at least two of their nodes in the file
     for (pugi::xml_node way : root.children("way")) {
         std::string highway, service;
         for (pugi::xml_node tag : way.children("tag")) {
@@ -136,12 +140,21 @@ OsmPrepared prepare_osm(const fs::path& map, const fs::path& filtered, Temporary
             continue;
         }
         ++out.roads;
+        int held = 0;
+        for (pugi::xml_node nd : way.children("nd")) held += nodes.count(nd.attribute("ref").as_string()) > 0;
+        drawable += held >= 2;
     }
     if (out.roads == 0) {
         throw InputError(map.string(), 0, "highway",
                          "the map has no roads: no way is tagged highway=motorway, trunk, primary, secondary, "
                          "tertiary, unclassified, residential, living_street, service or road (or their _link)");
     }
+    if (drawable == 0)
+        throw InputError(map.string(), 0, "nd",
+                         "none of the map's " + std::to_string(out.roads) +
+                             " road ways has two of its nodes in the file: an extract cut without its nodes? "
+                             "Export the ways with their nodes (e.g. osmium extract --strategy complete_ways, or "
+                             "Overpass with '>; out skel')");
     out.dropped_aisles = static_cast<int>(aisles.size());
     if (!aisles.empty()) {
         for (auto& way : aisles) root.remove_child(way);

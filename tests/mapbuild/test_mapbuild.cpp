@@ -148,6 +148,24 @@ TEST(MapBuild, NoRoadsIsAnInputError) {
     EXPECT_TRUE(fs::is_empty(dir));
 }
 
+TEST(MapBuild, AnOsmExtractWithoutItsNodesIsAnInputError) {
+    // Ways cut out without the nodes they reference: netconvert said "No nodes loaded" (exit 4).
+    fs::path dir = test::scratch_dir("mapbuild_no_nodes");
+    write_file_atomic(dir / "cut.osm.xml",
+                      "<osm version=\"0.6\">\n<way id=\"1\"><nd ref=\"10\"/><nd ref=\"11\"/>"
+                      "<tag k=\"highway\" v=\"primary\"/></way>\n</osm>\n");
+    try {
+        build_network({dir / "cut.osm.xml", {}, 0.5}, dir / "out" / "net.net.xml");
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), (dir / "cut.osm.xml").string());
+        EXPECT_NE(std::string(e.what()).find("none of the map's 1 road ways has two of its nodes in the file"),
+                  std::string::npos)
+            << e.what();
+        EXPECT_EQ(e.code(), ExitCode::input);
+    }
+}
+
 TEST(MapBuild, CentreLineAttributesAndRepeatedIds) {
     // Two features share an id (they must still become distinct edges); lanes as a real, a one-way
     // street drawn against its direction, and a road without attributes (class "road": one lane,
