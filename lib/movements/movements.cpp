@@ -225,10 +225,23 @@ std::vector<MappedMovement> classify_site(const net::Network& net, const SiteJun
 
 namespace {
 
+// Whether the leg arriving on `bearing` is nearer one of the site's counted diagonal approaches
+// than the cardinal approach `approach`: at a five-leg junction the diagonal road shares a bound
+// with a cardinal one, and the counts that name it as a diagonal say which leg is which.
+bool claimed_by_a_diagonal(double bearing, const std::string& approach, const std::set<std::string>& counted) {
+    double own = net::angle_difference(bearing, approach_bearing(approach).value_or(0));
+    return std::any_of(counted.begin(), counted.end(), [&](const std::string& other) {
+        return is_diagonal(other) && net::angle_difference(bearing, approach_bearing(other).value_or(0)) < own;
+    });
+}
+
 // The movements of an approach: by bound, or for a diagonal approach those of the leg whose
-// bearing is nearest the diagonal (within 45 degrees).
+// bearing is nearest the diagonal (within 45 degrees). A cardinal approach with several legs
+// leaves out those a counted diagonal approach (in `counted`) names; with one leg it keeps it, and
+// a second count on that leg is refused by map_count.
 std::vector<const MappedMovement*> movements_of_approach(const std::vector<MappedMovement>& network,
-                                                         const std::string& approach) {
+                                                         const std::string& approach,
+                                                         const std::set<std::string>& counted) {
     std::vector<const MappedMovement*> out;
     if (is_diagonal(approach)) {
         double target = approach_bearing(approach).value_or(0);
@@ -236,11 +249,15 @@ std::vector<const MappedMovement*> movements_of_approach(const std::vector<Mappe
         for (const auto& m : network) best = std::min(best, net::angle_difference(m.bearing, target));
         for (const auto& m : network)
             if (net::angle_difference(m.bearing, target) <= best + 1e-9 && best < 45.0) out.push_back(&m);
-    } else {
-        for (const auto& m : network)
-            if (m.approach == approach) out.push_back(&m);
+        return out;
     }
-    return out;
+    std::vector<const MappedMovement*> unclaimed;
+    for (const auto& m : network) {
+        if (m.approach != approach) continue;
+        out.push_back(&m);
+        if (!claimed_by_a_diagonal(m.bearing, approach, counted)) unclaimed.push_back(&m);
+    }
+    return unclaimed.empty() ? out : unclaimed;
 }
 
 // The approach's movements that make `movement`, the main one first: the highest-priority road
@@ -355,9 +372,11 @@ void map_site(const net::Network& net, const SiteJunction& site,
     std::vector<MappedMovement> network = classify_site(net, site);
     note_junction_alone(net, site, network, table);
     std::set<std::pair<std::string, std::string>> used;
+    std::set<std::string> counted;
+    for (const auto& [key, total] : by_movement) counted.insert(key.first);
     for (const auto& [key, total] : by_movement) {
         const auto& [approach, movement] = key;
-        auto of_approach = movements_of_approach(network, approach);
+        auto of_approach = movements_of_approach(network, approach, counted);
         auto candidates = ranked_candidates(net, of_approach, movement);
         if (candidates.empty()) {
             table.unmatched.push_back({intersection, approach, movement, total,

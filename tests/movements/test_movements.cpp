@@ -238,6 +238,24 @@ TEST(MapMovements, DiagonalApproachMatchesByBearing) {
     EXPECT_EQ(table.rows[0].to_edge, "T2W");
 }
 
+TEST(MapMovements, ALegThatACountedDiagonalApproachNamesIsNotTheCardinalOnes) {
+    // Five legs: the diagonal road from the north-east outranks the cross street from the north,
+    // and both arrive travelling roughly south. The counts name the diagonal leg SW, so SB is the
+    // cross street for all three of its turns, not the higher-priority diagonal for two of them.
+    net::Network net = net::Network::load(test::fixture_net("fiveleg"));
+    auto counts = make_counts({{"X", "SB", 'L', 5}, {"X", "SB", 'T', 9}, {"X", "SB", 'R', 4}, {"X", "SW", 'R', 6}});
+    auto table = map_movements(net, counts, {{"X", "C", {}, ""}});
+    ASSERT_EQ(table.rows.size(), 4u);
+    EXPECT_TRUE(table.unmatched.empty());
+    for (char turn : {'L', 'T', 'R'}) {
+        const auto* row = table.find({"X", "SB", turn});
+        ASSERT_NE(row, nullptr) << turn;
+        EXPECT_EQ(row->from_edge, "N2C") << turn;
+    }
+    EXPECT_EQ(table.find({"X", "SB", 'R'})->to_edge, "C2W");
+    EXPECT_EQ(table.find({"X", "SW", 'R'})->from_edge, "NE2C");
+}
+
 TEST(MapMovements, OneNetworkMovementCarriesOneCount) {
     // NB and NE name the same skewed leg of the tee: the second count cannot take its movement.
     net::Network net = net::Network::load(test::fixture_net("tee"));
