@@ -40,6 +40,11 @@ int main(int argc, char** argv) {
                      "turning-movement counts: files or directories (repeatable; each file's layout from its "
                      "contents: long or wide CSV, GRIDSMART .xls, Miovision TMC CSV)")
         ->required();
+    input->add_option("--date", config.count_date,
+                      "the day to read from counts that cover several (as written in the file's date column)");
+    input->add_option("--vehicle-class", config.vehicle_class,
+                      "read only this vehicle class from counts that give one (e.g. Car); default: every vehicle "
+                      "class, without totals and road users that are not vehicles");
     input->add_option("--sites", config.sites, "where the count sites are: intersection,junction | osm_node | lat,lon");
     input->add_option("--signals", config.signals,
                       "signal timing (Synchro UTDF CSV, or a directory with Lanes.csv, Phases.csv, Timing.csv): "

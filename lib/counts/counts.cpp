@@ -429,11 +429,17 @@ struct Finish {
 
 void finish_table(const Accumulator& acc, const Finish& f, const ReadOptions& options, Table& table) {
     const std::string& file = acc.file;
-    if (f.dates.size() > 1) {
-        std::vector<std::string> list(f.dates.begin(), f.dates.end());
+    const std::vector<std::string> list(f.dates.begin(), f.dates.end());
+    if (options.date && list.empty()) {
+        table.warnings.push_back(file + ": the file gives no dates, so --date " + *options.date +
+                                 " does not apply to it; all its rows are read");
+    } else if (options.date && !f.dates.count(*options.date)) {
+        throw InputError(file, f.header_line, f.date_column,
+                         "no row has the date '" + *options.date + "' (the file has " + join(list, ", ") + ")");
+    } else if (!options.date && list.size() > 1) {
         throw InputError(file, f.header_line, f.date_column,
                          "the counts cover " + std::to_string(list.size()) + " dates (" + join(list, ", ") +
-                             "); select one day (ReadOptions::date)");
+                             "); select one day with --date, as written in the file");
     }
     if (options.vehicle_class && !f.class_seen)
         throw InputError(file, f.header_line, f.class_column,
@@ -618,8 +624,8 @@ Table read_csv_counts(const fs::path& path, const ReadOptions& options) {
         check_row_width(csv, fields);
         if (map.has(c_date)) {
             const std::string& date = field(fields, map, c_date);
-            if (options.date && date != *options.date) continue;
             dates.insert(date);
+            if (options.date && date != *options.date) continue;
         }
         if (options.vehicle_class) {
             if (!iequals(field(fields, map, c_class), *options.vehicle_class)) continue;
@@ -683,8 +689,8 @@ Table tabulate(const std::string& file, const std::string& layout, const VendorT
             "a vehicle class filter ('" + *options.vehicle_class + "') was given but the file has no vehicle classes");
     bool class_seen = false;
     for (const SourceRow& r : rows) {
-        if (options.date && r.date != *options.date) continue;
         if (!r.date.empty()) dates.insert(r.date);
+        if (options.date && r.date != *options.date) continue;
         if (options.vehicle_class) {
             if (!iequals(r.vehicle_class, *options.vehicle_class)) continue;
             class_seen = true;

@@ -115,7 +115,7 @@ struct Sources {
 // Throws InputError naming the file, line and column for: missing or misspelt columns (with the
 // closest accepted name), a negative, fractional or non-numeric count, an unknown approach or
 // movement, a bad time, end <= begin, overlapping intervals of one site (naming both lines),
-// several dates without ReadOptions::date, nothing left in the selected period.
+// several dates without ReadOptions::date (or none with that date), nothing left in the selected period.
 // Warnings (Table::warnings): labels that name no movement with their vehicle totals per
 // intersection, gaps between intervals, unknown extra columns that were ignored, intervals that
 // straddle the selected period (left out, not cut).

@@ -162,6 +162,8 @@ Inputs load_inputs(const ReconstructConfig& config) {
     options.begin = config.begin;
     if (options.begin) *options.begin -= config.warmup;  // the warm-up's counts drive its demand
     options.end = config.end;
+    options.date = config.count_date;
+    options.vehicle_class = config.vehicle_class;
     inputs.counts = counts::read_counts(config.counts, options);
     if (!config.sites.empty()) inputs.sites = sites::read_sites(config.sites);
     return inputs;
@@ -337,6 +339,8 @@ nlohmann::json manifest(const ReconstructConfig& config, const mapbuild::BuildRe
     options["begin"] = config.begin ? nlohmann::json(format_time_of_day(*config.begin)) : nlohmann::json(nullptr);
     options["end"] = config.end ? nlohmann::json(format_time_of_day(*config.end)) : nlohmann::json(nullptr);
     options["warmup"] = config.warmup;
+    if (config.count_date) options["date"] = *config.count_date;
+    if (config.vehicle_class) options["vehicle_class"] = *config.vehicle_class;
     options["crop_corridor"] = config.crop_corridor;
     options["keep_map_lanes"] = config.keep_map_lanes;
     options["keep_net_programs"] = config.keep_net_programs;

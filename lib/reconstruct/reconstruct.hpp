@@ -29,13 +29,15 @@ namespace crossroads::reconstruct {
 // Everything the command line says, and nothing else: a plain struct the later stages add
 // their fields to.
 struct ReconstructConfig {
-    std::filesystem::path map;       // --map: .osm/.osm.xml, .geojson/.gpkg/.shp, or .net.xml
-    std::filesystem::path net_file;  // -n/--net-file: an existing SUMO network (instead of --map)
-    counts::Sources counts;          // --counts: files and directories of counts, any layout (one path converts)
-    std::filesystem::path sites;     // --sites (optional)
-    std::filesystem::path out;       // --out: the scenario directory
-    std::optional<double> begin;     // -b/--begin, seconds since midnight
-    std::optional<double> end;       // -e/--end
+    std::filesystem::path map;              // --map: .osm/.osm.xml, .geojson/.gpkg/.shp, or .net.xml
+    std::filesystem::path net_file;         // -n/--net-file: an existing SUMO network (instead of --map)
+    counts::Sources counts;                 // --counts: files and directories of counts, any layout (one path converts)
+    std::optional<std::string> count_date;  // --date: the day to read from counts of several days
+    std::optional<std::string> vehicle_class;  // --vehicle-class: the one class to read (counts::ReadOptions)
+    std::filesystem::path sites;               // --sites (optional)
+    std::filesystem::path out;                 // --out: the scenario directory
+    std::optional<double> begin;               // -b/--begin, seconds since midnight
+    std::optional<double> end;                 // -e/--end
     // --warmup S: demand is also fitted and written for the S seconds before --begin, so the
     // network is loaded when the compared period starts (counts.csv keeps only the period).
     double warmup = 0;

@@ -120,3 +120,25 @@ crossroads_cli_test(NAME reconstruct.synthetic_corridor_one_way_known_answer
           --reconstruct-option=--travel-time-shift
   STDOUT "synthetic corridor 3 signals one-way seed 1: GEH<5 (99\\.[0-9]|100\\.0)% .* teleports 0(\\.0)?, chain 3 of 3"
   FILES @TMP@/syn/result.json @TMP@/syn/scenario/routes.rou.xml)
+
+# Counts of two days: without --date the run stops and names the option; with it, only that day
+# is read (the second day's counts are twice the first's: 1302 vehicles, not 651 or 1953).
+crossroads_cli_test(NAME reconstruct.counts_of_two_days_need_a_date
+  COMMAND reconstruct --map ${fx}/crossing.osm.xml --counts ${fx}/crossing_counts_two_days.csv
+          --sites ${fx}/crossing_sites_osm.csv --out @TMP@/out
+  EXIT 3
+  STDERR "crossing_counts_two_days\\.csv:1: column 'date': the counts cover 2 dates \\(2024-05-14, 2024-05-15\\); select one day with --date"
+  NO_FILES @TMP@/out @TMP@/out.partial-*)
+
+crossroads_cli_test(NAME reconstruct.date_selects_one_day_of_counts
+  COMMAND reconstruct --map ${fx}/crossing.osm.xml --counts ${fx}/crossing_counts_two_days.csv
+          --sites ${fx}/crossing_sites_osm.csv --out @TMP@/out --date 2024-05-15
+  STDERR "X1 junction 1: 100.00% of 1302 counted vehicles mapped"
+  FILES ${scenario_files})
+
+crossroads_cli_test(NAME reconstruct.date_the_counts_lack
+  COMMAND reconstruct --map ${fx}/crossing.osm.xml --counts ${fx}/crossing_counts_two_days.csv
+          --sites ${fx}/crossing_sites_osm.csv --out @TMP@/out --date 2024-05-16
+  EXIT 3
+  STDERR "column 'date': no row has the date '2024-05-16' \\(the file has 2024-05-14, 2024-05-15\\)"
+  NO_FILES @TMP@/out @TMP@/out.partial-*)

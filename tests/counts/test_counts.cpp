@@ -571,6 +571,25 @@ TEST(Counts, SeveralDatesNeedASelection) {
     o.date = "7/12/2023";
     Table t = read_counts(write_csv("dates.csv", text), o);
     EXPECT_DOUBLE_EQ(t.total("A"), 2);
+    o.date = "7/13/2023";
+    auto absent = error_of("dates.csv", text, o);
+    EXPECT_EQ(absent.field(), "date");
+    EXPECT_NE(std::string(absent.what()).find("no row has the date '7/13/2023' (the file has 7/11/2023, 7/12/2023)"),
+              std::string::npos)
+        << absent.what();
+}
+
+TEST(Counts, ADateForAFileWithoutDatesIsWarnedAndEveryRowRead) {
+    ReadOptions o;
+    o.date = "7/12/2023";
+    Table t = read_counts(write_csv("undated.csv",
+                                    "intersection,approach,movement,begin,end,count\n"
+                                    "A,NB,T,08:00,08:15,3\n"),
+                          o);
+    EXPECT_DOUBLE_EQ(t.total("A"), 3);
+    ASSERT_FALSE(t.warnings.empty());
+    EXPECT_NE(t.warnings.front().find("gives no dates, so --date 7/12/2023 does not apply"), std::string::npos)
+        << t.warnings.front();
 }
 
 TEST(Counts, MissingOrMisspeltColumnsSuggestTheAcceptedName) {

@@ -300,8 +300,7 @@ TEST(Vendor, MiovisionTmcCsv) {
     EXPECT_EQ(read_counts(file, lights).rows.front().count, 5);  // SB L 07:00 lights
     ReadOptions day;
     day.date = "2024-05-15";
-    EXPECT_NE(input_error([&] { read_counts(file, day); }).find("the file has a header but no counts"),
-              std::string::npos);
+    EXPECT_NE(input_error([&] { read_counts(file, day); }).find("no row has the date '2024-05-15'"), std::string::npos);
 }
 
 TEST(Vendor, MiovisionHoursAfterASubtotalRowAreRead) {
