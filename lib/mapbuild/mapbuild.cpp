@@ -566,6 +566,113 @@ std::vector<std::set<size_t>> snap_vertices(VectorRoads& input, const geom::Proj
     return users;
 }
 
+// Segments of the roads' lines, found by position through a grid (a segment is listed in every
+// cell its box, grown by the reach, touches).
+class SegmentIndex {
+public:
+    struct Segment {
+        size_t road;
+        size_t first;  // the segment runs from vertices[first] to vertices[first + 1]
+    };
+    SegmentIndex(const VectorRoads& input, const VertexIndex& vertices, double reach) {
+        for (size_t r = 0; r < input.roads.size(); ++r) {
+            const auto& vs = input.roads[r].vertices;
+            for (size_t i = 0; i + 1 < vs.size(); ++i) {
+                const auto& [ax, ay] = vertices.point(vs[i]);
+                const auto& [bx, by] = vertices.point(vs[i + 1]);
+                for (long cx = cell(std::min(ax, bx) - reach); cx <= cell(std::max(ax, bx) + reach); ++cx)
+                    for (long cy = cell(std::min(ay, by) - reach); cy <= cell(std::max(ay, by) + reach); ++cy)
+                        m_grid[key(cx, cy)].push_back({r, i});
+            }
+        }
+    }
+    const std::vector<Segment>& near(double x, double y) const {
+        static const std::vector<Segment> none;
+        auto it = m_grid.find(key(cell(x), cell(y)));
+        return it == m_grid.end() ? none : it->second;
+    }
+
+private:
+    static constexpr double cell_size = 25.0;  // metres
+    static long cell(double v) { return static_cast<long>(std::floor(v / cell_size)); }
+    static long long key(long cx, long cy) { return (static_cast<long long>(cx) << 32) ^ (cy & 0xffffffffLL); }
+    std::unordered_map<long long, std::vector<Segment>> m_grid;
+};
+
+// Where a dangling road end meets another road: at one of its vertices, or inside a segment.
+struct EndJoin {
+    size_t road;                      // the road the end joins
+    size_t first;                     // its segment
+    double along;                     // 0..1 along the segment, for the order of joins on one segment
+    std::optional<size_t> at_vertex;  // the other road's vertex the end moves to, if one is in reach
+};
+
+// The nearest point of another road's line within `reach` of vertex v (an end of road `own`).
+std::optional<EndJoin> nearest_join(const VectorRoads& input, const VertexIndex& vertices, const SegmentIndex& segments,
+                                    size_t own, size_t v, double reach) {
+    const auto& [px, py] = vertices.point(v);
+    std::optional<EndJoin> best;
+    double best_distance = reach;
+    for (const auto& segment : segments.near(px, py)) {
+        if (segment.road == own) continue;
+        const auto& vs = input.roads[segment.road].vertices;
+        const auto& [ax, ay] = vertices.point(vs[segment.first]);
+        const auto& [bx, by] = vertices.point(vs[segment.first + 1]);
+        double dx = bx - ax, dy = by - ay, length2 = dx * dx + dy * dy;
+        double t = length2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / length2, 0.0, 1.0) : 0.0;
+        double distance = std::hypot(ax + t * dx - px, ay + t * dy - py);
+        if (distance > best_distance) continue;
+        best_distance = distance;
+        EndJoin join{segment.road, segment.first, t, std::nullopt};
+        if (std::hypot(ax - px, ay - py) <= reach) join.at_vertex = vs[segment.first];
+        if (std::hypot(bx - px, by - py) <= reach && (!join.at_vertex || t > 0.5))
+            join.at_vertex = vs[segment.first + 1];
+        best = join;
+    }
+    return best;
+}
+
+// A road that ends on another road's line without a shared vertex (a T-junction drawn in a GIS
+// that does not node its lines, or an end that stops short of the line or runs past it by a
+// little) would stay a dead end beside the road it meets. An end that no other road uses and that
+// lies within `reach` of another road joins it there: at that road's vertex when one is within
+// reach, else at the end's own point, added to the road's line. Returns how many ends joined.
+int join_dangling_ends(VectorRoads& input, const VertexIndex& vertices, std::vector<std::set<size_t>>& users,
+                       double reach) {
+    SegmentIndex segments(input, vertices, reach);
+    // An end that moves to a vertex moves at once (so two ends in reach of each other meet once,
+    // at the first's target); one inside a segment is added to that road after the search, in
+    // order along each segment, so the segment indices hold meanwhile.
+    std::map<std::pair<size_t, size_t>, std::vector<std::pair<double, size_t>>> inserted;
+    int joined = 0;
+    for (size_t r = 0; r < input.roads.size(); ++r) {
+        auto& vs = input.roads[r].vertices;
+        if (vs.size() < 2 || vs.front() == vs.back()) continue;
+        for (size_t* end : {&vs.front(), &vs.back()}) {
+            if (users[*end].size() > 1) continue;
+            auto join = nearest_join(input, vertices, segments, r, *end, reach);
+            if (!join) continue;
+            ++joined;
+            if (join->at_vertex) {
+                users[*end].erase(r);
+                *end = *join->at_vertex;
+                users[*end].insert(r);
+            } else {
+                inserted[{join->road, join->first}].emplace_back(join->along, *end);
+                users[*end].insert(join->road);
+            }
+        }
+    }
+    for (auto it = inserted.rbegin(); it != inserted.rend(); ++it) {  // from the line's end: indices hold
+        auto& [key, points] = *it;
+        std::sort(points.begin(), points.end());
+        auto& vs = input.roads[key.first].vertices;
+        auto at = vs.begin() + static_cast<long>(key.second) + 1;
+        for (const auto& point : points) at = vs.insert(at, point.second) + 1;
+    }
+    return joined;
+}
+
 // A vertex is a node where lines end or where two lines share it (they meet there); lines
 // that cross without a shared vertex are bridges and stay apart.
 std::vector<bool> node_vertices(const VectorRoads& input, const std::vector<std::set<size_t>>& users, size_t vertices) {
@@ -656,8 +763,8 @@ std::string plain_nodes_xml(const VertexIndex& index, const std::set<size_t>& us
 
 // Writes SUMO plain nodes and edges in UTM metres with a <location> that names the projection,
 // so netconvert keeps the coordinates and writes the projParameter into the net.
-void write_plain_xml(const fs::path& map, VectorRoads& input, double tolerance, const fs::path& nodes_path,
-                     const fs::path& edges_path) {
+void write_plain_xml(const fs::path& map, VectorRoads& input, const MapBuildOptions& options,
+                     const fs::path& nodes_path, const fs::path& edges_path) {
     double lon0 = 0, lat0 = 0;
     size_t n = 0;
     double lon_min = 1e9, lat_min = 1e9, lon_max = -1e9, lat_max = -1e9;
@@ -679,8 +786,14 @@ void write_plain_xml(const fs::path& map, VectorRoads& input, double tolerance, 
     }
     std::string utm = geom::utm_proj_string(lat0, lon0);
     geom::Projector projector(utm, 0.0, 0.0);
-    VertexIndex index(tolerance);
+    VertexIndex index(options.merge_tolerance);
     auto users = snap_vertices(input, projector, index);
+    if (int joined = join_dangling_ends(input, index, users, options.end_reach); joined > 0) {
+        input.warnings.push_back(std::to_string(joined) + " road ends met another road within " +
+                                 format_fixed(options.end_reach, 1) +
+                                 " m without a shared vertex and were joined to it (a T-junction whose through "
+                                 "road has no vertex there)");
+    }
     auto is_node = node_vertices(input, users, index.size());
     std::set<size_t> used_nodes;
     std::string edges = plain_edges_xml(input, index, is_node, used_nodes);
@@ -877,10 +990,10 @@ BuildResult build_network(const MapBuildOptions& options, const fs::path& out_ne
     } else {
         VectorRoads roads = read_vector_roads(options.map);
         result.roads = static_cast<int>(roads.roads.size());
-        result.warnings.insert(result.warnings.end(), roads.warnings.begin(), roads.warnings.end());
         fs::path nodes = temporaries.add(beside(out_net, ".nod.xml"));
         fs::path edges = temporaries.add(beside(out_net, ".edg.xml"));
-        write_plain_xml(options.map, roads, options.merge_tolerance, nodes, edges);
+        write_plain_xml(options.map, roads, options, nodes, edges);
+        result.warnings.insert(result.warnings.end(), roads.warnings.begin(), roads.warnings.end());
         args = {"--node-files", nodes.string(), "--edge-files", edges.string()};
         // OSM-only options mean nothing to plain XML input.
         defaults.erase(std::remove_if(defaults.begin(), defaults.end(),

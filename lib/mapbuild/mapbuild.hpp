@@ -21,6 +21,9 @@ struct MapBuildOptions {
     // Node merge tolerance (metres) for centre-line imports: line ends and vertices closer than
     // this are one node.
     double merge_tolerance = 0.5;
+    // Centre lines: a road end that no other line shares and that lies this near (metres) another
+    // road's line joins it there (a T-junction drawn without a vertex on the through road).
+    double end_reach = 2.0;
 };
 
 struct BuildResult {

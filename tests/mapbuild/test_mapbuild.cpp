@@ -274,6 +274,45 @@ TEST(MapBuild, ARoadGivenTwiceIsReadOnce) {
     EXPECT_NE(net.find_edge("-d#0"), nullptr);
 }
 
+TEST(MapBuild, ARoadEndingOnAnotherWithoutASharedVertexJoinsIt) {
+    // A main road drawn as one straight line and three side streets that end on it without a
+    // vertex there, as a GIS that does not node its lines draws them: one exactly on the line, one
+    // stopping 1 m short, one running 1 m past. Each must meet the main road at a junction;
+    // a street 10 m away stays a dead end.
+    fs::path dir = test::scratch_dir("mapbuild_dangling_ends");
+    // 1e-5 degrees of latitude is about 1.1 m.
+    auto line = [](const std::string& id, const std::string& highway, const std::string& coordinates) {
+        return R"({"type": "Feature", "properties": {"id": ")" + id + R"(", "highway": ")" + highway +
+               R"("}, "geometry": {"type": "LineString", "coordinates": )" + coordinates + "}}";
+    };
+    write_file_atomic(dir / "roads.geojson",
+                      R"({"type": "FeatureCollection", "features": [)" +
+                          line("main", "primary", "[[-85.004, 35.0], [-84.996, 35.0]]") + ",\n" +
+                          line("on", "residential", "[[-85.003, 34.9985], [-85.003, 35.0]]") + ",\n" +
+                          line("short", "residential", "[[-85.001, 35.0015], [-85.001, 35.00001]]") + ",\n" +
+                          line("past", "residential", "[[-84.999, 34.9985], [-84.999, 35.00001]]") + ",\n" +
+                          line("apart", "residential", "[[-84.997, 34.9985], [-84.997, 34.99991]]") + "]}\n");
+    auto result = build_network({dir / "roads.geojson", {}, 0.5}, dir / "net.net.xml");
+    std::string warnings = join(result.warnings, "\n");
+    EXPECT_NE(warnings.find("3 road ends met another road within 2.0 m"), std::string::npos) << warnings;
+    net::Network net = net::Network::load(dir / "net.net.xml");
+    // The main road is cut at each of the three junctions: four pieces each way.
+    int main_pieces = 0;
+    for (const auto& e : net.edges()) main_pieces += e.id.find("main#") != std::string::npos;
+    EXPECT_EQ(main_pieces, 8);
+    for (const std::string street : {"on", "short", "past"}) {
+        const net::Edge* in = net.find_edge(street + "#0");
+        ASSERT_NE(in, nullptr) << street;
+        const net::Junction* j = net.find_junction(in->to);
+        ASSERT_NE(j, nullptr) << street;
+        EXPECT_EQ(j->incoming_edges.size(), 3u) << street << " meets the main road at " << in->to;
+        EXPECT_FALSE(net.connections_from(in->id).empty()) << street;
+    }
+    const net::Edge* apart = net.find_edge("apart#0");
+    ASSERT_NE(apart, nullptr);
+    EXPECT_EQ(net.find_junction(apart->to)->incoming_edges.size(), 1u);
+}
+
 TEST(MapBuild, CentreLinesWithoutRoadsAreAnInputError) {
     fs::path dir = test::scratch_dir("mapbuild_geojson_noroads");
     write_file_atomic(dir / "paths.geojson",
