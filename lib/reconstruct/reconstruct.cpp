@@ -264,7 +264,8 @@ nlohmann::json reconstruct_log(const movements::MovementTable& table, const std:
                                  {"through", w.through},
                                  {"right", w.right},
                                  {"exit_stub", w.exit_stub},
-                                 {"relaid", w.relaid}});
+                                 {"relaid", w.relaid},
+                                 {"storage", w.storage}});
         entry["unmatched"] = std::move(unmatched);
         entry["uncovered"] = std::move(uncovered);
         entry["widened_approaches"] = std::move(lanes);
@@ -519,12 +520,20 @@ void widen_to_timing_lanes(Work& w) {
         return;
     }
     signals::LanePlan lanes = signals::plan_stop_bar_lanes(w.net, w.result.sites, *w.timing, movements::classify_site);
+    std::map<std::string, double> cycles;
+    for (const auto& site : w.result.sites)
+        if (const signals::Intersection* in = w.timing->find(signals::timing_id(site)))
+            cycles[site.intersection] = in->plan.cycle;
+    auto storage = signals::plan_pocket_storage(w.net, w.result.sites, movements::classify_site, lanes,
+                                                site_volumes(w.period, w.result.sites), cycles);
+    lanes.approaches.insert(lanes.approaches.end(), storage.begin(), storage.end());
     if (!lanes.empty()) {
         signals::apply_lane_plan(w.net, lanes, w.staged.net());
         reload_network(w, true);
     }
-    stage("stop-bar lanes from " + w.config.signals.string() + ": " + std::to_string(lanes.approaches.size()) +
-          " approaches widened");
+    stage("stop-bar lanes from " + w.config.signals.string() + ": " +
+          std::to_string(lanes.approaches.size() - storage.size()) + " approaches widened, " +
+          std::to_string(storage.size()) + " pockets lengthened");
     w.result.widened = std::move(lanes.approaches);
 }
 
@@ -532,10 +541,14 @@ void widen_to_timing_lanes(Work& w) {
 // by the same patch.
 void add_counted_turn_lanes(Work& w, const signals::CountedTimingOptions& options) {
     Result& result = w.result;
-    auto counted = signals::timing_from_counts(w.net, result.sites, site_volumes(w.period, result.sites),
-                                               movements::classify_site, options);
+    const signals::SiteVolumes volumes = site_volumes(w.period, result.sites);
+    auto counted = signals::timing_from_counts(w.net, result.sites, volumes, movements::classify_site, options);
     signals::LanePlan lanes =
         signals::plan_stop_bar_lanes(w.net, result.sites, counted.lane_timing, movements::classify_site);
+    std::map<std::string, double> cycles;
+    for (const auto& site : counted.sites) cycles[site.intersection] = site.cycle;
+    auto storage = signals::plan_pocket_storage(w.net, result.sites, movements::classify_site, lanes, volumes, cycles);
+    lanes.approaches.insert(lanes.approaches.end(), storage.begin(), storage.end());
     if (!lanes.empty()) {
         signals::apply_lane_plan(w.net, lanes, w.staged.net());
         reload_network(w, true);
@@ -544,7 +557,8 @@ void add_counted_turn_lanes(Work& w, const signals::CountedTimingOptions& option
     for (const auto& site : counted.sites)
         for (const auto& change : site.lanes) added += change.lanes_after - change.lanes_before;
     stage("lanes for the counted flows: " + std::to_string(added) + " added, " +
-          std::to_string(lanes.approaches.size()) + " approaches widened");
+          std::to_string(lanes.approaches.size() - storage.size()) + " approaches widened, " +
+          std::to_string(storage.size()) + " pockets lengthened");
     result.widened = std::move(lanes.approaches);
     result.counted_timing = std::move(counted.sites);
 }

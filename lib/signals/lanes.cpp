@@ -288,7 +288,9 @@ void relink_out_of(Relinking& r, const WidenedApproach& w) {
 // Into the widened edge, from edges that are not widened themselves (those connect from their
 // lanes): each movement's lanes spread over all of its lanes.
 void relink_into(Relinking& r, const WidenedApproach& w) {
-    if (w.relaid) return;  // its lanes are the map's: the connections into it stay
+    // Its lanes are the map's, or (storage) the new ones begin where the pocket does: the
+    // connections into it stay.
+    if (w.relaid || w.storage) return;
     std::map<std::pair<std::string, char>, std::set<int>> into;  // (from edge, movement) -> its lanes
     for (const auto& c : r.net.connections()) {
         if (c.to != w.edge || r.widened.count(c.from)) continue;
@@ -361,6 +363,115 @@ LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movement
     std::vector<WidenedApproach> stubs = exit_stubs(net, plan.approaches);
     plan.approaches.insert(plan.approaches.end(), stubs.begin(), stubs.end());
     return plan;
+}
+
+namespace {
+
+// Lanes each movement of the approach edge uses: the plan's layout where it widens the edge, else
+// the map's connections.
+std::map<char, size_t> lanes_per_movement(const net::Network& net, const std::string& edge,
+                                          const WidenedApproach* widened) {
+    std::map<char, size_t> out;  // L T R (a U-turn goes with the left)
+    if (widened) {
+        for (const auto& [turn, lanes] : widened->lanes_of)
+            if (turn != 'U') out[turn] = lanes.size();
+        return out;
+    }
+    std::map<char, std::set<int>> lanes;
+    for (const auto* c : net.connections_from(edge)) lanes[movement_of(*c)].insert(c->from_lane);
+    for (const auto& [turn, set] : lanes)
+        if (turn != 'U') out[turn] = set.size();
+    return out;
+}
+
+// The storage (m) one approach needs: twice a cycle's queue of its busiest lane (see lanes.hpp).
+double needed_storage(const std::string& approach, const std::map<char, size_t>& lanes,
+                      const std::map<std::string, double>& flows, double cycle) {
+    auto flow = [&](char turn) {
+        auto it = flows.find(approach + turn);
+        return it == flows.end() ? 0.0 : it->second;
+    };
+    double per_lane = 0;  // veh/h
+    for (char turn : {'L', 'T', 'R'}) {
+        auto it = lanes.find(turn);
+        if (it == lanes.end() || it->second == 0) continue;
+        double volume = flow(turn) + (turn == 'L' ? flow('U') : 0.0);
+        per_lane = std::max(per_lane, volume / static_cast<double>(it->second));
+    }
+    return 2.0 * per_lane * cycle / 3600.0 * kQueueSpacing;
+}
+
+// The edge that feeds `approach` straight on through an unsignalised node, with the most links
+// into it; null where there is none or a signal is between them.
+const net::Edge* straight_feeder(const net::Network& net, const net::Edge& approach) {
+    const net::Junction* node = net.find_junction(approach.from);
+    if (!node) return nullptr;
+    const net::Edge* best = nullptr;
+    size_t best_links = 0;
+    for (const auto& id : node->incoming_edges) {
+        const net::Edge* feeder = net.find_edge(id);
+        if (!feeder || feeder->is_internal() || feeder->from == approach.to) continue;
+        size_t links = 0;
+        for (const auto* c : net.connections_from(id)) {
+            if (c->to != approach.id) continue;
+            if (!c->tl.empty()) return nullptr;
+            if (movement_of(*c) == 'T') ++links;
+        }
+        if (links > best_links) best = feeder, best_links = links;
+    }
+    return best;
+}
+
+}  // namespace
+
+std::vector<WidenedApproach> plan_pocket_storage(const net::Network& net,
+                                                 const std::vector<movements::SiteJunction>& sites,
+                                                 const Classifier& classify, const LanePlan& plan,
+                                                 const std::map<std::string, std::map<std::string, double>>& volumes,
+                                                 const std::map<std::string, double>& cycles) {
+    std::map<std::string, const WidenedApproach*> widened;
+    for (const auto& w : plan.approaches) widened[w.edge] = &w;
+    std::map<std::string, std::vector<movements::MappedMovement>> moves_of;
+    std::set<std::string> counted_edges;  // every counted approach edge: none is given another's lanes
+    for (const auto& site : sites) {
+        moves_of[site.intersection] = classify(net, site);
+        for (const auto& m : moves_of[site.intersection]) counted_edges.insert(m.from_edge);
+    }
+    std::vector<WidenedApproach> out;
+    std::set<std::string> extended;
+    for (const auto& site : sites) {
+        auto cycle = cycles.find(site.intersection);
+        auto flows = volumes.find(site.intersection);
+        if (cycle == cycles.end() || flows == volumes.end()) continue;
+        std::map<std::string, std::vector<const movements::MappedMovement*>> by_approach;
+        for (const auto& m : moves_of[site.intersection]) by_approach[m.approach].push_back(&m);
+        for (const auto& [approach, list] : by_approach) {
+            const net::Edge* edge = net.find_edge(approach_edge(list));
+            if (!edge) continue;
+            auto own = widened.find(edge->id);
+            const WidenedApproach* layout = own == widened.end() ? nullptr : own->second;
+            int lanes = layout ? layout->lanes_after : static_cast<int>(edge->lanes.size());
+            double storage =
+                needed_storage(approach, lanes_per_movement(net, edge->id, layout), flows->second, cycle->second);
+            if (edge->length() >= storage) continue;
+            const net::Edge* feeder = straight_feeder(net, *edge);
+            if (!feeder || static_cast<int>(feeder->lanes.size()) >= lanes || feeder->length() > kMaxStorageFeeder ||
+                counted_edges.count(feeder->id) || widened.count(feeder->id) || !extended.insert(feeder->id).second)
+                continue;
+            WidenedApproach w;
+            w.intersection = site.intersection;
+            w.signal_id = timing_id(site);
+            w.approach = approach + " storage";
+            w.edge = feeder->id;
+            w.storage = true;
+            w.lanes_before = static_cast<int>(feeder->lanes.size());
+            w.lanes_after = w.through = lanes;
+            w.lanes_of = {{'T', range(0, lanes)}, {'R', {0}}, {'L', {lanes - 1}}, {'U', {lanes - 1}}};
+            if (layout) w.origin = layout->origin;
+            out.push_back(std::move(w));
+        }
+    }
+    return out;
 }
 
 LanePatch lane_patch(const net::Network& net, const LanePlan& plan) {

@@ -60,6 +60,7 @@ struct WidenedApproach {
     Origin origin;           // the Lanes row
     bool exit_stub = false;  // the exit stub of the approach `approach` names (see above)
     bool relaid = false;     // as many lanes as before, laid out anew (see above)
+    bool storage = false;    // the edge before a short approach, given its lanes (plan_pocket_storage)
 };
 
 struct LanePlan {
@@ -88,6 +89,32 @@ LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movement
 // shares would feed both through lanes from lane 1 alone. Lanes fanning out through a signalised
 // junction are connected so (see lane_patch).
 std::vector<int> split_lanes(int lanes, int exit_lanes, const std::vector<bool>& goes_on);
+
+// Pocket storage. OpenStreetMap splits a way where its lanes change, so a signalised approach
+// edge often holds its turn pockets for a few metres only (Chattanooga 0415 westbound: 13.7 m of
+// three lanes, two cars of left-turn storage, after 153 m of two): the third waiting left turn
+// stops in the through lane and the approach loses half its capacity. Where an approach edge (as
+// `plan` leaves it) is shorter than the storage its movements need and is fed, straight on
+// through an unsignalised node, by an edge with fewer lanes that is no counted approach itself,
+// that edge (up to kMaxStorageFeeder long) is given the approach's lanes over its whole length,
+// each lane straight on into the approach's, and the pockets begin at the node before it; the
+// connections into it stay, so its new lanes are reached by changing lanes along it. Storage:
+// twice the mean queue of one cycle of the movement with the most vehicles per lane (the usual
+// design rule for turn bays, 1.5-2 times the average arrivals per cycle: AASHTO Green Book, sec.
+// 9.7.3, at HCM's 25 ft a queued vehicle, kQueueSpacing). The through movement counts too: a
+// through queue longer than the pocket edge keeps turning vehicles from reaching their lanes.
+// Measured on Chattanooga's OSM map without timing (PM, one run): 93.9% -> 97.4% of
+// movement-intervals at GEH < 5, never inserted 69 -> 0 (docs/corridor.md). Splitting the feeder
+// to give the pocket just its storage was tried and not kept: two 15 m pockets left the corridor
+// in gridlock (SUMO 1.15, 1,388 teleports), for reasons not found.
+// `volumes`: counted veh/h by site and movement column ("WBL"); `cycles`: each site's cycle, s.
+constexpr double kQueueSpacing = 7.5;        // m of queue per vehicle
+constexpr double kMaxStorageFeeder = 500.0;  // m: a longer feeder is the road, not a pocket
+std::vector<WidenedApproach> plan_pocket_storage(const net::Network& net,
+                                                 const std::vector<movements::SiteJunction>& sites,
+                                                 const Classifier& classify, const LanePlan& plan,
+                                                 const std::map<std::string, std::map<std::string, double>>& volumes,
+                                                 const std::map<std::string, double>& cycles);
 
 // The netconvert patch for `plan` on `net`: an edge file (the new lane counts) and a connection
 // file (the old connections of and into each widened edge deleted, the new ones added).

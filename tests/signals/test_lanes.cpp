@@ -192,6 +192,40 @@ TEST(Lanes, LanesFanningOutShareNoExitLaneAndEachKeepsOneThatGoesOn) {
     EXPECT_EQ(signals::split_lanes(2, 4, {true, true, false, false}), (std::vector<int>{0, 1, 4}));
 }
 
+TEST(Lanes, AShortPocketEdgeGetsItsStorageFromTheEdgeBefore) {
+    // The west arm has its third lane for the last 12 m only (P2C), after 178 m of two (W2P):
+    // 600 through vehicles an hour at a 90 s cycle queue far past it, so W2P is given P2C's three
+    // lanes, each straight on; at 20 an hour the pocket holds the queue and nothing changes.
+    net::Network net = net::Network::load(test::fixture_net("cross-pocket"));
+    std::vector<movements::SiteJunction> sites{{"site-c", "C", {}, ""}};
+    const std::map<std::string, double> cycles{{"site-c", 90}};
+    auto storage = [&](double through) {
+        std::map<std::string, std::map<std::string, double>> volumes{
+            {"site-c", {{"EBT", through}, {"EBL", through / 6}, {"EBR", through / 6}}}};
+        return signals::plan_pocket_storage(net, sites, movements::classify_site, {}, volumes, cycles);
+    };
+    EXPECT_TRUE(storage(20).empty());
+    auto busy = storage(600);
+    ASSERT_EQ(busy.size(), 1u);
+    const signals::WidenedApproach& w = busy.front();
+    EXPECT_TRUE(w.storage);
+    EXPECT_EQ(w.approach, "EB storage");
+    EXPECT_EQ(w.edge, "W2P");
+    EXPECT_EQ(w.lanes_before, 2);
+    EXPECT_EQ(w.lanes_after, 3);
+
+    fs::path dir = test::scratch_dir("signals_lanes_storage");
+    signals::LanePlan plan;
+    plan.approaches = busy;
+    signals::apply_lane_plan(net, plan, dir / "net.net.xml");
+    auto widened = net::Network::load(dir / "net.net.xml");
+    EXPECT_EQ(widened.find_edge("W2P")->lanes.size(), 3u);
+    EXPECT_EQ(lane_pairs(widened, "W2P", "P2C"), (std::set<std::pair<int, int>>{{0, 0}, {1, 1}, {2, 2}}));
+    // The approach's own connections at the signal are the map's.
+    for (const char* exit : {"C2N", "C2E", "C2S"})
+        EXPECT_EQ(lane_pairs(widened, "P2C", exit), lane_pairs(net, "P2C", exit)) << exit;
+}
+
 TEST(Lanes, ABadLaneCountNamesFileLineAndColumn) {
     fs::path dir = test::scratch_dir("signals_lanes_bad");
     test::write_edited(fixture("cross-lanes.utdf.csv"), dir / "bad.csv", {{"Shared,7,0,1,", "Shared,7,0,5,"}});
