@@ -1,7 +1,7 @@
 # One thin main per command; each links the one library that holds its entry point.
 set(tool_libs
   "reconstruct=crossroads_reconstruct"
-  "geh-report=crossroads_calib"
+  "geh-report=crossroads_geh"
   "mix=crossroads_mix"
   "eval=crossroads_eval"
   "paper=crossroads_experiments")

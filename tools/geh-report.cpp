@@ -1,9 +1,9 @@
 // geh-report: simulate a scenario directory and compare its turning counts with the observed
 // ones (formats.md section 4). Exit 0 when the acceptance criteria pass, 5 when they fail.
-#include "calib/report.hpp"
 #include "core/errors.hpp"
 #include "core/interrupt.hpp"
 #include "core/text.hpp"
+#include "geh/report.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -20,14 +20,14 @@ double time_option(const std::string& text, const char* name) {
 
 int main(int argc, char** argv) {
     crossroads::handle_interrupts();  // first, before any thread exists
-    crossroads::calib::GehReportConfig config;
+    crossroads::geh::GehReportConfig config;
     std::string begin, end;
     CLI::App app{"Simulate a scenario with SUMO and compare its turning counts with the observed counts (GEH)."};
     app.add_option("--scenario", config.scenario,
                    "scenario directory (net.net.xml, movements.csv, counts.csv, routes.rou.xml)")
         ->required();
     app.add_option("--out,-o", config.out, "report directory (default reports/<scenario name>)");
-    // Ranges are checked by calib::validate, with the documented bounds in the message.
+    // Ranges are checked by geh::validate, with the documented bounds in the message.
     app.add_option("--seeds", config.seeds, "number of seeds (runs), reported as mean and spread");
     app.add_option("--seed", config.seed, "first random seed");
     app.add_option("-b,--begin", begin, "start of the compared period (time of day; default: first count interval)");
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
         config.diagnose = !no_diagnosis;
         if (!begin.empty()) config.begin = time_option(begin, "--begin");
         if (!end.empty()) config.end = time_option(end, "--end");
-        return crossroads::calib::run_geh_report(config);
+        return crossroads::geh::run_geh_report(config);
     } catch (const std::exception& e) {
         return crossroads::report_failure("geh-report", e);
     }

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 // Indices into `movements` of the counted movements a route's edge list carries.
-std::vector<size_t> carried(const std::vector<std::string>& edges, const std::vector<CountedMovement>& movements) {
+std::vector<size_t> carried(const std::vector<std::string>& edges, const std::vector<geh::CountedMovement>& movements) {
     std::vector<size_t> out;
     for (size_t m = 0; m < movements.size(); ++m) {
         const auto& mv = movements[m];
@@ -44,9 +44,9 @@ using Interval = counts::Interval;
 // (movement index, interval) -> the logs of the correction ratios (observed + 1) / (simulated
 // + 1); several sites may count the same edge pair, each gives its own ratio. `intervals` gets
 // every interval compared.
-std::map<std::pair<size_t, Interval>, std::vector<double>> log_ratios(const std::vector<ComparisonRow>& rows,
-                                                                      const std::vector<CountedMovement>& movements,
-                                                                      std::set<Interval>& intervals) {
+std::map<std::pair<size_t, Interval>, std::vector<double>> log_ratios(
+    const std::vector<geh::ComparisonRow>& rows, const std::vector<geh::CountedMovement>& movements,
+    std::set<Interval>& intervals) {
     std::map<std::pair<std::string, std::string>, size_t> movement_index;
     for (size_t m = 0; m < movements.size(); ++m) movement_index[{movements[m].from_edge, movements[m].to_edge}] = m;
     std::map<std::pair<size_t, Interval>, std::vector<double>> out;
@@ -104,8 +104,8 @@ void resample(const demand::RouteFile& routes, const std::vector<size_t>& vehicl
 }
 }  // namespace
 
-demand::RouteFile correct_routes(const demand::RouteFile& routes, const std::vector<ComparisonRow>& rows,
-                                 const std::vector<CountedMovement>& movements, double max_step, int round,
+demand::RouteFile correct_routes(const demand::RouteFile& routes, const std::vector<geh::ComparisonRow>& rows,
+                                 const std::vector<geh::CountedMovement>& movements, double max_step, int round,
                                  const std::unordered_set<std::string>* inserted, bool allow_growth) {
     std::set<Interval> intervals;
     const auto log_ratio = log_ratios(rows, movements, intervals);
@@ -157,7 +157,7 @@ demand::RouteFile correct_routes(const demand::RouteFile& routes, const std::vec
 }
 
 namespace {
-bool better(const Statistics& a, const Statistics& b) {
+bool better(const geh::Statistics& a, const geh::Statistics& b) {
     if (a.share_geh5 != b.share_geh5) return a.share_geh5 > b.share_geh5;
     return a.mean_geh < b.mean_geh;
 }
@@ -191,7 +191,7 @@ nlohmann::json calibration_entry(const CalibrationResult& result) {
 }
 
 namespace {
-RoundFigures round_figures(int round, const Report& report) {
+RoundFigures round_figures(int round, const geh::Report& report) {
     RoundFigures fig;
     fig.round = round;
     fig.overall = report.overall;
@@ -209,7 +209,7 @@ RoundFigures round_figures(int round, const Report& report) {
 
 // Every round in the manifest (created when the scenario has none), written to DIR.
 void record_rounds(const CalibrateOptions& options, const CalibrationResult& result, const fs::path& original,
-                   Scenario& scenario) {
+                   geh::Scenario& scenario) {
     nlohmann::json& manifest = scenario.manifest;
     if (manifest.is_null()) manifest = nlohmann::json::object();
     nlohmann::json& entry = manifest["calibration"] = calibration_entry(result);
@@ -223,11 +223,11 @@ void record_rounds(const CalibrateOptions& options, const CalibrationResult& res
 
 CalibrationResult calibrate(const CalibrateOptions& options) {
     if (options.rounds < 0) throw UsageError("--calibrate needs a number of rounds >= 0");
-    Scenario scenario = load_scenario(options.report.scenario);
+    geh::Scenario scenario = geh::load_scenario(options.report.scenario);
     return calibrate(options, scenario);
 }
 
-CalibrationResult calibrate(const CalibrateOptions& options, Scenario& scenario) {
+CalibrationResult calibrate(const CalibrateOptions& options, geh::Scenario& scenario) {
     if (options.rounds < 0) throw UsageError("--calibrate needs a number of rounds >= 0");
     const ScenarioPaths& paths = scenario.paths;
     fs::path original = paths.dir / "routes.uncalibrated.rou.xml";
@@ -237,12 +237,12 @@ CalibrationResult calibrate(const CalibrateOptions& options, Scenario& scenario)
     CalibrationResult result;
     std::string best_text = original_text;
     demand::RouteFile best_routes = scenario.routes;
-    auto counted = counted_movements(scenario.net, scenario.movements, paths.movements().string());
+    auto counted = geh::counted_movements(scenario.net, scenario.movements, paths.movements().string());
     for (int round = 0; round <= options.rounds; ++round) {
-        GehReportConfig config = options.report;
+        geh::GehReportConfig config = options.report;
         config.write_scenario_config = round == 0 && options.report.write_scenario_config;
         config.diagnose = false;  // the loop needs the figures only
-        Report report = evaluate(config, scenario);
+        geh::Report report = geh::evaluate(config, scenario);
         RoundFigures fig = round_figures(round, report);
         if (result.rounds.empty() || better(fig.overall, result.rounds[result.best_round].overall)) {
             result.best_round = round;

@@ -10,8 +10,8 @@
 // vehicles that do not get through, or arrive in a later interval. The best round (share of
 // GEH < 5, then mean GEH) is kept in DIR/routes.rou.xml; the route file before calibration is
 // kept as DIR/routes.uncalibrated.rou.xml, and manifest.json gets every round's figures.
-#include "calib/report.hpp"
 #include "demand/vehicles.hpp"
+#include "geh/report.hpp"
 
 #include <string>
 #include <unordered_set>
@@ -20,25 +20,25 @@
 namespace crossroads::calib {
 
 struct CalibrateOptions {
-    int rounds = 3;          // K: corrections at most; K + 1 simulations at most
-    GehReportConfig report;  // scenario, seeds, period, acceptance
-    double max_step = 2.0;   // largest factor by which one route-interval changes per round
+    int rounds = 3;               // K: corrections at most; K + 1 simulations at most
+    geh::GehReportConfig report;  // scenario, seeds, period, acceptance
+    double max_step = 2.0;        // largest factor by which one route-interval changes per round
 };
 
 struct RoundFigures {
     int round = 0;  // 0 = the route file as given
-    Statistics overall;
-    std::vector<std::pair<std::string, Statistics>> per_intersection;
-    RunStats run;  // first seed's run
+    geh::Statistics overall;
+    std::vector<std::pair<std::string, geh::Statistics>> per_intersection;
+    geh::RunStats run;  // first seed's run
     double route_vehicles = 0;
-    Verdict verdict;
+    geh::Verdict verdict;
 };
 
 struct CalibrationResult {
     std::vector<RoundFigures> rounds;
     int best_round = 0;
     bool passed = false;
-    Report best_report;
+    geh::Report best_report;
 };
 
 // One correction step (exposed for tests): the new route file given the comparison rows of a
@@ -49,8 +49,8 @@ struct CalibrationResult {
 // With allow_growth false no route-interval grows (used when the run left a backlog: measured
 // on the Chattanooga corridor, growing under-served routes then only lengthened the backlog and
 // the queues, round after round, while shrinking over-served ones relieves them).
-demand::RouteFile correct_routes(const demand::RouteFile& routes, const std::vector<ComparisonRow>& rows,
-                                 const std::vector<CountedMovement>& movements, double max_step, int round,
+demand::RouteFile correct_routes(const demand::RouteFile& routes, const std::vector<geh::ComparisonRow>& rows,
+                                 const std::vector<geh::CountedMovement>& movements, double max_step, int round,
                                  const std::unordered_set<std::string>* inserted = nullptr, bool allow_growth = true);
 
 // Runs the loop on the scenario directory in place. Prints one line per round on stderr.
@@ -59,7 +59,7 @@ CalibrationResult calibrate(const CalibrateOptions& options);
 // net, movements and counts are used as they are, the routes changed in memory and written
 // for each simulation, the manifest given its "calibration" entry and written. On return
 // scenario.routes holds the best round's routes.
-CalibrationResult calibrate(const CalibrateOptions& options, Scenario& scenario);
+CalibrationResult calibrate(const CalibrateOptions& options, geh::Scenario& scenario);
 
 // The rounds (the manifest's "calibration" entry, without the options).
 nlohmann::json calibration_entry(const CalibrationResult& result);

@@ -3,7 +3,7 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/text.hpp"
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 #include "sumo/tools.hpp"
 #include "sumo/xml.hpp"
 
@@ -55,7 +55,7 @@ fs::path test_net(const fs::path& dir, double speed) {
 double measure_saturation_flow(double sigma, const fs::path& work_dir, const SaturationOptions& options) {
     fs::path net = test_net(work_dir, options.speed);
     sumo::XmlWriter routes("routes");
-    routes.add("vType", {{"id", "DEFAULT_VEHTYPE"}, {"sigma", report::csv_number(sigma, 4)}});
+    routes.add("vType", {{"id", "DEFAULT_VEHTYPE"}, {"sigma", format::csv_number(sigma, 4)}});
     routes.add("route", {{"id", "r"}, {"edges", "AB BC"}});
     routes.add("flow", {{"id", "f"},
                         {"route", "r"},
@@ -111,7 +111,7 @@ DriverCalibration calibrate_sigma(double target_flow, const fs::path& work_dir, 
 
 sumo::XmlElements default_vtype(const DriverCalibration& calibration) {
     sumo::XmlElements vtype;
-    vtype.add("vType", {{"id", "DEFAULT_VEHTYPE"}, {"sigma", report::csv_number(calibration.sigma, 3)}});
+    vtype.add("vType", {{"id", "DEFAULT_VEHTYPE"}, {"sigma", format::csv_number(calibration.sigma, 3)}});
     return vtype;
 }
 

@@ -28,7 +28,7 @@ std::optional<double> parse_double(std::string_view text);
 std::optional<double> parse_time_of_day(std::string_view text);
 // Numbers as text, written one way (printf's rounding) for every output: `decimals` digits
 // after the point (trailing zeros kept: 2.50), `digits` significant ones (%g: 0.25, 1e+06), a
-// share as a percentage (0.5 -> "50.0%"). report::csv_number drops the trailing zeros.
+// share as a percentage (0.5 -> "50.0%"). format::csv_number drops the trailing zeros.
 std::string format_fixed(double value, int decimals);
 std::string format_significant(double value, int digits);
 std::string format_percent(double share, int decimals);

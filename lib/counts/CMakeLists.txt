@@ -3,4 +3,4 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GSF REQUIRED IMPORTED_TARGET libgsf-1)
 crossroads_module(counts
   SOURCES counts.cpp fields.cpp grid.cpp workbook.cpp gridsmart.cpp miovision.cpp sources.cpp
-  DEPS crossroads_csv crossroads_core crossroads_report PkgConfig::GSF)
+  DEPS crossroads_csv crossroads_core crossroads_format PkgConfig::GSF)

@@ -8,7 +8,7 @@
 #include "counts/limits.hpp"
 #include "counts/readers.hpp"
 #include "csv/reader.hpp"
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -96,8 +96,8 @@ double check_cap(const std::string& file, long line, const std::string& column, 
     if (value > kMaxHourlyFlow * hours)
         throw InputError(file, line, column,
                          "count " + quoted_value(text) + " is impossible: more than " +
-                             report::csv_number(kMaxHourlyFlow, 0) + " vehicles per hour (" +
-                             report::csv_number(kMaxHourlyFlow * hours, 0) +
+                             format::csv_number(kMaxHourlyFlow, 0) + " vehicles per hour (" +
+                             format::csv_number(kMaxHourlyFlow * hours, 0) +
                              " in this interval) on one movement; the cap is documented in docs/formats.md");
     return value;
 }
@@ -254,10 +254,10 @@ void warn_implausible(Table& table) {
     for (const auto& [key, w] : worst)
         table.warnings.push_back(
             "intersection " + quoted_value(w.row->intersection) + ": " + w.row->approach + " " +
-            std::string(1, w.row->movement) + " counts " + report::csv_number(w.row->count, 0) + " vehicles in " +
+            std::string(1, w.row->movement) + " counts " + format::csv_number(w.row->count, 0) + " vehicles in " +
             format_time_of_day(w.row->begin) + "-" + format_time_of_day(w.row->end) + " (line " +
-            std::to_string(w.row->line) + "), " + report::csv_number(w.hourly, 0) +
-            " per hour: more than one lane's saturation flow (" + report::csv_number(kLaneSaturationFlow, 0) +
+            std::to_string(w.row->line) + "), " + format::csv_number(w.hourly, 0) +
+            " per hour: more than one lane's saturation flow (" + format::csv_number(kLaneSaturationFlow, 0) +
             " veh/h)" +
             (w.intervals > 1 ? ", and so do " + std::to_string(w.intervals - 1) + " more of its intervals" : "") +
             "; plausible only if the movement has several lanes");
@@ -301,7 +301,7 @@ double checked_count(const std::string& file, long line, const std::string& colu
     if (value < 0)
         throw InputError(
             file, line, column,
-            "negative count " + report::csv_number(value, 0) + "; expected a non-negative integer number of vehicles");
+            "negative count " + format::csv_number(value, 0) + "; expected a non-negative integer number of vehicles");
     if (!std::isfinite(value) || std::floor(value) != value)
         throw InputError(file, line, column, "expected a whole number of vehicles, got " + quoted_value(text));
     return value;
@@ -460,7 +460,7 @@ void finish_table(const Accumulator& acc, const Finish& f, const ReadOptions& op
     table.rows = to_common_grid(std::move(table.rows), kept, file, f.begin_column, table.warnings);
     warn_implausible(table);
     for (auto& [key, d] : acc.dropped) {
-        table.warnings.push_back("intersection '" + d.intersection + "': dropped " + report::csv_number(d.vehicles, 0) +
+        table.warnings.push_back("intersection '" + d.intersection + "': dropped " + format::csv_number(d.vehicles, 0) +
                                  " vehicles counted under '" + d.label + "' (column '" + d.column + "', from line " +
                                  std::to_string(d.first_line) + "): " + d.why);
         table.dropped.push_back(d);
@@ -697,7 +697,7 @@ Table tabulate(const std::string& file, const std::string& layout, const VendorT
         }
         acc.add_interval(r.site, r.begin, r.end, r.line);
         if (!r.name.empty()) table.names.emplace(r.site, r.name);
-        check_cap(file, r.line, r.column, r.count, report::csv_number(r.count, 0), (r.end - r.begin) / 3600.0);
+        check_cap(file, r.line, r.column, r.count, format::csv_number(r.count, 0), (r.end - r.begin) / 3600.0);
         add_labelled(acc, {r.site, r.approach, r.movement, r.begin, r.end, r.count, r.line, {r.vehicle_class, r.date}},
                      r.column, r.column, r.column);
     }
@@ -738,10 +738,10 @@ Table select_period(const Table& table, const Period& period) {
 }
 
 std::string to_long_csv(const Table& table) {
-    report::CsvWriter out({"intersection", "approach", "movement", "begin", "end", "count"});
+    format::CsvWriter out({"intersection", "approach", "movement", "begin", "end", "count"});
     for (const auto& r : table.rows)
         out.row({r.intersection, r.approach, std::string(1, r.movement), format_time_of_day(r.begin),
-                 format_time_of_day(r.end), report::csv_number(r.count, 3)});
+                 format_time_of_day(r.end), format::csv_number(r.count, 3)});
     return out.str();
 }
 

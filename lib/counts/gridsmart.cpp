@@ -10,7 +10,7 @@
 
 #include "core/errors.hpp"
 #include "core/text.hpp"
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 
 #include <cmath>
 #include <ctime>
@@ -47,7 +47,7 @@ std::optional<std::string> labelled_value(const Sheet& sheet, const std::string&
         if (!cell.is_text || !iequals(trim(cell.text), label)) continue;
         for (auto it = sheet.cells.upper_bound(at); it != sheet.cells.end() && it->first.first == at.first; ++it)
             if (it->second.is_text ? !trim(it->second.text).empty() : true)
-                return it->second.is_text ? trim(it->second.text) : report::csv_number(it->second.number, 0);
+                return it->second.is_text ? trim(it->second.text) : format::csv_number(it->second.number, 0);
     }
     return std::nullopt;
 }
@@ -144,7 +144,7 @@ double count_of(const std::string& file, long line, const std::string& column, c
                              "expected a non-negative integer number of vehicles, got '" + cell->text + "'");
         return checked_count(file, line, column, *value, trim(cell->text));
     }
-    return checked_count(file, line, column, cell->number, report::csv_number(cell->number, 3));
+    return checked_count(file, line, column, cell->number, format::csv_number(cell->number, 3));
 }
 
 }  // namespace

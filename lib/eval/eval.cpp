@@ -8,7 +8,7 @@
 #include "eval/command_line.hpp"
 #include "eval/results.hpp"
 #include "eval/runner.hpp"
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 #include "sumo/tools.hpp"
 
 #include <nlohmann/json.hpp>

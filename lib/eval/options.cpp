@@ -3,7 +3,7 @@
 #include "core/errors.hpp"
 #include "core/ranges.hpp"
 #include "core/text.hpp"
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 
 #include <cmath>
 
@@ -47,8 +47,8 @@ void refuse_repeats(const EvalConfig& c) {
     for (size_t i = 0; i < c.rv_rates.size(); ++i)
         for (size_t j = 0; j < i; ++j)
             if (rate_percent(c.rv_rates[i]) == rate_percent(c.rv_rates[j]))
-                throw UsageError("--rv-rate: " + report::csv_number(c.rv_rates[i], 4) + " is given twice (as " +
-                                 report::csv_number(c.rv_rates[j], 4) + " too)");
+                throw UsageError("--rv-rate: " + format::csv_number(c.rv_rates[i], 4) + " is given twice (as " +
+                                 format::csv_number(c.rv_rates[j], 4) + " too)");
 }
 
 }  // namespace
@@ -149,8 +149,8 @@ void validate(const EvalConfig& c) {
     if (c.rv_drop)
         for (double r : c.rv_rates)
             if (rate_percent(r) != rate_percent(c.rv_drop->from))
-                throw UsageError("--rv-drop: the share drops from " + report::csv_number(c.rv_drop->from, 4) +
-                                 ", so --rv-rate must be that rate (got " + report::csv_number(r, 4) + ")");
+                throw UsageError("--rv-drop: the share drops from " + format::csv_number(c.rv_drop->from, 4) +
+                                 ", so --rv-rate must be that rate (got " + format::csv_number(r, 4) + ")");
     if (!c.bench.empty()) {
         if (c.bench != "plain" && c.bench != "runner") throw UsageError("--bench: expected plain or runner");
         if (c.policies.size() != 1 || c.rv_rates.size() != 1 || c.seeds != 1)

@@ -6,8 +6,8 @@
 #include "core/text.hpp"
 #include "csv/reader.hpp"
 #include "eval/options.hpp"
-#include "report/csv.hpp"
-#include "report/svg.hpp"
+#include "format/csv.hpp"
+#include "format/svg.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -67,7 +67,7 @@ const std::vector<std::string> kSeriesColumns{
     "avg_waiting_time", "mean_speed_zone", "rv_share", "queue_error", "waiting_error"};
 
 std::string num(double v, int decimals = 3) {
-    return report::csv_number(v, decimals);
+    return format::csv_number(v, decimals);
 }
 
 // Reads a CSV with exactly `columns` as header and calls `row` with a field getter per line.
@@ -128,7 +128,7 @@ const ResultRow* overall_row(const std::vector<ResultRow>& rows, const std::stri
 }  // namespace
 
 std::string results_csv(const std::vector<ResultRow>& rows) {
-    report::CsvWriter w(kResultColumns);
+    format::CsvWriter w(kResultColumns);
     for (const auto& r : rows)
         w.row({r.policy, num(r.rv_rate, 4), std::to_string(r.seed), r.intersection, r.stream,
                std::to_string(r.vehicles), num(r.avg_waiting_time), num(r.throughput_vph, 1), num(r.mean_speed),
@@ -139,7 +139,7 @@ std::string results_csv(const std::vector<ResultRow>& rows) {
 }
 
 std::string series_csv(const std::vector<SeriesRow>& rows) {
-    report::CsvWriter w(kSeriesColumns);
+    format::CsvWriter w(kSeriesColumns);
     for (const auto& r : rows)
         w.row({r.policy, num(r.rv_rate, 4), std::to_string(r.seed), std::to_string(r.step), std::to_string(r.vehicles),
                num(r.avg_waiting_time), num(r.mean_speed_zone), num(r.rv_share, 4),
@@ -172,7 +172,7 @@ std::vector<ResultRow> read_results_csv(const fs::path& path) {
 }
 
 std::string collisions_csv(const std::vector<CollisionRow>& rows) {
-    report::CsvWriter w(kCollisionColumns);
+    format::CsvWriter w(kCollisionColumns);
     for (const auto& r : rows)
         w.row({r.policy, num(r.rv_rate, 4), std::to_string(r.seed), std::to_string(r.step), r.collider, r.victim,
                r.type, r.lane, r.junction, r.collider_lane, r.victim_lane, num(r.collider_speed, 2),
@@ -326,26 +326,26 @@ Plots plots(const Results& results) {
             by_policy[run.policy][run.rv_rate].push_back(row->avg_waiting_time);
     }
     if (!by_policy.empty()) {
-        std::vector<report::Series> series;
+        std::vector<format::Series> series;
         for (const auto& [policy, rates] : by_policy) {
-            report::Series s{policy, {}, {}};
+            format::Series s{policy, {}, {}};
             for (const auto& [rate, values] : rates) {
                 s.x.push_back(rate * 100);
                 s.y.push_back(mean(values));
             }
             series.push_back(std::move(s));
         }
-        out.waiting_vs_rate = report::svg_lines(series, {"Average waiting time per vehicle (all intersections)",
+        out.waiting_vs_rate = format::svg_lines(series, {"Average waiting time per vehicle (all intersections)",
                                                          "RV rate (%)", "average waiting time (s)", true, 640, 420});
     }
     // Waiting time (and zone speed) over time for blackout and drop runs.
-    std::vector<report::Series> waiting, speed;
+    std::vector<format::Series> waiting, speed;
     for (const auto& run : results.runs) {
         if (run.event.empty()) continue;
         if (out.event.empty() && run.event_step) out.event = run.event + " at step " + std::to_string(*run.event_step);
         std::string name =
             run.policy + " " + std::to_string(rate_percent(run.rv_rate)) + "% RV s" + std::to_string(run.seed);
-        report::Series w{name, {}, {}}, v{name, {}, {}};
+        format::Series w{name, {}, {}}, v{name, {}, {}};
         for (const auto& s : results.series)
             if (s.policy == run.policy && s.rv_rate == run.rv_rate && s.seed == run.seed) {
                 w.x.push_back(static_cast<double>(s.step));
@@ -358,9 +358,9 @@ Plots plots(const Results& results) {
     }
     if (!waiting.empty()) {
         out.waiting_over_time =
-            report::svg_lines(waiting, {"Mean waiting time of the vehicles in the control zones (" + out.event + ")",
+            format::svg_lines(waiting, {"Mean waiting time of the vehicles in the control zones (" + out.event + ")",
                                         "step (s)", "waiting time (s)", false, 640, 420});
-        out.speed_over_time = report::svg_lines(speed, {"Mean speed in the control zones (congested below 1 m/s)",
+        out.speed_over_time = format::svg_lines(speed, {"Mean speed in the control zones (congested below 1 m/s)",
                                                         "step (s)", "speed (m/s)", false, 640, 420});
     }
     return out;
@@ -390,7 +390,7 @@ std::string report_html(const Results& results, const std::string& title) {
              << "</td></tr>\n";
     }
     body << "</table>\n";
-    return report::html_page(title, body.str());
+    return format::html_page(title, body.str());
 }
 
 void write_outputs(StagingDir& staging, const Results& results, const std::string& meta_json,

@@ -9,7 +9,7 @@
 #include "net/network.hpp"
 #include "policy/controller.hpp"
 #include "policy/streams.hpp"
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 #include "sumo/config.hpp"
 #include "sumo/simulation.hpp"
 
@@ -45,11 +45,11 @@ fs::path rate_config(const fs::path& pack, double rate) {
     if (whole_percent && fs::exists(config)) return config;
     auto rates = pack_rates(pack);
     std::string have;
-    for (double r : rates) have += (have.empty() ? "" : ", ") + report::csv_number(r, 2);
+    for (double r : rates) have += (have.empty() ? "" : ", ") + format::csv_number(r, 2);
     std::string why =
-        whole_percent ? "no rate folder for --rv-rate " + report::csv_number(rate, 4) + " (" + dir.filename().string() +
+        whole_percent ? "no rate folder for --rv-rate " + format::csv_number(rate, 4) + " (" + dir.filename().string() +
                             "/" + ScenarioPaths::config_file() + ")"
-                      : "--rv-rate " + report::csv_number(rate, 6) +
+                      : "--rv-rate " + format::csv_number(rate, 6) +
                             " is not a whole percent, so not a rate of the pack (its folders are rv-000 ... rv-100)";
     throw InputError(whole_percent ? dir.string() : pack.string(),
                      why + "; the pack has " + (have.empty() ? std::string("no rv-XXX folders") : "the rates " + have));
@@ -154,7 +154,7 @@ std::vector<std::string> sumo_options(const EvalConfig& c, const CaseSpec& spec)
         "true",   "--collision.action",      "warn"};
     if (c.demand_scale != 1) {
         args.push_back("--scale");
-        args.push_back(report::csv_number(c.demand_scale, 6));
+        args.push_back(format::csv_number(c.demand_scale, 6));
     }
     return args;
 }

@@ -8,7 +8,7 @@
 #include "eval/results.hpp"
 #include "experiments/plan.hpp"
 #include "experiments/report.hpp"
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -158,8 +158,8 @@ void run(const PaperConfig& config) {
         const auto& cd = input.congested.at(pack.name);
         auto vph = pack.demand_at(cd.scale);
         std::fprintf(
-            stdout, "paper: %s: congested demand x%s%s%s\n", pack.name.c_str(), report::csv_number(cd.scale, 4).c_str(),
-            vph ? (" (" + report::csv_number(*vph, 0) + " veh/h at " + pack.reference_junction().label + ")").c_str()
+            stdout, "paper: %s: congested demand x%s%s%s\n", pack.name.c_str(), format::csv_number(cd.scale, 4).c_str(),
+            vph ? (" (" + format::csv_number(*vph, 0) + " veh/h at " + pack.reference_junction().label + ")").c_str()
                 : "",
             cd.found ? "" : " (notl allway does not congest on the grid: its largest demand)");
     }

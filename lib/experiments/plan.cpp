@@ -1,6 +1,6 @@
 #include "experiments/plan.hpp"
 
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -63,7 +63,7 @@ std::vector<std::string> rv_policies(const fs::path& dir) {
 namespace {
 
 std::string scale_tag(double scale) {
-    return "x" + report::csv_number(scale, 4);
+    return "x" + format::csv_number(scale, 4);
 }
 
 // One cell's eval configuration: the settings' run length and seeds, lights-off mode, scale.
@@ -109,7 +109,7 @@ void add_event_cells(const PlanInput& in, const PackInfo& pack, double scale, st
     for (const auto& d : s.drops) {
         Cell drop = lengthen(
             make_cell(in, Experiment::drop, pack,
-                      report::csv_number(d.from, 2) + "to" + report::csv_number(d.to, 2) + "-" + scale_tag(scale),
+                      format::csv_number(d.from, 2) + "to" + format::csv_number(d.to, 2) + "-" + scale_tag(scale),
                       in.rv_policies, {d.from}, s.seeds, scale));
         drop.config.rv_drop = d;
         out.push_back(drop);
@@ -122,7 +122,7 @@ void add_event_cells(const PlanInput& in, const PackInfo& pack, double scale, st
 void add_v2v_cells(const PlanInput& in, const PackInfo& pack, std::vector<Cell>& out) {
     for (const char* range : {"long", "short"})
         for (double per : in.settings.pers) {
-            Cell c = make_cell(in, Experiment::v2v, pack, std::string(range) + "-per" + report::csv_number(per, 3),
+            Cell c = make_cell(in, Experiment::v2v, pack, std::string(range) + "-per" + format::csv_number(per, 3),
                                in.rv_policies, {in.settings.v2v_rate}, 1, 1.0);
             c.config.obs = "v2v";
             c.config.v2v = range;

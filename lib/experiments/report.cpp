@@ -3,8 +3,8 @@
 
 #include "csv/reader.hpp"
 #include "experiments/paper_numbers.hpp"
-#include "report/csv.hpp"
-#include "report/svg.hpp"
+#include "format/csv.hpp"
+#include "format/svg.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -15,7 +15,7 @@ namespace crossroads::experiments {
 namespace {
 
 using nlohmann::json;
-using report::csv_number;
+using format::csv_number;
 
 std::string percent(double rate) {
     return std::to_string(eval::rate_percent(rate)) + "%";
@@ -44,7 +44,7 @@ const PackInfo* pack_named(const std::vector<PackInfo>& packs, const std::string
 }
 
 std::string table3_csv(const std::vector<Table3Entry>& entries) {
-    report::CsvWriter w({"pack", "intersection", "junction", "policy", "streams", "baseline", "rv_rate",
+    format::CsvWriter w({"pack", "intersection", "junction", "policy", "streams", "baseline", "rv_rate",
                          "reduction_percent", "spread", "seeds", "avg_waiting_time", "baseline_avg_waiting_time",
                          "paper_reduction_percent"});
     for (const auto& e : entries)
@@ -55,7 +55,7 @@ std::string table3_csv(const std::vector<Table3Entry>& entries) {
 }
 
 std::string map_csv(const std::vector<MapPoint>& points, const std::vector<PackInfo>& packs) {
-    report::CsvWriter w({"pack", "mode", "policy", "demand_scale", "demand_vph", "rv_rate", "junction", "intersection",
+    format::CsvWriter w({"pack", "mode", "policy", "demand_scale", "demand_vph", "rv_rate", "junction", "intersection",
                          "mean_speed_zone", "avg_waiting_time", "seeds", "congested"});
     for (const auto& p : points) {
         const PackInfo* pack = pack_named(packs, p.pack);
@@ -86,7 +86,7 @@ std::vector<std::pair<std::string, std::string>> map_svgs(const std::vector<MapP
         if (p.pack == pack.name && p.policy != "notl") groups.insert({p.mode, p.policy});
     std::vector<std::pair<std::string, std::string>> out;
     for (const auto& [mode, policy] : groups) {
-        std::map<double, report::Series> lines;
+        std::map<double, format::Series> lines;
         double xmin = 1e300, xmax = -1e300;
         for (const auto& p : points) {
             if (p.pack != pack.name || p.mode != mode || p.junction != pack.reference_junction().id) continue;
@@ -98,12 +98,12 @@ std::vector<std::pair<std::string, std::string>> map_svgs(const std::vector<MapP
             xmin = std::min(xmin, s.x.back());
             xmax = std::max(xmax, s.x.back());
         }
-        std::vector<report::Series> series;
+        std::vector<format::Series> series;
         for (auto& [rate, s] : lines) {
             std::vector<size_t> order(s.x.size());
             for (size_t i = 0; i < order.size(); ++i) order[i] = i;
             std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return s.x[a] < s.x[b]; });
-            report::Series sorted{s.name, {}, {}};
+            format::Series sorted{s.name, {}, {}};
             for (size_t i : order) sorted.x.push_back(s.x[i]), sorted.y.push_back(s.y[i]);
             series.push_back(std::move(sorted));
         }
@@ -113,13 +113,13 @@ std::vector<std::pair<std::string, std::string>> map_svgs(const std::vector<MapP
             "Congestion map, " + pack.name + " " + pack.reference_junction().label + ": " + policy + ", --notl " + mode;
         out.push_back(
             {"map_" + pack.name + "_" + mode + "_" + policy_tag(policy) + ".svg",
-             report::svg_lines(series, {title, demand_label(pack), "mean zone speed (m/s)", true, 640, 420})});
+             format::svg_lines(series, {title, demand_label(pack), "mean zone speed (m/s)", true, 640, 420})});
     }
     return out;
 }
 
 std::string free_rates_csv(const std::vector<FreeRate>& rates, const std::vector<PackInfo>& packs) {
-    report::CsvWriter w(
+    format::CsvWriter w(
         {"pack", "intersection", "mode", "policy", "demand_scale", "demand_vph", "lowest_free_rv_rate"});
     for (const auto& f : rates) {
         const PackInfo* pack = pack_named(packs, f.pack);
@@ -131,18 +131,18 @@ std::string free_rates_csv(const std::vector<FreeRate>& rates, const std::vector
 
 std::string event_svg(const std::vector<TimeLine>& lines, const std::string& pack, bool drops,
                       const std::string& title) {
-    std::vector<report::Series> series;
+    std::vector<format::Series> series;
     for (const auto& t : lines) {
         bool is_drop = t.label.find("->") != std::string::npos || t.label.rfind("notl", 0) == 0;
         if (t.pack != pack || is_drop != drops) continue;
         series.push_back({t.label, t.step, t.waiting});
     }
     if (series.empty()) return "";
-    return report::svg_lines(series, {title, "step (s)", "mean waiting time in the zones (s)", false, 720, 420});
+    return format::svg_lines(series, {title, "step (s)", "mean waiting time in the zones (s)", false, 720, 420});
 }
 
 std::string events_csv(const std::vector<CellResults>& cells) {
-    report::CsvWriter w({"pack", "experiment", "policy", "rv_rate", "drop_to", "seed", "event", "event_step",
+    format::CsvWriter w({"pack", "experiment", "policy", "rv_rate", "drop_to", "seed", "event", "event_step",
                          "mean_speed_zone_after", "congested", "avg_waiting_time"});
     for (const auto& c : cells) {
         auto e = c.cell.experiment;
@@ -158,7 +158,7 @@ std::string events_csv(const std::vector<CellResults>& cells) {
 }
 
 std::string v2v_csv(const std::vector<V2VPoint>& points) {
-    report::CsvWriter w(
+    format::CsvWriter w(
         {"pack", "range", "max_hops", "per", "queue_error_percent", "waiting_error_percent", "avg_waiting_time"});
     for (const auto& p : points)
         w.row({p.pack, p.range, p.range == "short" ? "3" : "1", csv_number(p.per, 3), opt(p.queue_error, 2),
@@ -167,7 +167,7 @@ std::string v2v_csv(const std::vector<V2VPoint>& points) {
 }
 
 std::string v2v_svg(const std::vector<V2VPoint>& points, const std::string& pack) {
-    std::map<std::string, report::Series> lines;
+    std::map<std::string, format::Series> lines;
     for (const auto& p : points) {
         if (p.pack != pack) continue;
         std::string hops = p.range == "short" ? "up to 3 hops (short)" : "1 hop (long)";
@@ -181,10 +181,10 @@ std::string v2v_svg(const std::vector<V2VPoint>& points, const std::string& pack
         add("queue length", p.queue_error);
         add("waiting time", p.waiting_error);
     }
-    std::vector<report::Series> series;
+    std::vector<format::Series> series;
     for (auto& [name, s] : lines) series.push_back(s);
     if (series.empty()) return "";
-    return report::svg_lines(series, {"V2V estimation error against the truth, " + pack, "packet error rate (%)",
+    return format::svg_lines(series, {"V2V estimation error against the truth, " + pack, "packet error rate (%)",
                                       "relative error (%)", true, 640, 420});
 }
 
@@ -251,7 +251,7 @@ void write_report(StagingDir& staging, const ReportInput& in) {
     auto v2v = v2v_points(in.cells);
     std::vector<FreeRate> rates;
     json summary{{"format", "crossroads-paper-summary"}, {"quick", in.quick}, {"packs", json::array()}};
-    report::CsvWriter congested({"pack", "intersection", "mode", "notl_onset_scale", "notl_onset_vph",
+    format::CsvWriter congested({"pack", "intersection", "mode", "notl_onset_scale", "notl_onset_vph",
                                  "congested_demand_scale", "congested_demand_vph", "paper_onset_vph"});
     std::string body = "<h1>The paper's experiments (Wang et al. 2024)</h1><p>docs/paper.md explains each part.</p>";
     std::string plots_html;
@@ -303,7 +303,7 @@ void write_report(StagingDir& staging, const ReportInput& in) {
     body += "<h2>Blackout, RV drop, V2V</h2><p>" + xml_escape(paper::kBlackout) + "</p><p>" + xml_escape(paper::kDrop) +
             "</p><p>" + xml_escape(paper::kV2V) + "</p>" + html_table(events_csv(in.cells)) + html_table(v2v_csv(v2v));
     body += "<h2>Plots</h2>" + plots_html;
-    write_file_atomic(staging / "report.html", report::html_page("The paper's experiments", body));
+    write_file_atomic(staging / "report.html", format::html_page("The paper's experiments", body));
 }
 
 }  // namespace crossroads::experiments

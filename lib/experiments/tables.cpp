@@ -1,7 +1,7 @@
 #include "experiments/tables.hpp"
 
 #include "eval/options.hpp"
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 
 #include <algorithm>
 #include <map>

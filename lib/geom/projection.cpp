@@ -1,7 +1,7 @@
 #include "geom/projection.hpp"
 
 #include "core/errors.hpp"
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 
 #include <proj.h>
 
@@ -59,7 +59,7 @@ net::Point Projector::to_network(double lat, double lon) const {
     PJ_COORD in = proj_coord(lon, lat, 0, 0);
     PJ_COORD out = proj_trans(m_state->transform, PJ_FWD, in);
     if (!std::isfinite(out.xy.x) || !std::isfinite(out.xy.y) || out.xy.x == HUGE_VAL)
-        throw Error("PROJ cannot project lat " + report::csv_number(lat, 7) + ", lon " + report::csv_number(lon, 7));
+        throw Error("PROJ cannot project lat " + format::csv_number(lat, 7) + ", lon " + format::csv_number(lon, 7));
     return {out.xy.x + m_state->offset_x, out.xy.y + m_state->offset_y};
 }
 
@@ -67,8 +67,8 @@ std::pair<double, double> Projector::to_geographic(const net::Point& point) cons
     PJ_COORD in = proj_coord(point.x - m_state->offset_x, point.y - m_state->offset_y, 0, 0);
     PJ_COORD out = proj_trans(m_state->transform, PJ_INV, in);
     if (!std::isfinite(out.lp.lam) || out.lp.lam == HUGE_VAL)
-        throw Error("PROJ cannot unproject x " + report::csv_number(point.x, 2) + ", y " +
-                    report::csv_number(point.y, 2));
+        throw Error("PROJ cannot unproject x " + format::csv_number(point.x, 2) + ", y " +
+                    format::csv_number(point.y, 2));
     return {out.lp.phi, out.lp.lam};  // normalised: x is longitude, y latitude (in degrees)
 }
 

@@ -6,7 +6,7 @@
 #include "core/text.hpp"
 #include "geom/projection.hpp"
 #include "net/network.hpp"
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 #include "sumo/tools.hpp"
 #include "sumo/xml.hpp"
 
@@ -709,7 +709,7 @@ std::string plain_edges_xml(const VectorRoads& input, const VertexIndex& index, 
                                                  {"to", "n" + std::to_string(vs.back())},
                                                  {"priority", std::to_string(road.priority)},
                                                  {"numLanes", std::to_string(lanes)},
-                                                 {"speed", report::csv_number(road.speed, 2)}});
+                                                 {"speed", format::csv_number(road.speed, 2)}});
         if (!road.name.empty()) sumo::append_attributes(edge, {{"name", road.name}});
         sumo::append_attributes(edge, {{"shape", shape_of(vs)}});
     };

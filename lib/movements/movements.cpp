@@ -4,7 +4,7 @@
 #include "core/text.hpp"
 #include "counts/fields.hpp"
 #include "csv/reader.hpp"
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -422,11 +422,11 @@ MovementTable map_movements(const net::Network& net, const counts::Table& counts
 }
 
 std::string to_csv(const MovementTable& table) {
-    report::CsvWriter csv(
+    format::CsvWriter csv(
         {"intersection", "junction", "approach", "movement", "from_edge", "to_edge", "dir", "observed_total"});
     for (const auto& r : table.rows) {
         csv.row({r.intersection, r.junction, r.approach, std::string(1, r.movement), r.from_edge, r.to_edge,
-                 std::string(1, r.dir), report::csv_number(r.observed_total, 3)});
+                 std::string(1, r.dir), format::csv_number(r.observed_total, 3)});
     }
     return csv.str();
 }

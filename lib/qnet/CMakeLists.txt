@@ -3,7 +3,7 @@
 if(Torch_FOUND)
   crossroads_module(qnet
     SOURCES network.cpp dqn.cpp torch_policy.cpp train.cpp workers.cpp report.cpp
-    DEPS crossroads_learn crossroads_eval crossroads_policy crossroads_report crossroads_core nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})
+    DEPS crossroads_learn crossroads_eval crossroads_policy crossroads_format crossroads_core nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})
   target_compile_definitions(crossroads_qnet PUBLIC CROSSROADS_HAVE_TORCH=1)
   # `eval --policy torch:FILE` loads this beside the eval program (policy/plugin.cpp), so that
   # eval itself neither links nor loads libtorch.

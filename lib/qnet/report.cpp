@@ -2,8 +2,8 @@
 
 #include "core/output.hpp"
 #include "qnet/train.hpp"
-#include "report/csv.hpp"
-#include "report/svg.hpp"
+#include "format/csv.hpp"
+#include "format/svg.hpp"
 
 #include <sstream>
 
@@ -57,31 +57,31 @@ std::string curve_csv(const std::vector<RoundStats>& curve) {
         "round,epsilon,mean_reward,conflict_rate,avg_waiting_time,vehicle_steps_per_second,decisions,replay,updates,"
         "seconds,learn_seconds\n";
     for (const auto& s : curve)
-        out += std::to_string(s.round) + "," + report::csv_number(s.epsilon, 4) + "," +
-               report::csv_number(s.mean_reward, 6) + "," + report::csv_number(s.conflict_rate, 6) + "," +
-               report::csv_number(s.avg_waiting_time, 4) + "," + report::csv_number(s.steps_per_second, 0) + "," +
+        out += std::to_string(s.round) + "," + format::csv_number(s.epsilon, 4) + "," +
+               format::csv_number(s.mean_reward, 6) + "," + format::csv_number(s.conflict_rate, 6) + "," +
+               format::csv_number(s.avg_waiting_time, 4) + "," + format::csv_number(s.steps_per_second, 0) + "," +
                std::to_string(s.decisions) + "," + std::to_string(s.replay) + "," + std::to_string(s.updates) + "," +
-               report::csv_number(s.seconds, 2) + "," + report::csv_number(s.learn_seconds, 2) + "\n";
+               format::csv_number(s.seconds, 2) + "," + format::csv_number(s.learn_seconds, 2) + "\n";
     return out;
 }
 
 // One curve per measure, exploring rounds and greedy (evaluation) rounds as two lines.
 std::string plot(const std::vector<RoundStats>& curve, double RoundStats::*field, const std::string& title,
                  const std::string& y_label) {
-    report::Series exploring{"exploring rounds", {}, {}}, greedy{"greedy rounds (epsilon 0)", {}, {}};
+    format::Series exploring{"exploring rounds", {}, {}}, greedy{"greedy rounds (epsilon 0)", {}, {}};
     for (const auto& s : curve) {
         auto& line = s.epsilon == 0 ? greedy : exploring;
         line.x.push_back(s.round);
         line.y.push_back(s.*field);
     }
-    std::vector<report::Series> series;
+    std::vector<format::Series> series;
     if (!exploring.x.empty()) series.push_back(exploring);
     if (!greedy.x.empty()) series.push_back(greedy);
-    report::LineOptions o;
+    format::LineOptions o;
     o.title = title;
     o.x_label = "round";
     o.y_label = y_label;
-    return report::svg_lines(series, o);
+    return format::svg_lines(series, o);
 }
 
 json record(const TrainConfig& c, const std::vector<RoundStats>& curve, double seconds) {
@@ -130,14 +130,14 @@ void write_report(const fs::path& dir, const TrainConfig& c, const std::vector<R
     write_file_atomic(dir / "curve.csv", curve_csv(curve));
     write_file_atomic(dir / "train.json", record(c, curve, seconds).dump(1) + "\n");
     std::ostringstream body;
-    body << "<p>" << curve.size() << " of " << c.rounds << " rounds, " << report::csv_number(seconds / 60, 1)
+    body << "<p>" << curve.size() << " of " << c.rounds << " rounds, " << format::csv_number(seconds / 60, 1)
          << " min of training; the command is in train.json.</p>\n";
     body << "<h2>Mean reward per decision</h2>\n" << plot(curve, &RoundStats::mean_reward, "Mean reward", "reward");
     body << "<h2>Conflict rate</h2>\n"
          << plot(curve, &RoundStats::conflict_rate, "Conflict rate", "conflict decisions / decisions");
     body << "<h2>Average waiting time</h2>\n"
          << plot(curve, &RoundStats::avg_waiting_time, "Average waiting time", "s");
-    write_file_atomic(dir / "report.html", report::html_page("train: learning curve", body.str()));
+    write_file_atomic(dir / "report.html", format::html_page("train: learning curve", body.str()));
 }
 
 }  // namespace crossroads::qnet

@@ -1,7 +1,7 @@
 #pragma once
 // What `train` writes besides the networks: curve.csv (one row per round), train.json (the
 // training record: command, seed, options, rounds, time) and report.html with the learning curve
-// as SVG (lib/report/svg.hpp).
+// as SVG (lib/format/svg.hpp).
 #include <nlohmann/json.hpp>
 
 #include <filesystem>

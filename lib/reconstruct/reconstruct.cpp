@@ -1,13 +1,13 @@
 #include "reconstruct/reconstruct.hpp"
 
 #include "calib/calibrate.hpp"
-#include "calib/crop.hpp"
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/progress.hpp"
 #include "core/ranges.hpp"
 #include "core/text.hpp"
-#include "report/csv.hpp"
+#include "crop/crop.hpp"
+#include "format/csv.hpp"
 #include "signals/greens.hpp"
 #include "signals/lights.hpp"
 #include "signals/programs.hpp"
@@ -113,8 +113,8 @@ void write_counted_programs(const net::Network& net, const counts::Table& period
     result.warnings.insert(result.warnings.end(), programs.warnings.begin(), programs.warnings.end());
     for (const auto& site : counted.sites)
         stage("signals: " + site.intersection + " timed for the counted flows: Y " +
-              report::csv_number(site.webster.flow_ratio, 2) + ", L " + report::csv_number(site.webster.lost_time, 1) +
-              " s, cycle " + report::csv_number(site.webster.cycle, 0) + " s (" + report::csv_number(site.cycle, 0) +
+              format::csv_number(site.webster.flow_ratio, 2) + ", L " + format::csv_number(site.webster.lost_time, 1) +
+              " s, cycle " + format::csv_number(site.webster.cycle, 0) + " s (" + format::csv_number(site.cycle, 0) +
               " s at the maximum greens)");
     stage(std::to_string(programs.programs.size()) + " signal programs timed for the counted flows, " +
           std::to_string(programs.kept.size()) + " sites keep the net's");
@@ -139,7 +139,7 @@ void validate(const ReconstructConfig& config) {
         throw UsageError(
             "--saturation-flow: expected 0 (SUMO's default drivers) or a number from 300 to 3600 veh/h "
             "per lane, got " +
-            report::csv_number(*config.saturation_flow, 6));
+            format::csv_number(*config.saturation_flow, 6));
     if (config.begin && config.end && *config.end <= *config.begin)
         throw UsageError("-e/--end must be after -b/--begin");
     if (!config.net_file.empty() && mapbuild::detect_format(config.net_file) != mapbuild::MapFormat::sumo_net)
@@ -362,8 +362,8 @@ std::string summary_text(const movements::MovementTable& table) {
         for (const auto& u : table.unmatched)
             if (u.intersection == s.intersection) unmatched += u.total;
         out << "reconstruct: " << s.intersection << " junction " << (s.junction.empty() ? "-" : s.junction) << ": "
-            << format_percent(s.share(), 2) << " of " << report::csv_number(s.counted, 0)
-            << " counted vehicles mapped, " << report::csv_number(unmatched, 0) << " unmatched\n";
+            << format_percent(s.share(), 2) << " of " << format::csv_number(s.counted, 0)
+            << " counted vehicles mapped, " << format::csv_number(unmatched, 0) << " unmatched\n";
     }
     return out.str();
 }
@@ -500,10 +500,10 @@ void give_main_road_right_of_way(Work& w) {
     w.result.right_of_way = std::move(plan);
 }
 
-// Stage: crop to the corridor (lib/calib), opt-in. netconvert keeps edge and junction ids.
+// Stage: crop to the corridor (lib/crop), opt-in. netconvert keeps edge and junction ids.
 void crop_corridor(Work& w) {
     if (!w.config.crop_corridor) return;
-    auto crop = calib::crop_to_corridor(w.net, w.result.movements, w.staged.net());
+    auto crop = crop::crop_to_corridor(w.net, w.result.movements, w.staged.net());
     reload_network(w, true);
     stage("cropped to the corridor: " + std::to_string(crop.kept.size()) + " edges kept (" +
           std::to_string(crop.stubs.size()) + " entry/exit stubs)");
@@ -588,8 +588,8 @@ void calibrate_drivers(Work& w) {
     fs::path work = w.staging.path() / ".drivers";
     const auto& drivers = w.result.drivers = calib::calibrate_sigma(saturation, work);
     fs::remove_all(work);
-    stage("drivers: sigma " + report::csv_number(drivers->sigma, 3) + " for a saturation flow of " +
-          report::csv_number(saturation, 0) + " veh/h per lane (measured " + report::csv_number(drivers->measured, 0) +
+    stage("drivers: sigma " + format::csv_number(drivers->sigma, 3) + " for a saturation flow of " +
+          format::csv_number(saturation, 0) + " veh/h per lane (measured " + format::csv_number(drivers->measured, 0) +
           ")" + (drivers->clamped ? "; the target is beyond what sigma 0-1 reaches" : ""));
 }
 
@@ -685,17 +685,17 @@ void calibrate_routes(Work& w, nlohmann::json manifest_json) {
     calibration.report.begin = w.config.begin;
     calibration.report.end = w.config.end;
     calibration.report.seed = w.config.demand.seed;
-    calib::Scenario scenario{w.staged,
-                             std::move(w.net),
-                             w.result.movements,
-                             w.period,
-                             demand::read_routes(w.staged.routes()),
-                             std::move(manifest_json)};
+    geh::Scenario scenario{w.staged,
+                           std::move(w.net),
+                           w.result.movements,
+                           w.period,
+                           demand::read_routes(w.staged.routes()),
+                           std::move(manifest_json)};
     auto calibrated = calib::calibrate(calibration, scenario);
     const auto& best = calibrated.rounds[calibrated.best_round].overall;
     stage("calibration: best round " + std::to_string(calibrated.best_round) + " of " +
           std::to_string(calibrated.rounds.size() - 1) + ", GEH < 5 for " +
-          report::csv_number(100 * best.share_geh5, 1) + "% of movement-intervals" +
+          format::csv_number(100 * best.share_geh5, 1) + "% of movement-intervals" +
           (calibrated.passed ? " (passes)" : " (acceptance not met)"));
 }
 
@@ -720,8 +720,8 @@ void warn_poorly_mapped_sites(Work& w) {
     for (const auto& s : w.result.movements.summary)
         if (s.counted > 0 && s.share() < 0.5)
             w.result.warnings.push_back("intersection " + s.intersection + " (junction " + s.junction + "): only " +
-                                        report::csv_number(100 * s.share(), 1) + "% of its " +
-                                        report::csv_number(s.counted, 0) +
+                                        format::csv_number(100 * s.share(), 1) + "% of its " +
+                                        format::csv_number(s.counted, 0) +
                                         " counted vehicles map to a movement of that junction; is the site on "
                                         "the right junction? (reconstruct.json \"unmatched\" says why)");
 }

@@ -3,4 +3,4 @@
 # exists; netconvert (lib/sumo) applies the lanes.
 crossroads_module(signals
   SOURCES utdf.cpp programs.cpp greens.cpp lanes.cpp resplit.cpp counted.cpp lights.cpp warrant.cpp right_of_way.cpp
-  DEPS crossroads_movements crossroads_net crossroads_sumo crossroads_csv crossroads_report crossroads_core)
+  DEPS crossroads_movements crossroads_net crossroads_sumo crossroads_csv crossroads_format crossroads_core)

@@ -1,6 +1,6 @@
 #include "signals/counted.hpp"
 
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 #include "signals/lanes.hpp"
 
 #include <algorithm>
@@ -69,7 +69,7 @@ std::vector<LaneChange> warrant_lanes(Approach& a, int edge_lanes, double opposi
         changes.push_back({a.bound, a.edge, turn, count.lanes, needed, volume, why});
     };
     auto rule = [](const char* what, double threshold) {
-        return std::string(what) + " >= " + report::csv_number(threshold, 0) + " veh/h";
+        return std::string(what) + " >= " + format::csv_number(threshold, 0) + " veh/h";
     };
     // A left that waits for gaps in a lane it shares with the through traffic holds the throughs
     // behind it: it weighs as left_turn_equivalent through vehicles against the bay threshold.
@@ -79,10 +79,10 @@ std::vector<LaneChange> warrant_lanes(Approach& a, int edge_lanes, double opposi
     int right = a.flow_r >= o.right_bay_flow ? 1 : 0;
     std::string left_rule = left == 2 ? rule("left turn", o.dual_left_flow) : rule("left turn", o.left_bay_flow);
     if (left == 1 && a.flow_l < o.left_bay_flow)
-        left_rule = "left turn " + report::csv_number(a.flow_l, 0) + " veh/h x " + report::csv_number(equivalent, 2) +
-                    " through vehicles each against " + report::csv_number(opposing_flow, 0) + " veh/h opposing (" +
-                    report::csv_number(opposing_flow / o.opposing_green_share, 0) +
-                    " veh/h in its green) >= " + report::csv_number(o.left_bay_flow, 0) + " veh/h";
+        left_rule = "left turn " + format::csv_number(a.flow_l, 0) + " veh/h x " + format::csv_number(equivalent, 2) +
+                    " through vehicles each against " + format::csv_number(opposing_flow, 0) + " veh/h opposing (" +
+                    format::csv_number(opposing_flow / o.opposing_green_share, 0) +
+                    " veh/h in its green) >= " + format::csv_number(o.left_bay_flow, 0) + " veh/h";
     want('L', a.turn_on_edge_l, a.flow_l, a.left, left, left_rule);
     want('R', a.turn_on_edge_r, a.flow_r, a.right, right, rule("right turn", o.right_bay_flow));
     if (changes.empty()) return changes;
@@ -165,7 +165,7 @@ void barrier_phases(Intersection& in, int barrier, const Approach* p, const Appr
             in.phases[left_phase] = phase(left_phase, barrier, 1, a->speed, width, o);
             left.protected_phases = {left_phase};
             left.permitted_phases = {through_phase};
-            notes.push_back(a->bound + "L protected (" + report::csv_number(a->flow_l, 0) + " veh/h)");
+            notes.push_back(a->bound + "L protected (" + format::csv_number(a->flow_l, 0) + " veh/h)");
         } else {
             left.permitted_phases = {through_phase};
         }
@@ -226,9 +226,9 @@ void widen_for_cycle(Intersection& in, std::map<std::string, Approach>& approach
         int before = lanes_of(*best, best_turn).lanes;
         add_lane(in, *best, best_turn);
         std::string why = "Webster's optimum cycle " +
-                          (std::isfinite(now.optimum) ? report::csv_number(now.optimum, 0) + " s" : "unbounded") +
-                          " > " + report::csv_number(o.max_cycle, 0) + " s: critical flow ratio " +
-                          report::csv_number(path.flow_ratio, 2) + " -> " + report::csv_number(best_ratio, 2);
+                          (std::isfinite(now.optimum) ? format::csv_number(now.optimum, 0) + " s" : "unbounded") +
+                          " > " + format::csv_number(o.max_cycle, 0) + " s: critical flow ratio " +
+                          format::csv_number(path.flow_ratio, 2) + " -> " + format::csv_number(best_ratio, 2);
         double volume = best_turn == 'L' ? best->flow_l : best_turn == 'R' ? best->flow_r : best->flow_t;
         auto same = std::find_if(changes.begin(), changes.end(),
                                  [&](const LaneChange& c) { return c.approach == best->bound && c.turn == best_turn; });
@@ -391,9 +391,9 @@ CountedTiming timing_from_counts(const net::Network& net, const std::vector<move
                                         flows == volumes.end() ? GroupVolumes{} : flows->second, options);
         if (plan.webster.over_capacity)
             out.notes.push_back("signals: intersection " + site.intersection + ": the counted flows need " +
-                                report::csv_number(100 * plan.webster.flow_ratio, 0) +
+                                format::csv_number(100 * plan.webster.flow_ratio, 0) +
                                 "% of the green (critical flow ratios); the cycle is the maximum, " +
-                                report::csv_number(options.max_cycle, 0) + " s");
+                                format::csv_number(options.max_cycle, 0) + " s");
         Intersection lanes_only = plan.plan;
         std::set<std::string> changed;
         for (const auto& c : plan.lanes) changed.insert(c.approach);

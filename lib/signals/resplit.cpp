@@ -1,6 +1,6 @@
 #include "signals/resplit.hpp"
 
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 
 #include <algorithm>
 
@@ -179,8 +179,8 @@ Intersection resplit(const Intersection& in, const GroupVolumes& volumes, const 
                 int p = ring.phases[i];
                 out.phases.at(p).max_green = greens[i];
                 changes += (changes.empty() ? "" : ", ") + std::string("D") + std::to_string(p) + " " +
-                           report::csv_number(in.phases.at(p).max_green, 1) + " -> " +
-                           report::csv_number(greens[i], 1) + " s";
+                           format::csv_number(in.phases.at(p).max_green, 1) + " -> " +
+                           format::csv_number(greens[i], 1) + " s";
             }
         }
     }

@@ -5,7 +5,7 @@
 #include "counts/fields.hpp"
 #include "csv/reader.hpp"
 #include "geom/projection.hpp"
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -33,7 +33,7 @@ const std::vector<csv::ColumnSpec>& column_specs() {
 }
 
 std::string fmt(double value, int decimals) {
-    return report::csv_number(value, decimals);
+    return format::csv_number(value, decimals);
 }
 
 std::string place(const net::Network& net) {

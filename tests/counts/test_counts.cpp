@@ -7,7 +7,7 @@
 
 #include "support/fixtures.hpp"
 
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 
 #include <gtest/gtest.h>
 

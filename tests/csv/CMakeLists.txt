@@ -1,1 +1,1 @@
-crossroads_unit_test(csv SOURCES test_reader.cpp LIBS crossroads_csv crossroads_report crossroads_test_support)
+crossroads_unit_test(csv SOURCES test_reader.cpp LIBS crossroads_csv crossroads_format crossroads_test_support)

@@ -1,7 +1,7 @@
 #include "csv/reader.hpp"
 
 #include "core/errors.hpp"
-#include "report/csv.hpp"
+#include "format/csv.hpp"
 
 #include "support/fixtures.hpp"
 
@@ -34,7 +34,7 @@ TEST(Csv, SplitLineTrimsUnquotesAndLocatesAnOpenQuote) {
 }
 
 TEST(Csv, WrittenFieldsSplitBack) {
-    report::CsvWriter w({"name", "value"});
+    format::CsvWriter w({"name", "value"});
     w.row({"Shallowford Rd, Amin Dr", "say \"hi\""});
     std::string text = w.str();
     std::string second = text.substr(text.find('\n') + 1);

@@ -1,10 +1,10 @@
 #include "reconstruct/reconstruct.hpp"
 
-#include "calib/report.hpp"
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/text.hpp"
 #include "demand/vehicles.hpp"
+#include "geh/report.hpp"
 #include "sumo/tools.hpp"
 
 #include "support/fixtures.hpp"
@@ -119,9 +119,9 @@ TEST(Reconstruct, AWarmupAddsDemandBeforeThePeriodButNoCounts) {
     EXPECT_GT(period, 0);
     EXPECT_EQ(static_cast<size_t>(warmup + period), routes.vehicles.size());
     // The GEH report simulates the warm-up and compares only the period.
-    calib::GehReportConfig report_config;
+    geh::GehReportConfig report_config;
     report_config.scenario = result.paths.dir;
-    auto report = calib::evaluate(report_config);
+    auto report = geh::evaluate(report_config);
     EXPECT_DOUBLE_EQ(report.begin, 8 * 3600 + 900);
     EXPECT_DOUBLE_EQ(report.warmup_vehicles, static_cast<double>(warmup));
     EXPECT_DOUBLE_EQ(report.route_vehicles, static_cast<double>(period));

@@ -63,6 +63,15 @@ fs::path scratch_dir(const std::string& name) {
     return dir;
 }
 
+fs::path cross_scenario(const std::string& name, bool far_counts) {
+    auto dir = scratch_dir(name) / "scenario";
+    fs::copy(source_dir() / "data/fixtures/calib/cross", dir, fs::copy_options::recursive);
+    if (far_counts)
+        fs::copy_file(source_dir() / "data/fixtures/calib/counts-far.csv", dir / "counts.csv",
+                      fs::copy_options::overwrite_existing);
+    return dir;
+}
+
 fs::path write_edited(const fs::path& source, const fs::path& out, const Edits& edits) {
     std::string text = read_file(source);
     for (const auto& [from, to] : edits) {

@@ -20,6 +20,11 @@ std::filesystem::path fixture_net(const std::string& name);
 // A fresh empty scratch directory under build/fixtures/scratch/<name>.
 std::filesystem::path scratch_dir(const std::string& name);
 
+// A copy of the scenario pack data/fixtures/calib/cross (a signalised cross with its routes and
+// counts) in scratch_dir(name)/scenario; with `far_counts` its counts are counts-far.csv, far
+// from what its routes carry.
+std::filesystem::path cross_scenario(const std::string& name, bool far_counts = false);
+
 // Writes `source` to `out` (which may be `source`) with each edit's first text replaced by its
 // second, at its first occurrence, and returns `out`. An edit whose text the file lacks throws,
 // so a changed fixture cannot make a test edit nothing.

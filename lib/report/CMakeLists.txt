@@ -1,3 +1,0 @@
-crossroads_module(report
-  SOURCES csv.cpp svg.cpp
-  DEPS crossroads_core nlohmann_json::nlohmann_json)

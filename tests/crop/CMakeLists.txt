@@ -1,0 +1,1 @@
+crossroads_unit_test(crop SOURCES test_crop.cpp LIBS crossroads_crop crossroads_test_support)
