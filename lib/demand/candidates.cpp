@@ -33,7 +33,7 @@ const char* endpoint_kind_name(EndpointKind kind) {
     return "?";
 }
 
-std::vector<std::unordered_set<std::string>> site_groups(const std::vector<movements::SiteJunction>& sites) {
+std::vector<std::unordered_set<std::string>> site_groups(const std::vector<sites::SiteJunction>& sites) {
     std::vector<std::unordered_set<std::string>> groups;
     for (const auto& s : sites) {
         std::unordered_set<std::string> g{s.junction};
@@ -44,7 +44,7 @@ std::vector<std::unordered_set<std::string>> site_groups(const std::vector<movem
 }
 
 std::vector<MovementPath> movement_paths(const net::Network& net, const movements::MovementTable& table,
-                                         const std::vector<movements::SiteJunction>& sites) {
+                                         const std::vector<sites::SiteJunction>& sites) {
     EdgeGraph graph(net);
     SiteIndex index(graph, table, sites);
     std::vector<std::unordered_set<std::string>> internal(index.groups.size());
@@ -76,7 +76,7 @@ namespace {
 class RouteWalker {
 public:
     RouteWalker(const net::Network& net, const movements::MovementTable& table,
-                const std::vector<movements::SiteJunction>& sites, const Corridor& corridor,
+                const std::vector<sites::SiteJunction>& sites, const Corridor& corridor,
                 const CandidateOptions& options)
         : m_graph(net),
           m_index(m_graph, table, sites),
@@ -201,7 +201,7 @@ private:
 }  // namespace
 
 std::vector<Route> enumerate_routes(const net::Network& net, const movements::MovementTable& table,
-                                    const std::vector<movements::SiteJunction>& sites, const Corridor& corridor,
+                                    const std::vector<sites::SiteJunction>& sites, const Corridor& corridor,
                                     const CandidateOptions& options) {
     return RouteWalker(net, table, sites, corridor, options).walk_from(corridor.endpoints);
 }
@@ -453,7 +453,7 @@ void add_fallbacks(const EdgeGraph& graph, const SiteIndex& index, CandidateSet&
 }  // namespace
 
 CandidateSet build_candidates(const net::Network& net, const movements::MovementTable& table,
-                              const std::vector<movements::SiteJunction>& sites, const CandidateOptions& options,
+                              const std::vector<sites::SiteJunction>& sites, const CandidateOptions& options,
                               const fs::path& work_dir) {
     CandidateSet set;
     EdgeGraph graph(net);

@@ -119,26 +119,26 @@ struct CandidateSet {
 };
 
 // The junction ids of each count site (its junction and extra_junctions), by intersection id.
-std::vector<std::unordered_set<std::string>> site_groups(const std::vector<movements::SiteJunction>& sites);
+std::vector<std::unordered_set<std::string>> site_groups(const std::vector<sites::SiteJunction>& sites);
 
 // The path of every movement row inside its site (from_edge ... to_edge).
 std::vector<MovementPath> movement_paths(const net::Network& net, const movements::MovementTable& table,
-                                         const std::vector<movements::SiteJunction>& sites);
+                                         const std::vector<sites::SiteJunction>& sites);
 
 // The main road, its links, and the entries and exits of the endpoint rule.
 Corridor find_corridor(const net::Network& net, const movements::MovementTable& table,
-                       const std::vector<movements::SiteJunction>& sites, const CandidateOptions& options);
+                       const std::vector<sites::SiteJunction>& sites, const CandidateOptions& options);
 
 // Every path through the corridor from an entry to an exit that passes each counted site by a
 // counted movement and carries at least one of them (no duarouter; ids r0, r1, ...).
 std::vector<Route> enumerate_routes(const net::Network& net, const movements::MovementTable& table,
-                                    const std::vector<movements::SiteJunction>& sites, const Corridor& corridor,
+                                    const std::vector<sites::SiteJunction>& sites, const Corridor& corridor,
                                     const CandidateOptions& options);
 
 // The whole step: corridor, enumeration, boundary extension if asked, one duarouter call that
 // confirms every route (files in work_dir), and the rows that no route carries.
 CandidateSet build_candidates(const net::Network& net, const movements::MovementTable& table,
-                              const std::vector<movements::SiteJunction>& sites, const CandidateOptions& options,
+                              const std::vector<sites::SiteJunction>& sites, const CandidateOptions& options,
                               const std::filesystem::path& work_dir);
 
 // For each route, the movement rows it carries: its edges contain from_edge and then to_edge,

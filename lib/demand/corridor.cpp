@@ -461,7 +461,7 @@ private:
 }  // namespace
 
 Corridor find_corridor(const net::Network& net, const movements::MovementTable& table,
-                       const std::vector<movements::SiteJunction>& sites, const CandidateOptions& options) {
+                       const std::vector<sites::SiteJunction>& sites, const CandidateOptions& options) {
     EdgeGraph graph(net);
     SiteIndex index(graph, table, sites);
     auto paths = site_paths(graph, index);

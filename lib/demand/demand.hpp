@@ -43,7 +43,7 @@ struct DemandInputs {
     const net::Network& net;
     const movements::MovementTable& movements;
     const counts::Table& counts;
-    const std::vector<movements::SiteJunction>& sites;
+    const std::vector<sites::SiteJunction>& sites;
 };
 
 // Targets (movement rows x intervals, NaN where not counted) and the sorted intervals.

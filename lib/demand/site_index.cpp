@@ -45,11 +45,11 @@ std::vector<size_t> find_path(const EdgeGraph& graph, const movements::MappedMov
 }  // namespace
 
 SiteIndex::SiteIndex(const EdgeGraph& graph, const movements::MovementTable& table,
-                     const std::vector<movements::SiteJunction>& sites) {
+                     const std::vector<sites::SiteJunction>& sites) {
     auto all = sites;
     for (const auto& row : table.rows) {
         bool known = std::any_of(all.begin(), all.end(),
-                                 [&](const movements::SiteJunction& s) { return s.intersection == row.intersection; });
+                                 [&](const sites::SiteJunction& s) { return s.intersection == row.intersection; });
         if (!known) all.push_back({row.intersection, row.junction, {}, ""});
     }
     auto candidates = site_groups(all);

@@ -26,7 +26,7 @@ struct SiteIndex {
     std::vector<std::vector<size_t>> paths;  // per movement row: edge indices from_edge ... to_edge, or empty
 
     SiteIndex(const EdgeGraph& graph, const movements::MovementTable& table,
-              const std::vector<movements::SiteJunction>& sites);
+              const std::vector<sites::SiteJunction>& sites);
 
     std::optional<size_t> of_junction(const std::string& junction) const {
         auto it = by_junction.find(junction);

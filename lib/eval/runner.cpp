@@ -6,10 +6,10 @@
 #include "core/text.hpp"
 #include "eval/case_run.hpp"
 #include "eval/lights_off.hpp"
+#include "format/csv.hpp"
 #include "net/network.hpp"
 #include "policy/controller.hpp"
 #include "policy/streams.hpp"
-#include "format/csv.hpp"
 #include "sumo/config.hpp"
 #include "sumo/simulation.hpp"
 

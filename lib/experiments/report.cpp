@@ -14,8 +14,8 @@
 namespace crossroads::experiments {
 namespace {
 
-using nlohmann::json;
 using format::csv_number;
+using nlohmann::json;
 
 std::string percent(double rate) {
     return std::to_string(eval::rate_percent(rate)) + "%";

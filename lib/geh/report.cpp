@@ -8,9 +8,9 @@
 #include "core/scenario.hpp"
 #include "core/text.hpp"
 #include "demand/vehicles.hpp"
-#include "net/network.hpp"
 #include "format/csv.hpp"
 #include "format/svg.hpp"
+#include "net/network.hpp"
 #include "sumo/tools.hpp"
 
 #include <nlohmann/json.hpp>

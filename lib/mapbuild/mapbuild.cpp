@@ -4,9 +4,9 @@
 #include "core/output.hpp"
 #include "core/quote.hpp"
 #include "core/text.hpp"
+#include "format/csv.hpp"
 #include "geom/projection.hpp"
 #include "net/network.hpp"
-#include "format/csv.hpp"
 #include "sumo/tools.hpp"
 #include "sumo/xml.hpp"
 

@@ -113,7 +113,7 @@ const MappedMovement* MovementTable::find(const counts::MovementKey& key) const 
 namespace {
 
 // The movements of the junction group `group` (the site's junction first).
-std::vector<MappedMovement> classify_group(const net::Network& net, const SiteJunction& site,
+std::vector<MappedMovement> classify_group(const net::Network& net, const sites::SiteJunction& site,
                                            const std::set<std::string>& group) {
     // The legs of the group: edges that enter it from outside. For one junction these are
     // exactly Network::legs; for a group each junction's legs are filtered to those coming from
@@ -200,7 +200,7 @@ std::set<std::string> bounds_of(const std::vector<MappedMovement>& movements) {
 
 }  // namespace
 
-std::vector<MappedMovement> classify_site(const net::Network& net, const SiteJunction& site) {
+std::vector<MappedMovement> classify_site(const net::Network& net, const sites::SiteJunction& site) {
     std::set<std::string> group{site.junction};
     group.insert(site.extra_junctions.begin(), site.extra_junctions.end());
     for (const auto& id : group) {
@@ -284,7 +284,7 @@ std::vector<Candidate> ranked_candidates(const net::Network& net, const std::vec
 
 // Why a count matches no network movement: no road on that side (or one that only leaves: a
 // one-way ramp), or no such turn on the approach.
-std::string unmatched_reason(const net::Network& net, const SiteJunction& site, const std::string& approach,
+std::string unmatched_reason(const net::Network& net, const sites::SiteJunction& site, const std::string& approach,
                              char movement, const std::vector<const MappedMovement*>& of_approach) {
     if (!of_approach.empty()) {
         std::set<char> has;
@@ -313,8 +313,8 @@ std::string unmatched_reason(const net::Network& net, const SiteJunction& site, 
 }
 
 // A site whose junction alone has every approach: its extra junctions were left out (a note).
-void note_junction_alone(const net::Network& net, const SiteJunction& site, const std::vector<MappedMovement>& network,
-                         MovementTable& table) {
+void note_junction_alone(const net::Network& net, const sites::SiteJunction& site,
+                         const std::vector<MappedMovement>& network, MovementTable& table) {
     if (site.extra_junctions.empty() || !std::all_of(network.begin(), network.end(), [&](const MappedMovement& m) {
             const net::Edge* from = net.find_edge(m.from_edge);
             return from && from->to == site.junction;
@@ -365,7 +365,7 @@ bool map_count(std::vector<Candidate> candidates, const std::string& intersectio
 }
 
 // The counts of one resolved site (totals by approach and movement) mapped into `table`.
-void map_site(const net::Network& net, const SiteJunction& site,
+void map_site(const net::Network& net, const sites::SiteJunction& site,
               const std::map<std::pair<std::string, char>, double>& by_movement, IntersectionSummary& summary,
               MovementTable& table) {
     const std::string& intersection = site.intersection;
@@ -394,13 +394,13 @@ void map_site(const net::Network& net, const SiteJunction& site,
 }  // namespace
 
 MovementTable map_movements(const net::Network& net, const counts::Table& counts,
-                            const std::vector<SiteJunction>& sites) {
+                            const std::vector<sites::SiteJunction>& sites) {
     MovementTable table;
     // Totals per (intersection, approach, movement) over all intervals, in a stable order.
     std::map<std::string, std::map<std::pair<std::string, char>, double>> totals;
     for (const auto& row : counts.rows) totals[row.intersection][{row.approach, row.movement}] += row.count;
 
-    std::map<std::string, const SiteJunction*> site_of;
+    std::map<std::string, const sites::SiteJunction*> site_of;
     for (const auto& site : sites) site_of[site.intersection] = &site;
 
     for (const auto& [intersection, by_movement] : totals) {

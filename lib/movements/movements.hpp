@@ -3,24 +3,13 @@
 // the network (formats.md section 2).
 #include "counts/counts.hpp"
 #include "net/network.hpp"
+#include "sites/sites.hpp"
 
 #include <map>
 #include <string>
 #include <vector>
 
 namespace crossroads::movements {
-
-// Where a count site is in the network (the result of sites::resolve).
-struct SiteJunction {
-    std::string intersection;
-    std::string junction;  // SUMO junction id (possibly a cluster)
-    // Further junctions that belong to the same intersection (e.g. the two nodes of a divided
-    // road crossing that netconvert did not join); empty for a plain junction.
-    std::vector<std::string> extra_junctions;
-    // The intersection's id in a signal timing file (e.g. Synchro INTID), from the sites file's
-    // optional `signal_id` column; empty when not given.
-    std::string signal_id;
-};
 
 struct MappedMovement {
     std::string intersection;
@@ -83,7 +72,7 @@ struct MovementTable {
 // (|a| < 45 deg T, 45..150 R or L, >= 150 U), and then `dir` is the lower-case letter of that
 // turn. observed_total is 0. Several movements may share (approach, turn); map_movements picks
 // one. Throws InputError when a junction of the site is not in the network.
-std::vector<MappedMovement> classify_site(const net::Network& net, const SiteJunction& site);
+std::vector<MappedMovement> classify_site(const net::Network& net, const sites::SiteJunction& site);
 
 // Maps the counts of every site to network movements (classify_site) by approach bound and
 // turn: a diagonal approach (NE ...) takes the leg whose bearing is nearest its direction, within
@@ -93,7 +82,7 @@ std::vector<MappedMovement> classify_site(const net::Network& net, const SiteJun
 // (no road on that side, a one-way leg that only leaves, no such turn, a site not resolved);
 // network movements no count uses go to `uncovered`; `summary` has one entry per counted site.
 MovementTable map_movements(const net::Network& net, const counts::Table& counts,
-                            const std::vector<SiteJunction>& sites);
+                            const std::vector<sites::SiteJunction>& sites);
 
 // movements.csv: intersection,junction,approach,movement,from_edge,to_edge,dir,observed_total
 std::string to_csv(const MovementTable& table);

@@ -1,9 +1,9 @@
 #include "qnet/report.hpp"
 
 #include "core/output.hpp"
-#include "qnet/train.hpp"
 #include "format/csv.hpp"
 #include "format/svg.hpp"
+#include "qnet/train.hpp"
 
 #include <sstream>
 

@@ -101,7 +101,7 @@ void write_counted_programs(const net::Network& net, const counts::Table& period
             if (before.intersection == site.intersection) site.lanes = before.lanes;
     signals::BuildOptions build;
     build.program_id = "counts";
-    std::vector<movements::SiteJunction> timed;  // unsignalised sites need no program
+    std::vector<sites::SiteJunction> timed;  // unsignalised sites need no program
     for (const auto& site : result.sites)
         if (counted.timing.find(signals::timing_id(site))) timed.push_back(site);
     signals::ProgramSet programs = signals::build_programs(net, timed, counted.timing, movements::classify_site, build);
@@ -176,8 +176,8 @@ mapbuild::BuildResult prepare_network(const ReconstructConfig& config, const fs:
     return mapbuild::build_network(options, out_net);
 }
 
-std::vector<movements::SiteJunction> resolve_sites(const net::Network& net, const Inputs& inputs,
-                                                   const ReconstructConfig& config) {
+std::vector<sites::SiteJunction> resolve_sites(const net::Network& net, const Inputs& inputs,
+                                               const ReconstructConfig& config) {
     sites::ResolveOptions options;
     options.snap_radius = config.snap_radius;
     return sites::resolve(net, inputs.sites, inputs.counts, options);
@@ -224,7 +224,7 @@ nlohmann::json right_of_way_json(const signals::RightOfWayPlan& plan) {
     return out;
 }
 
-nlohmann::json reconstruct_log(const movements::MovementTable& table, const std::vector<movements::SiteJunction>& sites,
+nlohmann::json reconstruct_log(const movements::MovementTable& table, const std::vector<sites::SiteJunction>& sites,
                                const counts::Table& counts, const std::vector<std::string>& warnings,
                                const std::vector<signals::WidenedApproach>& widened, const SiteRecords& records,
                                const signals::RightOfWayPlan& right_of_way) {
@@ -280,7 +280,7 @@ nlohmann::json reconstruct_log(const movements::MovementTable& table, const std:
             {"warnings", all}};
 }
 
-signals::SiteVolumes site_volumes(const counts::Table& period, const std::vector<movements::SiteJunction>& sites) {
+signals::SiteVolumes site_volumes(const counts::Table& period, const std::vector<sites::SiteJunction>& sites) {
     signals::SiteVolumes volumes;
     for (const auto& site : sites) volumes[site.intersection] = counted_flows(period, site.intersection);
     return volumes;

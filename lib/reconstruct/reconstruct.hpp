@@ -90,14 +90,14 @@ Inputs load_inputs(const ReconstructConfig& config);
 mapbuild::BuildResult prepare_network(const ReconstructConfig& config, const std::filesystem::path& out_net);
 
 // Stage: tie every counted intersection to a junction.
-std::vector<movements::SiteJunction> resolve_sites(const net::Network& net, const Inputs& inputs,
-                                                   const ReconstructConfig& config);
+std::vector<sites::SiteJunction> resolve_sites(const net::Network& net, const Inputs& inputs,
+                                               const ReconstructConfig& config);
 
 // What run() produced, for tests and for the later stages.
 struct Result {
     ScenarioPaths paths;
     movements::MovementTable movements;
-    std::vector<movements::SiteJunction> sites;
+    std::vector<sites::SiteJunction> sites;
     std::vector<std::string> warnings;
     demand::DemandFigures demand;                     // the demand stage's figures (fit.json has the details)
     std::vector<signals::WidenedApproach> widened;    // approaches given the timing's stop-bar lanes
@@ -122,13 +122,13 @@ nlohmann::json counted_site_json(const signals::CountedSite& site);
 // reconstruct.json: per intersection the junction, share mapped, unmatched counts with why,
 // uncovered network movements, approaches widened to the timing's lanes; the uncounted
 // junctions where the main road was given the right of way; plus the warnings.
-nlohmann::json reconstruct_log(const movements::MovementTable& table, const std::vector<movements::SiteJunction>& sites,
+nlohmann::json reconstruct_log(const movements::MovementTable& table, const std::vector<sites::SiteJunction>& sites,
                                const counts::Table& counts, const std::vector<std::string>& warnings,
                                const std::vector<signals::WidenedApproach>& widened = {},
                                const SiteRecords& records = {}, const signals::RightOfWayPlan& right_of_way = {});
 
 // The counted flows of every site in the period, for the counts-timed programs.
-signals::SiteVolumes site_volumes(const counts::Table& period, const std::vector<movements::SiteJunction>& sites);
+signals::SiteVolumes site_volumes(const counts::Table& period, const std::vector<sites::SiteJunction>& sites);
 
 // The counts of the compared period: without the warm-up's intervals.
 counts::Table period_counts(const counts::Table& counts, const ReconstructConfig& config);

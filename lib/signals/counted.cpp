@@ -292,7 +292,7 @@ WebsterCycle webster_cycle(double flow_ratio, double lost_time, const CountedTim
     return w;
 }
 
-CountedSite counted_plan(const net::Network& net, const movements::SiteJunction& site,
+CountedSite counted_plan(const net::Network& net, const sites::SiteJunction& site,
                          const std::vector<movements::MappedMovement>& moves, const GroupVolumes& flows,
                          const CountedTimingOptions& o) {
     CountedSite out;
@@ -373,7 +373,7 @@ CountedSite counted_plan(const net::Network& net, const movements::SiteJunction&
     return out;
 }
 
-CountedTiming timing_from_counts(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
+CountedTiming timing_from_counts(const net::Network& net, const std::vector<sites::SiteJunction>& sites,
                                  const SiteVolumes& volumes, const Classifier& classify,
                                  const CountedTimingOptions& options) {
     CountedTiming out;

@@ -125,12 +125,12 @@ struct CountedTiming {
 using SiteVolumes = std::map<std::string, GroupVolumes>;
 
 // The plan of one site from its movements (classify) and counted flows.
-CountedSite counted_plan(const net::Network& net, const movements::SiteJunction& site,
+CountedSite counted_plan(const net::Network& net, const sites::SiteJunction& site,
                          const std::vector<movements::MappedMovement>& moves, const GroupVolumes& flows,
                          const CountedTimingOptions& options = {});
 
 // Plans for every site whose junction(s) a traffic light controls (the others need none).
-CountedTiming timing_from_counts(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
+CountedTiming timing_from_counts(const net::Network& net, const std::vector<sites::SiteJunction>& sites,
                                  const SiteVolumes& volumes, const Classifier& classify,
                                  const CountedTimingOptions& options = {});
 

@@ -155,7 +155,7 @@ namespace {
 
 // One approach of a site widened to the timing's lane counts, or nothing where the timing
 // says nothing about its lanes or the map already has them.
-std::optional<WidenedApproach> widen_approach(const net::Network& net, const movements::SiteJunction& site,
+std::optional<WidenedApproach> widen_approach(const net::Network& net, const sites::SiteJunction& site,
                                               const Intersection& in, const std::string& approach,
                                               const std::vector<const movements::MappedMovement*>& list) {
     auto count = [&](char turn) -> const LaneCount* {
@@ -348,7 +348,7 @@ std::string connections_xml(const Relinking& r) {
 
 }  // namespace
 
-LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
+LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<sites::SiteJunction>& sites,
                              const Timing& timing, const Classifier& classify) {
     LanePlan plan;
     for (const auto& site : sites) {
@@ -424,8 +424,7 @@ const net::Edge* straight_feeder(const net::Network& net, const net::Edge& appro
 
 }  // namespace
 
-std::vector<WidenedApproach> plan_pocket_storage(const net::Network& net,
-                                                 const std::vector<movements::SiteJunction>& sites,
+std::vector<WidenedApproach> plan_pocket_storage(const net::Network& net, const std::vector<sites::SiteJunction>& sites,
                                                  const Classifier& classify, const LanePlan& plan,
                                                  const std::map<std::string, std::map<std::string, double>>& volumes,
                                                  const std::map<std::string, double>& cycles) {

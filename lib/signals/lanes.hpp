@@ -76,7 +76,7 @@ char movement_of(const net::Connection& c);
 
 // Which approaches of the timed sites get more lanes, and how they are laid out. Sites without
 // timing (timing_id) are left out (build_programs warns about them).
-LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
+LanePlan plan_stop_bar_lanes(const net::Network& net, const std::vector<sites::SiteJunction>& sites,
                              const Timing& timing, const Classifier& classify);
 
 // `exit_lanes` exit lanes cut into `lanes` contiguous blocks, one per lane from the right: block
@@ -110,8 +110,7 @@ std::vector<int> split_lanes(int lanes, int exit_lanes, const std::vector<bool>&
 // `volumes`: counted veh/h by site and movement column ("WBL"); `cycles`: each site's cycle, s.
 constexpr double kQueueSpacing = 7.5;        // m of queue per vehicle
 constexpr double kMaxStorageFeeder = 500.0;  // m: a longer feeder is the road, not a pocket
-std::vector<WidenedApproach> plan_pocket_storage(const net::Network& net,
-                                                 const std::vector<movements::SiteJunction>& sites,
+std::vector<WidenedApproach> plan_pocket_storage(const net::Network& net, const std::vector<sites::SiteJunction>& sites,
                                                  const Classifier& classify, const LanePlan& plan,
                                                  const std::map<std::string, std::map<std::string, double>>& volumes,
                                                  const std::map<std::string, double>& cycles);

@@ -21,7 +21,7 @@ bool has_light(const net::Network& net, const std::string& junction) {
     return false;
 }
 
-std::vector<std::string> untimed_lights(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
+std::vector<std::string> untimed_lights(const net::Network& net, const std::vector<sites::SiteJunction>& sites,
                                         const Timing& timing) {
     std::vector<std::string> out;
     for (const auto& site : sites)
@@ -46,8 +46,7 @@ std::vector<ForeignProgram> foreign_programs(const net::Network& net) {
     return out;
 }
 
-std::vector<std::string> right_on_red_junctions(const net::Network& net,
-                                                const std::vector<movements::SiteJunction>& sites,
+std::vector<std::string> right_on_red_junctions(const net::Network& net, const std::vector<sites::SiteJunction>& sites,
                                                 const Timing* timing) {
     std::vector<std::string> out;
     for (const auto& site : sites) {
@@ -94,8 +93,7 @@ void relight(const net::Network& net, const std::vector<std::string>& signalise,
     rewrite_network(net.path(), options, out_net, patches);
 }
 
-std::vector<std::string> unregulated_lights(const net::Network& net,
-                                            const std::vector<movements::SiteJunction>& sites) {
+std::vector<std::string> unregulated_lights(const net::Network& net, const std::vector<sites::SiteJunction>& sites) {
     std::set<std::string> out;
     for (const auto& site : sites)
         if (const net::Junction* j = net.find_junction(site.junction); j && j->type == "traffic_light_unregulated")

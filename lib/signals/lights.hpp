@@ -18,7 +18,7 @@ namespace crossroads::signals {
 bool has_light(const net::Network& net, const std::string& junction);
 
 // The junctions (site.junction) of the sites that `timing` times but no light controls.
-std::vector<std::string> untimed_lights(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
+std::vector<std::string> untimed_lights(const net::Network& net, const std::vector<sites::SiteJunction>& sites,
                                         const Timing& timing);
 
 // A program of the net SUMO 1.15 cannot run as written.
@@ -49,14 +49,13 @@ void relight(const net::Network& net, const std::vector<std::string>& signalise,
 // our programs is safe there and stays. The junctions of the sites whose timing lets a right
 // turn go on red (`timing`; null: timed from the counts, where every right turn may), that a
 // light controls.
-std::vector<std::string> right_on_red_junctions(const net::Network& net,
-                                                const std::vector<movements::SiteJunction>& sites,
+std::vector<std::string> right_on_red_junctions(const net::Network& net, const std::vector<sites::SiteJunction>& sites,
                                                 const Timing* timing);
 
 // The sites' junctions of type traffic_light_unregulated: SUMO runs their lights without any
 // right of way, so under programs with permitted turns ('g') their vehicles drive through each
 // other (netedit makes them; a hand-made net may count one).
-std::vector<std::string> unregulated_lights(const net::Network& net, const std::vector<movements::SiteJunction>& sites);
+std::vector<std::string> unregulated_lights(const net::Network& net, const std::vector<sites::SiteJunction>& sites);
 
 // Writes `net` to `out_net` (netconvert) with `junctions` given the type traffic_light, so that
 // their links keep the junction's right of way under any program; their programs are kept.

@@ -114,11 +114,10 @@ using KeepReason = std::optional<std::string>;
 // What the steps of one site share, filled in step by step in the order build_programs runs
 // them. Warnings go straight to the set's list so their order is the order they were found in.
 struct SiteBuild {
-    SiteBuild(const net::Network& n, const movements::SiteJunction& s, const BuildOptions& o,
-              std::vector<std::string>& w)
+    SiteBuild(const net::Network& n, const sites::SiteJunction& s, const BuildOptions& o, std::vector<std::string>& w)
         : net(n), site(s), options(o), warnings(w), signal_id(timing_id(s)) {}
     const net::Network& net;
-    const movements::SiteJunction& site;
+    const sites::SiteJunction& site;
     const BuildOptions& options;
     std::vector<std::string>& warnings;
     std::string signal_id;
@@ -672,12 +671,12 @@ double TlProgram::total_duration() const {
                            [](double sum, const ProgramPhase& p) { return sum + p.duration; });
 }
 
-std::string timing_id(const movements::SiteJunction& site) {
+std::string timing_id(const sites::SiteJunction& site) {
     return site.signal_id.empty() ? site.intersection : site.signal_id;
 }
 
-ProgramSet build_programs(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
-                          const Timing& timing, const Classifier& classify, const BuildOptions& options) {
+ProgramSet build_programs(const net::Network& net, const std::vector<sites::SiteJunction>& sites, const Timing& timing,
+                          const Classifier& classify, const BuildOptions& options) {
     ProgramSet set;
     if (!timing.files.empty()) set.source = timing.files.front().string();
     std::set<std::string> programmed_tls;

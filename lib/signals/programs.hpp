@@ -54,11 +54,11 @@ namespace crossroads::signals {
 // The movement mapping shared with the counts (movements::classify_site): every movement of a
 // site with its approach bound, turn and from/to edges.
 using Classifier =
-    std::function<std::vector<movements::MappedMovement>(const net::Network&, const movements::SiteJunction&)>;
+    std::function<std::vector<movements::MappedMovement>(const net::Network&, const sites::SiteJunction&)>;
 
 // The id a site's timing is filed under in the timing file: its signal_id (the sites file's
 // column), or else its intersection id.
-std::string timing_id(const movements::SiteJunction& site);
+std::string timing_id(const sites::SiteJunction& site);
 
 struct BuildOptions {
     std::string program_id = "utdf";  // the programID of the new programs (loaded last, so active)
@@ -123,8 +123,8 @@ struct ProgramSet {
 // INTID), builds the program of the traffic light that controls the site's junction(s).
 // A site that cannot be mapped (no timing, no traffic light, several lights, a light that also
 // controls other junctions, no timed movement in the network) is listed in `kept` with why.
-ProgramSet build_programs(const net::Network& net, const std::vector<movements::SiteJunction>& sites,
-                          const Timing& timing, const Classifier& classify, const BuildOptions& options = {});
+ProgramSet build_programs(const net::Network& net, const std::vector<sites::SiteJunction>& sites, const Timing& timing,
+                          const Classifier& classify, const BuildOptions& options = {});
 
 // The additional file: one <tlLogic> per program.
 std::string to_xml(const ProgramSet& set);

@@ -4,8 +4,8 @@
 #include "core/text.hpp"
 #include "counts/fields.hpp"
 #include "csv/reader.hpp"
-#include "geom/projection.hpp"
 #include "format/csv.hpp"
+#include "geom/projection.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -262,8 +262,8 @@ std::vector<std::string> extra_junctions(const net::Network& net, const std::str
     return out;
 }
 
-std::vector<movements::SiteJunction> resolve(const net::Network& net, const SitesFile& sites,
-                                             const counts::Table& counts, const ResolveOptions& options) {
+std::vector<SiteJunction> resolve(const net::Network& net, const SitesFile& sites, const counts::Table& counts,
+                                  const ResolveOptions& options) {
     std::unique_ptr<geom::Projector> projector;
     auto projector_for = [&](const Origin& origin) -> const geom::Projector& {
         if (!projector) {
@@ -278,10 +278,10 @@ std::vector<movements::SiteJunction> resolve(const net::Network& net, const Site
         return *projector;
     };
 
-    std::vector<movements::SiteJunction> out;
+    std::vector<SiteJunction> out;
     std::map<std::string, std::string> taken;  // junction -> intersection
     for (const auto& id : counts.intersections()) {
-        movements::SiteJunction sj;
+        SiteJunction sj;
         sj.intersection = id;
         const Site* site = sites.find(id);
         if (site) {

@@ -2,7 +2,6 @@
 // Where the count sites are in the network (formats.md section 1, "Sites"): the optional
 // `--sites FILE` and the resolver that turns every counted intersection into a junction.
 #include "counts/counts.hpp"
-#include "movements/movements.hpp"
 #include "net/network.hpp"
 
 #include <filesystem>
@@ -12,6 +11,18 @@
 #include <vector>
 
 namespace crossroads::sites {
+
+// Where a count site is in the network: what resolve() makes of it.
+struct SiteJunction {
+    std::string intersection;
+    std::string junction;  // SUMO junction id (possibly a cluster)
+    // Further junctions that belong to the same intersection (e.g. the two nodes of a divided
+    // road crossing that netconvert did not join); empty for a plain junction.
+    std::vector<std::string> extra_junctions;
+    // The intersection's id in a signal timing file (e.g. Synchro INTID), from the sites file's
+    // optional `signal_id` column; empty when not given.
+    std::string signal_id;
+};
 
 // One row of a sites file. Exactly one way of locating it is used, in this order: `junction`,
 // `osm_node`, `lat`+`lon`.
@@ -61,8 +72,8 @@ struct ResolveOptions {
 // linked to J by a normal edge (J->K or K->J) shorter than snap_radius, and so on transitively
 // from K (each one within snap_radius of J). A tie between J and such a K is no ambiguity: the
 // junction with more incoming edges is the site's junction (then the smaller id), the others extra.
-std::vector<movements::SiteJunction> resolve(const net::Network& net, const SitesFile& sites,
-                                             const counts::Table& counts, const ResolveOptions& options = {});
+std::vector<SiteJunction> resolve(const net::Network& net, const SitesFile& sites, const counts::Table& counts,
+                                  const ResolveOptions& options = {});
 
 // The extra_junctions rule above on its own.
 std::vector<std::string> extra_junctions(const net::Network& net, const std::string& junction, double radius);

@@ -26,8 +26,8 @@ movements::MovementTable all_movements(const net::Network& net, const std::vecto
     return t;
 }
 
-std::vector<movements::SiteJunction> sites_of(const std::vector<std::string>& junctions) {
-    std::vector<movements::SiteJunction> out;
+std::vector<sites::SiteJunction> sites_of(const std::vector<std::string>& junctions) {
+    std::vector<sites::SiteJunction> out;
     for (const auto& j : junctions) out.push_back({j, j, {}, ""});
     return out;
 }

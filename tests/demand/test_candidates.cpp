@@ -37,7 +37,7 @@ counts::Table counts_from(const movements::MovementTable& t, const Eigen::Matrix
 struct Chain {
     net::Network net;
     movements::MovementTable table;
-    std::vector<movements::SiteJunction> sites;
+    std::vector<sites::SiteJunction> sites;
 };
 
 Chain chain(const std::string& name, const std::vector<std::string>& junctions) {

@@ -26,7 +26,7 @@ namespace {
 struct Corridor {
     fs::path dir;
     net::Network net;
-    std::vector<movements::SiteJunction> sites;
+    std::vector<sites::SiteJunction> sites;
     signals::Timing timing;
     std::vector<std::string> signalised;  // junctions made lights (timed, not signalised in OSM)
 };
@@ -67,7 +67,7 @@ const Corridor& corridor() {
 
 // The tl links on the shortest connection paths from `from` to `to` inside the site's junctions
 // (breadth-first, level by level): one junction gives the direct connections.
-std::set<int> path_links(const net::Network& net, const movements::SiteJunction& site, const std::string& from,
+std::set<int> path_links(const net::Network& net, const sites::SiteJunction& site, const std::string& from,
                          const std::string& to) {
     std::set<std::string> group{site.junction};
     group.insert(site.extra_junctions.begin(), site.extra_junctions.end());

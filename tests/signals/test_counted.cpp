@@ -35,7 +35,7 @@ const signals::LaneGroup* group(const signals::Intersection& in, const std::stri
 const signals::GroupVolumes kFlows{{"EBL", 300}, {"EBT", 600}, {"EBR", 100}, {"WBL", 50}, {"WBT", 500}, {"WBR", 80},
                                    {"NBL", 60},  {"NBT", 200}, {"NBR", 40},  {"SBL", 30}, {"SBT", 150}, {"SBR", 50}};
 
-const movements::SiteJunction kSite{"site-c", "C", {}, ""};
+const sites::SiteJunction kSite{"site-c", "C", {}, ""};
 
 }  // namespace
 
@@ -231,7 +231,7 @@ TEST(CountedTiming, OverlappingFansOfThroughLanesGreenNoTwoFoes) {
 
 TEST(CountedTiming, UnsignalisedSitesGetNoPlan) {
     auto net = net::Network::load(test::fixture_net("tee"));
-    movements::SiteJunction tee{"site-t", "T", {}, ""};
+    sites::SiteJunction tee{"site-t", "T", {}, ""};
     auto counted = signals::timing_from_counts(net, {tee}, {}, movements::classify_site);
     EXPECT_TRUE(counted.sites.empty());
     EXPECT_TRUE(counted.timing.intersections.empty());
@@ -248,7 +248,7 @@ TEST(Lights, TimedSiteTheMapDoesNotSignaliseBecomesALight) {
     auto plain = net::Network::load(dir / "plain.net.xml");
     ASSERT_EQ(plain.find_junction("C")->type, "priority");
     auto timing = signals::read_utdf(signals_fixture("cross.utdf.csv"));
-    std::vector<movements::SiteJunction> sites{{"site-c", "C", {}, "7"}};
+    std::vector<sites::SiteJunction> sites{{"site-c", "C", {}, "7"}};
     EXPECT_TRUE(signals::build_programs(plain, sites, timing, movements::classify_site).programs.empty());
     EXPECT_EQ(signals::untimed_lights(plain, sites, timing), std::vector<std::string>{"C"});
     // A site without a plan is not made a light.

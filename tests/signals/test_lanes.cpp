@@ -31,7 +31,7 @@ fs::path fixture(const std::string& name) {
 struct Cross {
     net::Network net = net::Network::load(test::fixture_net("cross"));
     signals::Timing timing = signals::read_utdf(fixture("cross-lanes.utdf.csv"));
-    std::vector<movements::SiteJunction> sites{{"site-c", "C", {}, "7"}};
+    std::vector<sites::SiteJunction> sites{{"site-c", "C", {}, "7"}};
     signals::LanePlan plan() const {
         return signals::plan_stop_bar_lanes(net, sites, timing, movements::classify_site);
     }
@@ -197,7 +197,7 @@ TEST(Lanes, AShortPocketEdgeGetsItsStorageFromTheEdgeBefore) {
     // 600 through vehicles an hour at a 90 s cycle queue far past it, so W2P is given P2C's three
     // lanes, each straight on; at 20 an hour the pocket holds the queue and nothing changes.
     net::Network net = net::Network::load(test::fixture_net("cross-pocket"));
-    std::vector<movements::SiteJunction> sites{{"site-c", "C", {}, ""}};
+    std::vector<sites::SiteJunction> sites{{"site-c", "C", {}, ""}};
     const std::map<std::string, double> cycles{{"site-c", 90}};
     auto storage = [&](double through) {
         std::map<std::string, std::map<std::string, double>> volumes{

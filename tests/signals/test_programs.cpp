@@ -42,7 +42,7 @@ std::set<int> green_links(const std::string& state) {
 struct Cross {
     net::Network net = net::Network::load(test::fixture_net("cross"));
     signals::Timing timing = signals::read_utdf(fixture("cross.utdf.csv"));
-    std::vector<movements::SiteJunction> sites{{"site-c", "C", {}, "7"}};
+    std::vector<sites::SiteJunction> sites{{"site-c", "C", {}, "7"}};
     signals::ProgramSet build(const signals::BuildOptions& options = {}) const {
         return signals::build_programs(net, sites, timing, movements::classify_site, options);
     }
