@@ -116,13 +116,30 @@ double parse_count(const std::string& file, long line, const std::string& column
 // The shortest count interval read (s): a turning-movement count is binned by the minute at least.
 constexpr double kShortestInterval = 60;
 
-double parse_time(const std::string& file, long line, const std::string& column, const std::string& text) {
-    auto value = parse_time_of_day(text);
-    if (!value)
-        throw InputError(
-            file, line, column,
-            "expected a time of day as HH:MM, HH:MM:SS or seconds (at most 24:00), got " + quoted_value(text));
-    return *value;
+// A time cell: a time of day (HH:MM, HH:MM:SS, seconds, or with AM/PM) or a date and time, as
+// spreadsheets and databases export them (parse_timestamp).
+Timestamp parse_time(const std::string& file, long line, const std::string& column, const std::string& text) {
+    if (auto value = parse_time_of_day(text)) return {*value, ""};
+    if (auto stamp = parse_timestamp(text)) return *stamp;
+    throw InputError(file, line, column,
+                     "expected a time of day as HH:MM, HH:MM:SS, H:MM AM/PM or seconds (at most 24:00), or a date "
+                     "and time such as 2024-05-14 16:00, got " +
+                         quoted_value(text));
+}
+
+// A row's interval: its begin and end, an end at midnight (00:00, 12:00 AM, or the next day's
+// 00:00) after a later begin read as 24:00, and the date the begin's timestamp gives (empty for a
+// time of day).
+struct RowTimes {
+    double begin = 0, end = 0;
+    std::string date;
+};
+RowTimes row_times(const std::string& file, long line, const std::pair<std::string, std::string>& columns,
+                   const std::string& begin_text, const std::string& end_text) {
+    Timestamp begin = parse_time(file, line, columns.first, begin_text);
+    Timestamp end = parse_time(file, line, columns.second, end_text);
+    if (end.seconds == 0 && begin.seconds > 0) end.seconds = 24 * 3600;
+    return {begin.seconds, end.seconds, begin.date};
 }
 
 using Key = std::tuple<std::string, std::string, char, double, double>;  // site, approach, movement, begin, end
@@ -604,9 +621,12 @@ void add_row_counts(const csv::File& csv, const csv::HeaderColumns& map, const s
 Table read_csv_counts(const fs::path& path, const ReadOptions& options) {
     csv::File csv(path);
     const std::string& file = csv.file();
-    if (csv.header().size() == 1 && csv.header()[0].find(';') != std::string::npos)
-        throw InputError(file, csv.header_line(), "",
-                         "the fields are separated by ';'; expected a comma-separated file");
+    // A spreadsheet saved with another separator (';' where the comma is the decimal mark, tabs)
+    // reads as one column: said as such, not as the columns it lacks.
+    for (const auto& [separator, name] : {std::pair<char, const char*>{';', "';'"}, {'\t', "tabs"}})
+        if (csv.header().size() == 1 && csv.header()[0].find(separator) != std::string::npos)
+            throw InputError(file, csv.header_line(), "",
+                             std::string("the fields are separated by ") + name + "; expected a comma-separated file");
     csv::HeaderColumns map = csv::match_header(csv, column_specs());
     Table table;
     table.source = file;
@@ -633,8 +653,15 @@ Table read_csv_counts(const fs::path& path, const ReadOptions& options) {
         }
         std::string site = field(fields, map, c_intersection);
         if (site.empty()) throw InputError(file, line, header_name(c_intersection), "empty intersection id");
-        double begin = parse_time(file, line, header_name(c_begin), field(fields, map, c_begin));
-        double end = parse_time(file, line, header_name(c_end), field(fields, map, c_end));
+        const RowTimes times = row_times(file, line, {header_name(c_begin), header_name(c_end)},
+                                         field(fields, map, c_begin), field(fields, map, c_end));
+        const double begin = times.begin, end = times.end;
+        // Without a date column, the date of a timestamp is the row's (several days need --date).
+        const std::string date = map.has(c_date) ? field(fields, map, c_date) : times.date;
+        if (!map.has(c_date) && !date.empty()) {
+            dates.insert(date);
+            if (options.date && date != *options.date) continue;
+        }
         if (end <= begin)
             throw InputError(file, line, header_name(c_end),
                              "the interval ends at " + field(fields, map, c_end) + ", not after its begin " +
@@ -647,7 +674,7 @@ Table read_csv_counts(const fs::path& path, const ReadOptions& options) {
                                  " s long; counts come in minutes (times without a colon are seconds: write "
                                  "07:00, not 0700)");
         acc.add_interval(site, begin, end, line);
-        const RowTag tag{field(fields, map, c_class), field(fields, map, c_date)};
+        const RowTag tag{field(fields, map, c_class), date};
         if (map.has(c_name) && !field(fields, map, c_name).empty())
             table.names.emplace(site, field(fields, map, c_name));
         read_position(csv, map, fields, site, table);
@@ -663,7 +690,7 @@ Table read_csv_counts(const fs::path& path, const ReadOptions& options) {
         add_row_counts(csv, map, wide_columns, fields, row, (end - begin) / 3600.0, table.wide, acc);
     }
     finish_table(acc,
-                 {dates, map.has(c_date) ? header_name(c_date) : "date", class_seen,
+                 {dates, map.has(c_date) ? header_name(c_date) : header_name(c_begin), class_seen,
                   map.has(c_class) ? header_name(c_class) : "vehicle_class", header_name(c_begin), csv.header_line()},
                  options, table);
     table.files.push_back({file, table.wide ? layout_wide : layout_long});

@@ -5,6 +5,7 @@
 #include "core/text.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 namespace crossroads::counts {
@@ -63,6 +64,36 @@ ClassKind class_kind(const std::string& label) {
         has("cyclist"))
         return ClassKind::not_vehicles;
     return ClassKind::vehicles;
+}
+
+std::optional<Timestamp> parse_timestamp(const std::string& text) {
+    std::string date, time;
+    bool pm = false, am = false;
+    std::string cell = trim(text);
+    // ISO 8601 joins the date and the time with a 'T': "2024-05-14T07:00:00".
+    if (auto t = cell.find('T');
+        t != std::string::npos && t > 0 && std::isdigit(static_cast<unsigned char>(cell[t - 1])))
+        cell[t] = ' ';
+    for (const std::string& token : split(cell, ' ')) {
+        if (token.empty()) continue;
+        if (iequals(token, "pm"))
+            pm = true;
+        else if (iequals(token, "am"))
+            am = true;
+        else if (token.find(':') != std::string::npos)
+            time = token;
+        else if (token.find('/') != std::string::npos || token.find('-') != std::string::npos)
+            date = token;
+        else
+            return std::nullopt;
+    }
+    if (time.empty()) return std::nullopt;
+    auto seconds = parse_time_of_day(time);
+    if (!seconds) return std::nullopt;
+    if ((am || pm) && (*seconds < 3600 || *seconds >= 13 * 3600)) return std::nullopt;
+    if (am && *seconds >= 12 * 3600) *seconds -= 12 * 3600;
+    if (pm && *seconds < 12 * 3600) *seconds += 12 * 3600;
+    return Timestamp{*seconds, date};
 }
 
 }  // namespace crossroads::counts

@@ -1,6 +1,7 @@
 #pragma once
-// Field helpers the count and site readers share: coordinates in degrees and "did you mean"
-// hints for misspelt names.
+// Field helpers the count and site readers share: coordinates in degrees, time cells, vehicle
+// classes and "did you mean" hints for misspelt names.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,15 @@ namespace crossroads::counts {
 // magnitude; otherwise an InputError at file:line, column.
 double parse_degrees(const std::string& file, long line, const std::string& column, const std::string& text,
                      double limit);
+
+// A time cell as count exports write it: a time of day ("07:00", "7:00:00", "7:00 AM") or a date
+// and time ("2024-05-14 07:00", "2024-05-14T07:00:00", "5/14/2024 7:00:00 PM"). Returns the
+// seconds since midnight and the date as written (empty without one); nothing for anything else.
+struct Timestamp {
+    double seconds = 0;
+    std::string date;
+};
+std::optional<Timestamp> parse_timestamp(const std::string& text);
 
 // What a vehicle-class label names: vehicles to count, a total of the other classes ("Total",
 // "All", "App. Total"), or road users that are not motor vehicles (pedestrians, bicycles, bikes,

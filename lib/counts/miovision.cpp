@@ -70,33 +70,6 @@ bool not_a_vehicle(const std::string& movement, const std::string& vehicle_class
            class_kind(vehicle_class) == ClassKind::not_vehicles;
 }
 
-// "07:00", "7:00 AM", "2024-05-14 07:00", "5/14/2024 7:00:00 PM": the seconds since midnight and
-// the date when the cell has one.
-std::optional<std::pair<double, std::string>> start_of(const std::string& text) {
-    std::string date, time;
-    bool pm = false, am = false;
-    for (const std::string& token : split(trim(text), ' ')) {
-        if (token.empty()) continue;
-        if (iequals(token, "pm"))
-            pm = true;
-        else if (iequals(token, "am"))
-            am = true;
-        else if (token.find(':') != std::string::npos)
-            time = token;
-        else if (token.find('/') != std::string::npos || token.find('-') != std::string::npos)
-            date = token;
-        else
-            return std::nullopt;
-    }
-    if (time.empty()) return std::nullopt;
-    auto seconds = parse_time_of_day(time);
-    if (!seconds) return std::nullopt;
-    if ((am || pm) && (*seconds < 3600 || *seconds >= 13 * 3600)) return std::nullopt;
-    if (am && *seconds >= 12 * 3600) *seconds -= 12 * 3600;
-    if (pm && *seconds < 12 * 3600) *seconds += 12 * 3600;
-    return std::make_pair(*seconds, date);
-}
-
 struct Column {
     size_t index;
     std::string approach, movement, vehicle_class, label;
@@ -170,20 +143,20 @@ VendorTable miovision_rows(const fs::path& path) {
     std::vector<size_t> table_rows;
     bool passed_over = false;
     for (size_t i = header + 1; i < lines.size(); ++i) {
-        auto start = lines[i].fields.empty() ? std::nullopt : start_of(lines[i].fields[0]);
+        auto start = lines[i].fields.empty() ? std::nullopt : parse_timestamp(lines[i].fields[0]);
         if (!start) {
             passed_over = true;
             continue;
         }
         if (!starts.empty() && passed_over) {
-            const bool later = start->first > starts.back();
+            const bool later = start->seconds > starts.back();
             const bool in_step =
-                starts.size() < 2 || std::fabs(start->first - 2 * starts.back() + starts[starts.size() - 2]) < 0.5;
+                starts.size() < 2 || std::fabs(start->seconds - 2 * starts.back() + starts[starts.size() - 2]) < 0.5;
             if (!later || !in_step) break;
         }
-        starts.push_back(start->first);
+        starts.push_back(start->seconds);
         numbers.push_back(lines[i].number);
-        dates.push_back(start->second.empty() ? field("start date") : start->second);
+        dates.push_back(start->date.empty() ? field("start date") : start->date);
         table_rows.push_back(i);
         passed_over = false;
     }

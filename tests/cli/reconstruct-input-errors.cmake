@@ -47,7 +47,7 @@ rie_counts_case(unknown-movement unknown-movement.csv
 rie_counts_case(end-before-begin end-before-begin.csv
   "end-before-begin\\.csv:2: column 'end': the interval ends at 08:00, not after its begin 08:15")
 rie_counts_case(bad-time bad-time.csv
-  "bad-time\\.csv:2: column 'begin': expected a time of day as HH:MM, HH:MM:SS or seconds")
+  "bad-time\\.csv:2: column 'begin': expected a time of day as HH:MM, HH:MM:SS, H:MM AM/PM or seconds")
 rie_counts_case(wide-unknown-column wide-unknown-column.csv
   "wide-unknown-column\\.csv:1: column 'NBX': not a movement column")
 

@@ -127,6 +127,30 @@ TEST(Counts, ClassTotalsAndRoadUsersThatAreNotVehiclesAreNotCounted) {
     EXPECT_EQ(class_kind("Single-Unit Trucks"), ClassKind::vehicles);
 }
 
+TEST(Counts, TimesAsSpreadsheetsAndDatabasesWriteThem) {
+    // "4:00 PM" (a spreadsheet's time format) and "2024-05-14T16:00:00" (ISO 8601, a database
+    // export) were refused; an end at midnight after a later begin is 24:00 (12:00 AM, 00:00, the
+    // next day's 00:00), and the date a timestamp gives is the row's, so two days need --date.
+    const std::string header = "intersection,approach,movement,begin,end,count\n";
+    Table pm = read_counts(write_csv("ampm.csv", header + "A,NB,T,4:00 PM,4:15 PM,3\nA,NB,T,11:45 PM,12:00 AM,1\n"));
+    ASSERT_EQ(pm.rows.size(), 2u);
+    EXPECT_DOUBLE_EQ(pm.rows[0].begin, 16 * 3600);
+    EXPECT_DOUBLE_EQ(pm.rows[0].end, 16.25 * 3600);
+    EXPECT_DOUBLE_EQ(pm.rows[1].end, 24 * 3600);
+    Table iso = read_counts(write_csv("iso.csv", header + "A,NB,T,2024-05-14T23:45:00,2024-05-15T00:00:00,2\n"));
+    ASSERT_EQ(iso.rows.size(), 1u);
+    EXPECT_DOUBLE_EQ(iso.rows[0].begin, 23.75 * 3600);
+    EXPECT_DOUBLE_EQ(iso.rows[0].end, 24 * 3600);
+    const std::string two_days =
+        header + "A,NB,T,2024-05-14 08:00,2024-05-14 08:15,2\nA,NB,T,2024-05-15 08:00,2024-05-15 08:15,5\n";
+    auto e = error_of("days.csv", two_days);
+    EXPECT_EQ(e.field(), "begin");
+    EXPECT_NE(std::string(e.what()).find("2 dates (2024-05-14, 2024-05-15)"), std::string::npos) << e.what();
+    ReadOptions day;
+    day.date = "2024-05-15";
+    EXPECT_DOUBLE_EQ(read_counts(write_csv("days.csv", two_days), day).total("A"), 5);
+}
+
 TEST(Counts, TimesWrittenAsHhmmAreRefusedNotReadAsSeconds) {
     // "0700" is 700 s: the rows were read as 15-second intervals after midnight.
     auto hhmm = write_csv("hhmm.csv", "intersection,approach,movement,begin,end,count\nA,NB,T,0700,0715,3\n");
@@ -631,7 +655,7 @@ TEST(Counts, BadValuesAreLocated) {
         {"A,NB,T,08:00,08:15,many", "volume", "expected a non-negative integer number of vehicles, got 'many'"},
         {"A,NB,T,08:00,08:15,", "volume", "expected a non-negative integer"},
         {"A,NB,T,08:00,08:15,2.5", "volume", "expected a whole number of vehicles, got '2.5'"},
-        {"A,NB,T,8h00,08:15,1", "interval_start", "expected a time of day as HH:MM, HH:MM:SS or seconds"},
+        {"A,NB,T,8h00,08:15,1", "interval_start", "expected a time of day as HH:MM, HH:MM:SS, H:MM AM/PM or seconds"},
         {"A,NB,T,08:00,24:15,1", "interval_end", "got '24:15'"},
         {"A,NB,T,08:00,08:61,1", "interval_end", "got '08:61'"},
         {"A,NB,T,08:15,08:00,1", "interval_end", "the interval ends at 08:00, not after its begin 08:15"},
@@ -695,6 +719,9 @@ TEST(Counts, PositionErrors) {
 TEST(Counts, HeaderProblems) {
     auto e = error_of("semicolon.csv", "intersection;approach;movement;begin;end;count\nA;NB;T;0;900;1\n");
     EXPECT_NE(std::string(e.what()).find("separated by ';'"), std::string::npos);
+    e = error_of("tabs.csv", "intersection\tapproach\tmovement\tbegin\tend\tcount\nA\tNB\tT\t0\t900\t1\n");
+    EXPECT_NE(std::string(e.what()).find("separated by tabs; expected a comma-separated file"), std::string::npos)
+        << e.what();
     e = error_of("twice.csv", "intersection,site,approach,movement,begin,end,count\nA,A,NB,T,0,900,1\n");
     EXPECT_EQ(e.field(), "site");
     EXPECT_NE(std::string(e.what()).find("both give the intersection"), std::string::npos);
