@@ -58,7 +58,8 @@ std::vector<std::string> all_accepted_names() {
 }
 
 const char* approach_help =
-    "expected an approach bound: NB, SB, EB, WB, NE, NW, SE, SW or Northbound ... Southwestbound";
+    "expected an approach bound: NB, SB, EB, WB, NE, NW, SE, SW, Northbound ... Southwestbound, or the leg it "
+    "arrives on: From North ... From Southwest, North Leg ... Southwest Leg";
 const char* movement_help =
     "expected a movement: L, T, R, U, Left, Thru, Through, Straight, Right, U-turn, UTurn or C (= T)";
 
@@ -340,6 +341,16 @@ std::optional<std::string> parse_approach(const std::string& text) {
     for (const auto& [canonical, spellings] : table)
         for (const auto& s : spellings)
             if (t == s) return canonical;
+    // Named by the leg it arrives on: "From North", "North Leg" (N leg) travel south. ("North
+    // Approach" is not read: it is written for both.)
+    static const std::vector<std::pair<std::string, std::vector<std::string>>> legs{
+        {"SB", {"n", "north"}},      {"NB", {"s", "south"}},      {"WB", {"e", "east"}},
+        {"EB", {"w", "west"}},       {"SW", {"ne", "northeast"}}, {"SE", {"nw", "northwest"}},
+        {"NW", {"se", "southeast"}}, {"NE", {"sw", "southwest"}},
+    };
+    for (const auto& [canonical, sides] : legs)
+        for (const auto& side : sides)
+            if (t == "from" + side || t == side + "leg") return canonical;
     return std::nullopt;
 }
 

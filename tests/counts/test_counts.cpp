@@ -233,13 +233,19 @@ TEST(Counts, ApproachSpellings) {
                                                    {"Northwestbound", "NW"},
                                                    {"southeastbound", "SE"},
                                                    {"Southwestbound", "SW"},
-                                                   {" North-eastbound ", "NE"}};
+                                                   {" North-eastbound ", "NE"},
+                                                   // by the leg it arrives on: from the north, southbound
+                                                   {"From North", "SB"},
+                                                   {"from_south", "NB"},
+                                                   {"North Leg", "SB"},
+                                                   {"W Leg", "EB"},
+                                                   {"From Northeast", "SW"}};
     for (const auto& [text, canonical] : cases) {
         auto a = parse_approach(text);
         ASSERT_TRUE(a) << text;
         EXPECT_EQ(*a, canonical) << text;
     }
-    for (const char* bad : {"", "N", "North", "Nortbound", "Unassigned", "NBX"})
+    for (const char* bad : {"", "N", "North", "North Approach", "Nortbound", "Unassigned", "NBX", "From"})
         EXPECT_FALSE(parse_approach(bad)) << bad;
 }
 
