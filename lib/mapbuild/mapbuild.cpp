@@ -328,7 +328,7 @@ struct FeatureRoad {
 // an fclass field), where F is one way along the line, T against it, B both.
 std::optional<int> oneway_direction(const std::string& value, bool geofabrik) {
     const std::string v = to_lower(trim(value));
-    if (v == "yes" || v == "true" || v == "1" || v == "ft") return 1;
+    if (v == "yes" || v == "y" || v == "true" || v == "1" || v == "ft") return 1;
     if (v == "-1" || v == "reverse" || v == "tf") return -1;
     if (v == "no" || v == "false" || v == "0" || v == "n" || v == "b") return 0;
     if (geofabrik && v == "f") return 1;
@@ -444,7 +444,7 @@ void skipped_warnings(const SkippedFeatures& skipped, std::vector<std::string>& 
                            "(its default lanes and speed, unless lanes and maxspeed say otherwise)");
     for (const auto& [value, n] : skipped.unknown_oneway)
         warnings.push_back(std::to_string(n) + " features have oneway " + quoted_value(value) +
-                           ", which is not understood (yes/no/-1, true/false, 1/0, FT/TF/B/N): read as their road "
+                           ", which is not understood (yes/no/-1, Y/N, true/false, 1/0, FT/TF/B): read as their road "
                            "class's default");
 }
 

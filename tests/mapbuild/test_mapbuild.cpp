@@ -242,6 +242,18 @@ TEST(MapBuild, OnewayValuesOfOtherSchemasAndGeofabriksFclass) {
     EXPECT_NE(g.find_edge("-2#0"), nullptr);
     EXPECT_EQ(g.find_edge("3#0"), nullptr);  // fclass footway: not a car road
     EXPECT_EQ(g.find_edge("-3#0"), nullptr);
+
+    // Municipal layers write Y/N.
+    three_roads(dir / "yn.geojson", {R"("id": "a", "highway": "primary", "oneway": "Y")",
+                                     R"("id": "b", "highway": "primary", "oneway": "N")",
+                                     R"("id": "c", "highway": "residential", "oneway": "y")"});
+    auto yn = build_network({dir / "yn.geojson", {}, 0.5}, dir / "yn.net.xml");
+    net::Network y = net::Network::load(dir / "yn.net.xml");
+    EXPECT_NE(y.find_edge("a#0"), nullptr);
+    EXPECT_EQ(y.find_edge("-a#0"), nullptr);
+    EXPECT_NE(y.find_edge("-b#0"), nullptr);
+    EXPECT_EQ(y.find_edge("-c#0"), nullptr);
+    EXPECT_EQ(join(yn.warnings, "\n").find("not understood"), std::string::npos) << join(yn.warnings, "\n");
 }
 
 TEST(MapBuild, ARoadGivenTwiceIsReadOnce) {
