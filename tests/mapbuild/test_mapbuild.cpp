@@ -205,55 +205,54 @@ TEST(MapBuild, CentreLineAttributesAndRepeatedIds) {
 
 TEST(MapBuild, OnewayValuesOfOtherSchemasAndGeofabriksFclass) {
     // Esri/TIGER write FT/TF; a Geofabrik shapefile has fclass instead of highway and F/T/B for
-    // oneway (F along the line, T against it). Read as two-way before, with no word; a value still
-    // not understood is now named.
+    // oneway (F along the line, T against it); municipal layers write Y/N. Read as two-way before,
+    // with no word; a value still not understood is now named.
     fs::path dir = test::scratch_dir("mapbuild_oneway_schemas");
-    // Three roads from (-85, 35): west, east and north of it, with the properties given.
-    auto three_roads = [](const fs::path& file, const std::array<std::string, 3>& properties) {
-        const char* lines[] = {"[[-85.002, 35.0], [-85.0, 35.0]]", "[[-85.0, 35.0], [-84.998, 35.0]]",
-                               "[[-85.0, 35.0], [-85.0, 35.0015]]"};
+    struct Case {
+        std::string name;
+        std::array<std::string, 3> properties;  // of three roads from (-85, 35): west, east, north
+        std::vector<std::string> edges, no_edges;
+        std::string warning;  // a warning that must be there; empty: none may say "not understood"
+    };
+    const std::vector<Case> cases{
+        {"esri",
+         {R"("id": "a", "highway": "primary", "oneway": "FT")", R"("id": "b", "highway": "primary", "oneway": "TF")",
+          R"("id": "c", "highway": "residential", "oneway": "sometimes")"},
+         {"a#0", "-b#0", "-c#0"},  // c not understood: the class's default, two-way
+         {"-a#0", "b#0"},
+         "oneway 'sometimes', which is not understood"},
+        {"geofabrik",
+         {R"("osm_id": "1", "fclass": "primary", "oneway": "T")",
+          R"("osm_id": "2", "fclass": "primary", "oneway": "B")",
+          R"("osm_id": "3", "fclass": "footway", "oneway": "B")"},
+         {"-1#0", "2#0", "-2#0"},
+         {"1#0", "3#0", "-3#0"},  // T: one way against the line; fclass footway: no car road
+         ""},
+        {"municipal",
+         {R"("id": "a", "highway": "primary", "oneway": "Y")", R"("id": "b", "highway": "primary", "oneway": "N")",
+          R"("id": "c", "highway": "residential", "oneway": "y")"},
+         {"a#0", "b#0", "-b#0", "c#0"},
+         {"-a#0", "-c#0"},
+         ""},
+    };
+    const char* lines[] = {"[[-85.002, 35.0], [-85.0, 35.0]]", "[[-85.0, 35.0], [-84.998, 35.0]]",
+                           "[[-85.0, 35.0], [-85.0, 35.0015]]"};
+    for (const auto& c : cases) {
         std::string text = "{\"type\": \"FeatureCollection\", \"features\": [";
         for (size_t i = 0; i < 3; ++i)
-            text += std::string(i ? "," : "") + "\n{\"type\": \"Feature\", \"properties\": {" + properties[i] +
+            text += std::string(i ? "," : "") + "\n{\"type\": \"Feature\", \"properties\": {" + c.properties[i] +
                     "}, \"geometry\": {\"type\": \"LineString\", \"coordinates\": " + lines[i] + "}}";
-        write_file_atomic(file, text + "]}\n");
-    };
-    three_roads(dir / "esri.geojson", {R"("id": "a", "highway": "primary", "oneway": "FT")",
-                                       R"("id": "b", "highway": "primary", "oneway": "TF")",
-                                       R"("id": "c", "highway": "residential", "oneway": "sometimes")"});
-    auto esri = build_network({dir / "esri.geojson", {}, 0.5}, dir / "esri.net.xml");
-    net::Network e = net::Network::load(dir / "esri.net.xml");
-    EXPECT_NE(e.find_edge("a#0"), nullptr);
-    EXPECT_EQ(e.find_edge("-a#0"), nullptr);
-    EXPECT_EQ(e.find_edge("b#0"), nullptr);
-    EXPECT_NE(e.find_edge("-b#0"), nullptr);
-    EXPECT_NE(e.find_edge("-c#0"), nullptr);  // not understood: the class's default, two-way
-    std::string warnings = join(esri.warnings, "\n");
-    EXPECT_NE(warnings.find("oneway 'sometimes', which is not understood"), std::string::npos) << warnings;
-
-    three_roads(dir / "geofabrik.geojson", {R"("osm_id": "1", "fclass": "primary", "oneway": "T")",
-                                            R"("osm_id": "2", "fclass": "primary", "oneway": "B")",
-                                            R"("osm_id": "3", "fclass": "footway", "oneway": "B")"});
-    auto geofabrik = build_network({dir / "geofabrik.geojson", {}, 0.5}, dir / "geofabrik.net.xml");
-    net::Network g = net::Network::load(dir / "geofabrik.net.xml");
-    EXPECT_EQ(g.find_edge("1#0"), nullptr);  // T: one way against the line
-    EXPECT_NE(g.find_edge("-1#0"), nullptr);
-    EXPECT_NE(g.find_edge("2#0"), nullptr);
-    EXPECT_NE(g.find_edge("-2#0"), nullptr);
-    EXPECT_EQ(g.find_edge("3#0"), nullptr);  // fclass footway: not a car road
-    EXPECT_EQ(g.find_edge("-3#0"), nullptr);
-
-    // Municipal layers write Y/N.
-    three_roads(dir / "yn.geojson", {R"("id": "a", "highway": "primary", "oneway": "Y")",
-                                     R"("id": "b", "highway": "primary", "oneway": "N")",
-                                     R"("id": "c", "highway": "residential", "oneway": "y")"});
-    auto yn = build_network({dir / "yn.geojson", {}, 0.5}, dir / "yn.net.xml");
-    net::Network y = net::Network::load(dir / "yn.net.xml");
-    EXPECT_NE(y.find_edge("a#0"), nullptr);
-    EXPECT_EQ(y.find_edge("-a#0"), nullptr);
-    EXPECT_NE(y.find_edge("-b#0"), nullptr);
-    EXPECT_EQ(y.find_edge("-c#0"), nullptr);
-    EXPECT_EQ(join(yn.warnings, "\n").find("not understood"), std::string::npos) << join(yn.warnings, "\n");
+        write_file_atomic(dir / (c.name + ".geojson"), text + "]}\n");
+        auto result = build_network({dir / (c.name + ".geojson"), {}, 0.5}, dir / (c.name + ".net.xml"));
+        net::Network net = net::Network::load(dir / (c.name + ".net.xml"));
+        for (const auto& id : c.edges) EXPECT_NE(net.find_edge(id), nullptr) << c.name << " " << id;
+        for (const auto& id : c.no_edges) EXPECT_EQ(net.find_edge(id), nullptr) << c.name << " " << id;
+        std::string warnings = join(result.warnings, "\n");
+        if (c.warning.empty())
+            EXPECT_EQ(warnings.find("not understood"), std::string::npos) << c.name << ": " << warnings;
+        else
+            EXPECT_NE(warnings.find(c.warning), std::string::npos) << c.name << ": " << warnings;
+    }
 }
 
 TEST(MapBuild, ARoadGivenTwiceIsReadOnce) {
