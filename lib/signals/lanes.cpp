@@ -317,13 +317,20 @@ void relink_into(Relinking& r, const WidenedApproach& w) {
     }
 }
 
-// The edge file: each widened edge's lane count; new lanes take the permissions of the
-// edge's rightmost lane.
+// The lane whose permissions the new lanes take: they are added on the left, so the leftmost
+// lane that cars may use (a bus or bicycle lane at the kerb is no model for them).
+const net::Lane& model_lane(const net::Edge& edge) {
+    for (auto lane = edge.lanes.rbegin(); lane != edge.lanes.rend(); ++lane)
+        if (lane->allows_passenger()) return *lane;
+    return edge.lanes.back();
+}
+
+// The edge file: each widened edge's lane count; new lanes take the permissions of model_lane.
 std::string widened_edges_xml(const net::Network& net, const LanePlan& plan) {
     sumo::XmlWriter edges("edges");
     for (const auto& w : plan.approaches) {
         pugi::xml_node edge = edges.add("edge", {{"id", w.edge}, {"numLanes", std::to_string(w.lanes_after)}});
-        const net::Lane& model = net.find_edge(w.edge)->lanes.front();
+        const net::Lane& model = model_lane(*net.find_edge(w.edge));
         for (int i = w.lanes_before; i < w.lanes_after; ++i) {
             pugi::xml_node lane = sumo::append_element(edge, "lane", {{"index", std::to_string(i)}});
             if (!model.allow.empty()) sumo::append_attributes(lane, {{"allow", model.allow}});

@@ -117,6 +117,21 @@ TEST(Lanes, TheWidenedNetConnectsEachLaneAsTheLaneGroups) {
     EXPECT_EQ(net.find_edge("W2C")->lanes[3].allow, cross.net.find_edge("W2C")->lanes[0].allow);
 }
 
+TEST(Lanes, NewLanesTakeTheCarLanesPermissionsNotAKerbBusLanes) {
+    // W2C's kerb lane is a bus lane: the two lanes the timing adds (on the left) are for cars, as
+    // its other lane is, not bus lanes copied from the kerb.
+    Cross cross;
+    cross.net = net::Network::load(test::fixture_net("cross-buslane"));
+    ASSERT_FALSE(cross.net.find_edge("W2C")->lanes[0].allows_passenger());
+    fs::path dir = test::scratch_dir("signals_lanes_bus");
+    signals::apply_lane_plan(cross.net, cross.plan(), dir / "net.net.xml");
+    auto net = net::Network::load(dir / "net.net.xml");
+    const auto& lanes = net.find_edge("W2C")->lanes;
+    ASSERT_EQ(lanes.size(), 4u);
+    EXPECT_FALSE(lanes[0].allows_passenger());
+    for (size_t i = 1; i < lanes.size(); ++i) EXPECT_TRUE(lanes[i].allows_passenger()) << "lane " << i;
+}
+
 TEST(Lanes, AShortExitStubGetsTheThroughLanesItLeadsOn) {
     // Eastbound's two through lanes (W2C widened to 4) leave onto C2E, a 10 m stub of one lane
     // before two lanes go on (E12E): the stub gets two lanes, one for each through lane.
