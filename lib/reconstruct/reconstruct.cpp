@@ -509,6 +509,24 @@ void crop_corridor(Work& w) {
           std::to_string(crop.stubs.size()) + " entry/exit stubs)");
 }
 
+// The lane plan of either lanes stage with the pocket storage its short approaches need
+// (signals::plan_pocket_storage, on each site's cycle), applied to the net; the plan is kept in
+// the result. Returns what was done, for the stage line.
+std::string apply_lanes_with_storage(Work& w, signals::LanePlan& lanes, const signals::SiteVolumes& volumes,
+                                     const std::map<std::string, double>& cycles) {
+    auto storage =
+        signals::plan_pocket_storage(w.net, w.result.sites, movements::classify_site, lanes, volumes, cycles);
+    lanes.approaches.insert(lanes.approaches.end(), storage.begin(), storage.end());
+    if (!lanes.empty()) {
+        signals::apply_lane_plan(w.net, lanes, w.staged.net());
+        reload_network(w, true);
+    }
+    std::string done = std::to_string(lanes.approaches.size() - storage.size()) + " approaches widened, " +
+                       std::to_string(storage.size()) + " pockets lengthened";
+    w.result.widened = std::move(lanes.approaches);
+    return done;
+}
+
 // Stage: stop-bar lanes (lib/signals) from the timing's [Lanes]: approaches with fewer lanes
 // than the field are widened (edge ids are kept).
 void widen_to_timing_lanes(Work& w) {
@@ -524,17 +542,8 @@ void widen_to_timing_lanes(Work& w) {
     for (const auto& site : w.result.sites)
         if (const signals::Intersection* in = w.timing->find(signals::timing_id(site)))
             cycles[site.intersection] = in->plan.cycle;
-    auto storage = signals::plan_pocket_storage(w.net, w.result.sites, movements::classify_site, lanes,
-                                                site_volumes(w.period, w.result.sites), cycles);
-    lanes.approaches.insert(lanes.approaches.end(), storage.begin(), storage.end());
-    if (!lanes.empty()) {
-        signals::apply_lane_plan(w.net, lanes, w.staged.net());
-        reload_network(w, true);
-    }
-    stage("stop-bar lanes from " + w.config.signals.string() + ": " +
-          std::to_string(lanes.approaches.size() - storage.size()) + " approaches widened, " +
-          std::to_string(storage.size()) + " pockets lengthened");
-    w.result.widened = std::move(lanes.approaches);
+    std::string done = apply_lanes_with_storage(w, lanes, site_volumes(w.period, w.result.sites), cycles);
+    stage("stop-bar lanes from " + w.config.signals.string() + ": " + done);
 }
 
 // Stage, without a timing file: the turn lanes the counted flows warrant (signals/counted.hpp),
@@ -547,19 +556,11 @@ void add_counted_turn_lanes(Work& w, const signals::CountedTimingOptions& option
         signals::plan_stop_bar_lanes(w.net, result.sites, counted.lane_timing, movements::classify_site);
     std::map<std::string, double> cycles;
     for (const auto& site : counted.sites) cycles[site.intersection] = site.cycle;
-    auto storage = signals::plan_pocket_storage(w.net, result.sites, movements::classify_site, lanes, volumes, cycles);
-    lanes.approaches.insert(lanes.approaches.end(), storage.begin(), storage.end());
-    if (!lanes.empty()) {
-        signals::apply_lane_plan(w.net, lanes, w.staged.net());
-        reload_network(w, true);
-    }
+    std::string done = apply_lanes_with_storage(w, lanes, volumes, cycles);
     int added = 0;
     for (const auto& site : counted.sites)
         for (const auto& change : site.lanes) added += change.lanes_after - change.lanes_before;
-    stage("lanes for the counted flows: " + std::to_string(added) + " added, " +
-          std::to_string(lanes.approaches.size() - storage.size()) + " approaches widened, " +
-          std::to_string(storage.size()) + " pockets lengthened");
-    result.widened = std::move(lanes.approaches);
+    stage("lanes for the counted flows: " + std::to_string(added) + " added, " + done);
     result.counted_timing = std::move(counted.sites);
 }
 
