@@ -83,6 +83,12 @@ bool Edge::allows_passenger() const {
     return std::any_of(lanes.begin(), lanes.end(), [](const Lane& l) { return l.allows_passenger(); });
 }
 
+int Edge::kerb_lanes_without_cars() const {
+    int kerb = 0;
+    while (kerb < static_cast<int>(lanes.size()) && !lanes[static_cast<size_t>(kerb)].allows_passenger()) ++kerb;
+    return kerb == static_cast<int>(lanes.size()) ? 0 : kerb;
+}
+
 char turn_letter(Turn turn) {
     return static_cast<char>(turn);
 }

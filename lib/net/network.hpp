@@ -52,6 +52,9 @@ struct Edge {
     double speed() const { return lanes.empty() ? 0.0 : lanes.front().speed; }
     bool is_internal() const { return function == EdgeFunction::internal; }
     bool allows_passenger() const;
+    // The lanes at the kerb (from lane 0) that cars may not use, a bus or bicycle lane; 0 where
+    // lane 0 is a car lane or no lane is.
+    int kerb_lanes_without_cars() const;
 };
 
 // The speed of a road that states none: netconvert's default (--default.speed, 13.89 m/s =

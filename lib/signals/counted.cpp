@@ -30,10 +30,14 @@ double flow(const GroupVolumes& flows, const std::string& column) {
 }
 
 // The map's stop-bar layout of one approach edge: own left lanes (only L/U), through lanes
-// (with the shared code for turns on them), own right lanes (only R).
+// (with the shared code for turns on them), own right lanes (only R). A bus or bicycle lane at
+// the kerb carries none of the counted cars and is no lane of theirs.
 void map_layout(const net::Network& net, Approach& a) {
     std::map<int, std::set<char>> by_lane;
+    const net::Edge* edge = net.find_edge(a.edge);
+    int kerb = edge ? edge->kerb_lanes_without_cars() : 0;
     for (const net::Connection* c : net.connections_from(a.edge)) {
+        if (c->from_lane < kerb) continue;
         char t = movement_of(*c);
         by_lane[c->from_lane].insert(t == 'U' ? 'L' : t);
     }
@@ -86,8 +90,8 @@ std::vector<LaneChange> warrant_lanes(Approach& a, int edge_lanes, double opposi
     want('L', a.turn_on_edge_l, a.flow_l, a.left, left, left_rule);
     want('R', a.turn_on_edge_r, a.flow_r, a.right, right, rule("right turn", o.right_bay_flow));
     if (changes.empty()) return changes;
-    // The layout after the change must hold at least the map's lanes (lanes.hpp widens, never
-    // narrows); a stem whose lanes the layout cannot express keeps the map.
+    // The layout after the change must hold at least the map's car lanes (lanes.hpp widens,
+    // never narrows); a stem whose lanes the layout cannot express keeps the map.
     int l = a.left.lanes, r = a.right.lanes;
     for (const auto& c : changes) (c.turn == 'L' ? l : r) = c.lanes_after;
     if (l + a.through.lanes + r < edge_lanes) return {};
@@ -326,7 +330,8 @@ CountedSite counted_plan(const net::Network& net, const sites::SiteJunction& sit
         a.map_through = a.through.lanes;
         if (o.add_lanes) {
             double opposing = flow(flows, opposite_bound(bound) + "T") + flow(flows, opposite_bound(bound) + "R");
-            auto changes = warrant_lanes(a, static_cast<int>(edge->lanes.size()), opposing, o);
+            auto changes =
+                warrant_lanes(a, static_cast<int>(edge->lanes.size()) - edge->kerb_lanes_without_cars(), opposing, o);
             out.lanes.insert(out.lanes.end(), changes.begin(), changes.end());
         }
         in.lane_counts[bound + "L"] = a.left;

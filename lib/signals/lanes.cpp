@@ -34,14 +34,16 @@ std::vector<int> range(int from, int to) {
     return out;
 }
 
-// Synchro's lane groups laid out from the right: right-turn lanes, through lanes, left lanes.
-std::map<char, std::vector<int>> lay_out(int left, int through, int right, int shared) {
-    int n = left + through + right;
-    std::vector<int> R = range(0, right), T = range(right, right + through), L = range(right + through, n);
+// Synchro's lane groups laid out from the right, beginning after `kerb` lanes that cars may not
+// use: right-turn lanes, through lanes, left lanes.
+std::map<char, std::vector<int>> lay_out(int left, int through, int right, int shared, int kerb = 0) {
+    int n = kerb + left + through + right;
+    std::vector<int> R = range(kerb, kerb + right), T = range(kerb + right, kerb + right + through),
+                     L = range(kerb + right + through, n);
     std::map<char, std::vector<int>> lanes{{'R', R}, {'T', T}, {'L', L}, {'U', {n - 1}}};
     if (!T.empty() && ((shared & 2) || R.empty())) lanes['R'].push_back(T.front());
     if (!T.empty() && ((shared & 1) || L.empty())) lanes['L'].push_back(T.back());
-    if (lanes['R'].empty()) lanes['R'] = {0};
+    if (lanes['R'].empty()) lanes['R'] = {kerb};
     if (lanes['L'].empty()) lanes['L'] = {n - 1};
     if (T.empty()) {
         // No through lane group: a through movement shares the turn lanes next to the middle.
@@ -181,15 +183,17 @@ std::optional<WidenedApproach> widen_approach(const net::Network& net, const sit
     w.through = t ? t->lanes : 0;
     w.right = r && on_edge('R') ? r->lanes : 0;
     w.lanes_before = static_cast<int>(edge->lanes.size());
-    w.lanes_after = w.left + w.through + w.right;
+    w.kerb_lanes = edge->kerb_lanes_without_cars();
+    w.lanes_after = w.kerb_lanes + w.left + w.through + w.right;
     w.origin = t ? t->origin : l ? l->origin : r->origin;
     if (w.lanes_after < w.lanes_before) return std::nullopt;
-    w.lanes_of = lay_out(w.left, w.through, w.right, t ? t->shared : 0);
+    w.lanes_of = lay_out(w.left, w.through, w.right, t ? t->shared : 0, w.kerb_lanes);
     if (w.lanes_after == w.lanes_before) {
         // As many lanes as the map: laid out anew only where the timing gives a turn or
         // the through more lanes than the map's connections do.
         std::map<char, std::set<int>> mapped;
-        for (const auto* c : net.connections_from(edge_id)) mapped[movement_of(*c)].insert(c->from_lane);
+        for (const auto* c : net.connections_from(edge_id))
+            if (c->from_lane >= w.kerb_lanes) mapped[movement_of(*c)].insert(c->from_lane);
         bool short_of_lanes = false;
         for (char turn : {'L', 'T', 'R'}) {
             auto mine = w.lanes_of.find(turn);
@@ -215,7 +219,9 @@ std::vector<WidenedApproach> exit_stubs(const net::Network& net, const std::vect
             if (movement_of(*c) == 'T') exits.insert(c->to);
         for (const auto& exit_id : exits) {
             const net::Edge* exit = net.find_edge(exit_id);
-            if (!exit || approach_edges.count(exit_id) || static_cast<int>(exit->lanes.size()) >= w.through) continue;
+            if (!exit || approach_edges.count(exit_id)) continue;
+            int kerb = exit->kerb_lanes_without_cars();
+            if (static_cast<int>(exit->lanes.size()) - kerb >= w.through) continue;
             if (exit->length() >= kExitStubLength) continue;
             int next_lanes = 0;
             for (const auto* c : net.connections_from(exit_id))
@@ -230,8 +236,10 @@ std::vector<WidenedApproach> exit_stubs(const net::Network& net, const std::vect
             stub.edge = exit_id;
             stub.exit_stub = true;
             stub.lanes_before = static_cast<int>(exit->lanes.size());
-            stub.lanes_after = stub.through = w.through;
-            stub.lanes_of = lay_out(0, w.through, 0, 0);
+            stub.through = w.through;
+            stub.kerb_lanes = kerb;
+            stub.lanes_after = kerb + w.through;
+            stub.lanes_of = lay_out(0, w.through, 0, 0, kerb);
             stub.origin = w.origin;
             stubs.push_back(std::move(stub));
             approach_edges.insert(exit_id);
@@ -253,6 +261,14 @@ struct Relinking {
         return e ? static_cast<int>(e->lanes.size()) : 1;
     }
 
+    // The lanes at its kerb that cars may not use (a bus lane), which no car movement is linked to.
+    int kerb_lanes(const std::string& edge) const {
+        auto it = widened.find(edge);
+        if (it != widened.end()) return it->second->kerb_lanes;
+        const net::Edge* e = net.find_edge(edge);
+        return e ? e->kerb_lanes_without_cars() : 0;
+    }
+
     // Which lanes of an exit go straight on at its end: the layout of a widened exit, else the
     // map's connections (empty where none does).
     std::vector<bool> goes_on(const std::string& exit, int exit_lanes) const {
@@ -269,19 +285,22 @@ struct Relinking {
     }
 };
 
-// Out of the widened edge: each movement from its lanes.
+// Out of the widened edge: each movement from its lanes onto the exit's car lanes (a kerb bus
+// lane keeps its own links).
 void relink_out_of(Relinking& r, const WidenedApproach& w) {
     for (const auto* c : r.net.connections_from(w.edge)) {
+        if (c->from_lane < w.kerb_lanes) continue;
         r.removed.insert({c->from, c->to, c->from_lane, c->to_lane});
         char m = movement_of(*c);
         auto lanes = w.lanes_of.find(m);
         if (lanes == w.lanes_of.end() || lanes->second.empty()) continue;
         bool signalised = !c->tl.empty();
-        int exit_lanes = r.lanes_after(c->to);
+        int exit_kerb = r.kerb_lanes(c->to), exit_lanes = r.lanes_after(c->to);
+        std::vector<bool> goes_on = signalised ? r.goes_on(c->to, exit_lanes) : std::vector<bool>{};
+        if (!goes_on.empty()) goes_on.erase(goes_on.begin(), goes_on.begin() + exit_kerb);
         for (auto [from_lane, to_lane] :
-             lane_links(m, lanes->second, exit_lanes, r.widened.count(c->to) > 0, signalised,
-                        signalised ? r.goes_on(c->to, exit_lanes) : std::vector<bool>{}))
-            r.added.insert({c->from, c->to, from_lane, to_lane});
+             lane_links(m, lanes->second, exit_lanes - exit_kerb, r.widened.count(c->to) > 0, signalised, goes_on))
+            r.added.insert({c->from, c->to, from_lane, to_lane + exit_kerb});
     }
 }
 
@@ -293,7 +312,7 @@ void relink_into(Relinking& r, const WidenedApproach& w) {
     if (w.relaid || w.storage) return;
     std::map<std::pair<std::string, char>, std::set<int>> into;  // (from edge, movement) -> its lanes
     for (const auto& c : r.net.connections()) {
-        if (c.to != w.edge || r.widened.count(c.from)) continue;
+        if (c.to != w.edge || r.widened.count(c.from) || c.to_lane < w.kerb_lanes) continue;
         const net::Edge* from = r.net.find_edge(c.from);
         if (!from || from->is_internal()) continue;
         r.removed.insert({c.from, c.to, c.from_lane, c.to_lane});
@@ -312,8 +331,8 @@ void relink_into(Relinking& r, const WidenedApproach& w) {
                     lane_set.insert(lane);
         }
         for (auto [from_lane, to_lane] :
-             lane_links(key.second, {lane_set.begin(), lane_set.end()}, w.lanes_after, true, false, {}))
-            r.added.insert({key.first, w.edge, from_lane, to_lane});
+             lane_links(key.second, {lane_set.begin(), lane_set.end()}, w.lanes_after - w.kerb_lanes, true, false, {}))
+            r.added.insert({key.first, w.edge, from_lane, to_lane + w.kerb_lanes});
     }
 }
 
@@ -385,7 +404,10 @@ std::map<char, size_t> lanes_per_movement(const net::Network& net, const std::st
         return out;
     }
     std::map<char, std::set<int>> lanes;
-    for (const auto* c : net.connections_from(edge)) lanes[movement_of(*c)].insert(c->from_lane);
+    const net::Edge* e = net.find_edge(edge);
+    int kerb = e ? e->kerb_lanes_without_cars() : 0;
+    for (const auto* c : net.connections_from(edge))
+        if (c->from_lane >= kerb) lanes[movement_of(*c)].insert(c->from_lane);
     for (const auto& [turn, set] : lanes)
         if (turn != 'U') out[turn] = set.size();
     return out;
@@ -471,8 +493,11 @@ std::vector<WidenedApproach> plan_pocket_storage(const net::Network& net, const 
             w.edge = feeder->id;
             w.storage = true;
             w.lanes_before = static_cast<int>(feeder->lanes.size());
-            w.lanes_after = w.through = lanes;
-            w.lanes_of = {{'T', range(0, lanes)}, {'R', {0}}, {'L', {lanes - 1}}, {'U', {lanes - 1}}};
+            w.kerb_lanes = feeder->kerb_lanes_without_cars();
+            w.lanes_after = lanes;
+            w.through = lanes - w.kerb_lanes;
+            w.lanes_of = {
+                {'T', range(w.kerb_lanes, lanes)}, {'R', {w.kerb_lanes}}, {'L', {lanes - 1}}, {'U', {lanes - 1}}};
             if (layout) w.origin = layout->origin;
             out.push_back(std::move(w));
         }

@@ -55,6 +55,9 @@ struct WidenedApproach {
     int left = 0;  // the lane groups' own lanes (Synchro's Lanes)
     int through = 0;
     int right = 0;
+    // Lanes at the kerb that cars may not use (a bus lane): kept as the map has them, with
+    // their connections; the lane groups are laid out to their left.
+    int kerb_lanes = 0;
     // The lanes (0 = rightmost) each movement of the approach may use: 'L', 'T', 'R', 'U'.
     std::map<char, std::vector<int>> lanes_of;
     Origin origin;           // the Lanes row

@@ -159,6 +159,20 @@ TEST(CountedTiming, PhasesOfTheCross) {
     EXPECT_NEAR(in.plan.cycle, site.cycle, 1e-9);
 }
 
+TEST(CountedTiming, ABusLaneAtTheKerbIsNoLaneOfTheCountedCars) {
+    // W2C's kerb lane is a bus lane: eastbound's 600 veh/h of through cars have one lane, not
+    // the cross's two, and its flow ratio is theirs over one lane.
+    auto net = net::Network::load(test::fixture_net("cross-buslane"));
+    signals::CountedTimingOptions options;
+    options.add_lanes = false;
+    auto bus = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), kFlows, options);
+    auto cross = net::Network::load(test::fixture_net("cross"));
+    auto car = signals::counted_plan(cross, kSite, movements::classify_site(cross, kSite), kFlows, options);
+    EXPECT_EQ(car.plan.lane_counts.at("EBT").lanes, 2);
+    EXPECT_EQ(bus.plan.lane_counts.at("EBT").lanes, 1);
+    EXPECT_GT(bus.webster.flow_ratio, car.webster.flow_ratio);
+}
+
 TEST(CountedTiming, APermittedLeftFacesTheOpposingRateOfItsGreen) {
     // The opposing traffic reaches the stop line only in its green, half the cycle by default:
     // NBL 60 veh/h against SB's 200 veh/h, 400 veh/h in its green, is worth 1800 / s_p through

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <tuple>
 
 namespace fs = std::filesystem;
 using namespace crossroads;
@@ -117,19 +118,44 @@ TEST(Lanes, TheWidenedNetConnectsEachLaneAsTheLaneGroups) {
     EXPECT_EQ(net.find_edge("W2C")->lanes[3].allow, cross.net.find_edge("W2C")->lanes[0].allow);
 }
 
-TEST(Lanes, NewLanesTakeTheCarLanesPermissionsNotAKerbBusLanes) {
-    // W2C's kerb lane is a bus lane: the two lanes the timing adds (on the left) are for cars, as
-    // its other lane is, not bus lanes copied from the kerb.
+TEST(Lanes, ABusLaneAtTheKerbKeepsItsLinksAndTheCarLanesAreLaidOutBesideIt) {
+    // W2C's kerb lane is a bus lane and its other lane a car lane. The timing's eastbound lanes
+    // (one right, two through, one left) are car lanes, as Synchro counts them: they are laid out
+    // to the left of the bus lane (5 lanes), the lanes added take the car lane's permissions (not
+    // the kerb's), the bus lane keeps the map's links, and no car movement leaves from it: the
+    // right turn onto C2S runs from lane 1, the right-turn lane.
     Cross cross;
     cross.net = net::Network::load(test::fixture_net("cross-buslane"));
     ASSERT_FALSE(cross.net.find_edge("W2C")->lanes[0].allows_passenger());
+    EXPECT_EQ(cross.net.find_edge("W2C")->kerb_lanes_without_cars(), 1);
+    std::set<std::tuple<std::string, int, int>> bus_links_before;
+    for (const auto* c : cross.net.connections_from("W2C"))
+        if (c->from_lane == 0) bus_links_before.insert({c->to, c->from_lane, c->to_lane});
+    ASSERT_FALSE(bus_links_before.empty());
+    auto plan = cross.plan();
+    const auto* eb = find(plan, "EB");
+    ASSERT_NE(eb, nullptr);
+    EXPECT_EQ(eb->kerb_lanes, 1);
+    EXPECT_EQ(eb->lanes_after, 5);
+    EXPECT_EQ(eb->lanes_of.at('R'), (std::vector<int>{1}));
+    EXPECT_EQ(eb->lanes_of.at('T'), (std::vector<int>{2, 3}));
+    EXPECT_EQ(eb->lanes_of.at('L'), (std::vector<int>{4}));
+
     fs::path dir = test::scratch_dir("signals_lanes_bus");
-    signals::apply_lane_plan(cross.net, cross.plan(), dir / "net.net.xml");
+    signals::apply_lane_plan(cross.net, plan, dir / "net.net.xml");
     auto net = net::Network::load(dir / "net.net.xml");
     const auto& lanes = net.find_edge("W2C")->lanes;
-    ASSERT_EQ(lanes.size(), 4u);
+    ASSERT_EQ(lanes.size(), 5u);
     EXPECT_FALSE(lanes[0].allows_passenger());
     for (size_t i = 1; i < lanes.size(); ++i) EXPECT_TRUE(lanes[i].allows_passenger()) << "lane " << i;
+    std::set<std::tuple<std::string, int, int>> bus_links_after;
+    for (const auto* c : net.connections_from("W2C"))
+        if (c->from_lane == 0) bus_links_after.insert({c->to, c->from_lane, c->to_lane});
+    EXPECT_EQ(bus_links_after, bus_links_before);
+    std::set<int> right_lanes;
+    for (auto [from, to] : lane_pairs(net, "W2C", "C2S"))
+        if (from > 0) right_lanes.insert(from);
+    EXPECT_EQ(right_lanes, (std::set<int>{1}));
 }
 
 TEST(Lanes, AShortExitStubGetsTheThroughLanesItLeadsOn) {
