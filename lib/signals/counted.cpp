@@ -54,12 +54,15 @@ void map_layout(const net::Network& net, Approach& a) {
     }
 }
 
-// The bound facing `bound` (EB-WB, NB-SB, NE-SW, NW-SE); empty for any other.
-std::string opposite_bound(const std::string& bound) {
-    static const std::map<std::string, std::string> facing{{"EB", "WB"}, {"WB", "EB"}, {"NB", "SB"}, {"SB", "NB"},
-                                                           {"NE", "SW"}, {"SW", "NE"}, {"NW", "SE"}, {"SE", "NW"}};
-    auto it = facing.find(bound);
-    return it == facing.end() ? std::string() : it->second;
+// The flow ratios of the counted plan: its saturation flow, and permitted lefts weighed against
+// the opposing flow as the bay warrant weighs them.
+ResplitOptions resplit_options_of(const CountedTimingOptions& o) {
+    ResplitOptions r;
+    r.saturation_per_lane = o.saturation_per_lane;
+    r.opposing_green_share = o.opposing_green_share;
+    r.left_critical_headway = o.left_critical_headway;
+    r.left_follow_up_headway = o.left_follow_up_headway;
+    return r;
 }
 
 // The warrants: more own turn lanes where the counted turn needs them. `opposing_flow` is the
@@ -208,8 +211,7 @@ void add_lane(Intersection& in, Approach& a, char turn) {
 // Each change joins the warrants' in `changes` (one entry per approach and turn).
 void widen_for_cycle(Intersection& in, std::map<std::string, Approach>& approaches, const GroupVolumes& flows,
                      const CountedTimingOptions& o, std::vector<LaneChange>& changes) {
-    ResplitOptions resplit_options;
-    resplit_options.saturation_per_lane = o.saturation_per_lane;
+    ResplitOptions resplit_options = resplit_options_of(o);
     for (int added = 0; added < o.max_capacity_lanes; ++added) {
         CriticalPath path = critical_path(in, flows, resplit_options);
         WebsterCycle now = webster_cycle(path.flow_ratio, path.lost_time, o);
@@ -279,10 +281,8 @@ double ite_all_red(double width, double speed, const CountedTimingOptions& o) {
 }
 
 double left_turn_equivalent(double opposing_flow, const CountedTimingOptions& o) {
-    if (opposing_flow <= 0) return 1.0;
-    double permitted = opposing_flow * std::exp(-opposing_flow * o.left_critical_headway / 3600) /
-                       (1 - std::exp(-opposing_flow * o.left_follow_up_headway / 3600));
-    return std::max(1.0, o.saturation_per_lane / permitted);
+    return signals::left_turn_equivalent(opposing_flow, o.saturation_per_lane, o.left_critical_headway,
+                                         o.left_follow_up_headway);
 }
 
 WebsterCycle webster_cycle(double flow_ratio, double lost_time, const CountedTimingOptions& o) {
@@ -358,8 +358,7 @@ CountedSite counted_plan(const net::Network& net, const sites::SiteJunction& sit
     if (o.add_lanes) widen_for_cycle(in, approaches, flows, o, out.lanes);
 
     // The cycle (Webster) and the greens (resplit), then the actuated maxima.
-    ResplitOptions resplit_options;
-    resplit_options.saturation_per_lane = o.saturation_per_lane;
+    ResplitOptions resplit_options = resplit_options_of(o);
     CriticalPath path = critical_path(in, flows, resplit_options);
     out.webster = webster_cycle(path.flow_ratio, path.lost_time, o);
     in.plan.control_type = 1;

@@ -3,6 +3,7 @@
 #include "format/csv.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace crossroads::signals {
 
@@ -13,16 +14,32 @@ int lanes_of(const Intersection& in, const std::string& column) {
     return it == in.lane_counts.end() ? -1 : it->second.lanes;  // -1: the file does not say
 }
 
-// Counted flow of each lane group the timing has, with shared turns folded into their through.
-std::map<std::string, double> group_flows(const Intersection& in, const GroupVolumes& volumes) {
+// Whether the approach's left runs in permitted phases only.
+bool left_permitted_only(const Intersection& in, const std::string& approach) {
+    const LaneGroup* left = in.find_group(approach, 'L');
+    return left && left->protected_phases.empty() && !left->permitted_phases.empty();
+}
+
+// Counted flow of each lane group the timing has, in through vehicles (a permitted left weighs
+// as left_turn_equivalent of them where ResplitOptions asks), with shared turns folded into
+// their through.
+std::map<std::string, double> group_flows(const Intersection& in, const GroupVolumes& volumes,
+                                          const ResplitOptions& options) {
     std::map<std::string, double> flow;
     for (const char* approach : {"NB", "EB", "SB", "WB", "NE", "NW", "SE", "SW"}) {
         std::string a = approach;
-        auto volume = [&](char turn) {
-            auto it = volumes.find(a + turn);
+        auto volume_of = [&](const std::string& bound, char turn) {
+            auto it = volumes.find(bound + turn);
             return it == volumes.end() ? 0.0 : it->second;
         };
+        auto volume = [&](char turn) { return volume_of(a, turn); };
         double left = volume('L') + volume('U'), through = volume('T'), right = volume('R');
+        if (options.opposing_green_share > 0 && left_permitted_only(in, a)) {
+            std::string facing = opposite_bound(a);
+            double opposing = volume_of(facing, 'T') + volume_of(facing, 'R');
+            left *= left_turn_equivalent(opposing / options.opposing_green_share, options.saturation_per_lane,
+                                         options.left_critical_headway, options.left_follow_up_headway);
+        }
         bool has_through = lanes_of(in, a + "T") > 0;
         if (has_through && lanes_of(in, a + "L") == 0) through += left, left = 0;
         if (has_through && lanes_of(in, a + "R") == 0) through += right, right = 0;
@@ -36,7 +53,7 @@ std::map<std::string, double> group_flows(const Intersection& in, const GroupVol
 // A phase's flow ratio: the largest of the lane groups it serves, protected or permitted (a
 // permitted left still needs the phase's green, and more of it while it yields).
 std::map<int, double> phase_ratios(const Intersection& in, const GroupVolumes& volumes, const ResplitOptions& options) {
-    auto flows = group_flows(in, volumes);
+    auto flows = group_flows(in, volumes, options);
     std::map<int, double> ratio;
     for (const auto& g : in.lane_groups) {
         int lanes = std::max(1, lanes_of(in, g.name()));
@@ -121,6 +138,21 @@ std::vector<double> share_by_ratio(double total, const std::vector<double>& rati
 }
 
 }  // namespace
+
+double left_turn_equivalent(double opposing_flow, double saturation_per_lane, double critical_headway,
+                            double follow_up_headway) {
+    if (opposing_flow <= 0) return 1.0;
+    double permitted = opposing_flow * std::exp(-opposing_flow * critical_headway / 3600) /
+                       (1 - std::exp(-opposing_flow * follow_up_headway / 3600));
+    return std::max(1.0, saturation_per_lane / permitted);
+}
+
+std::string opposite_bound(const std::string& bound) {
+    static const std::map<std::string, std::string> facing{{"EB", "WB"}, {"WB", "EB"}, {"NB", "SB"}, {"SB", "NB"},
+                                                           {"NE", "SW"}, {"SW", "NE"}, {"NW", "SE"}, {"SE", "NW"}};
+    auto it = facing.find(bound);
+    return it == facing.end() ? std::string() : it->second;
+}
 
 CriticalPath critical_path(const Intersection& in, const GroupVolumes& volumes, const ResplitOptions& options) {
     auto ratio = phase_ratios(in, volumes, options);

@@ -30,7 +30,23 @@ using GroupVolumes = std::map<std::string, double>;
 
 struct ResplitOptions {
     double saturation_per_lane = 1800;  // veh/h of green per lane
+    // A left turn that runs permitted only waits for gaps in the opposing through and right
+    // turn, and weighs as left_turn_equivalent through vehicles in its lane group (HCM 6th ed.,
+    // ch. 31), the opposing flow taken at its rate in its green: hourly / opposing_green_share.
+    // 0 counts it as one vehicle (the timing file's plans, whose lane groups Synchro sized).
+    double opposing_green_share = 0;
+    double left_critical_headway = 4.5, left_follow_up_headway = 2.5;  // s
 };
+
+// Through vehicles one permitted left turn is worth in a lane of `saturation_per_lane`,
+// against `opposing_flow` veh/h: the lane's saturation flow over the left's permitted saturation
+// flow s_p = v_o exp(-v_o t_c / 3600) / (1 - exp(-v_o t_f / 3600)) (HCM 6th ed., ch. 31), at
+// least 1; 1 when nothing opposes it. 700 veh/h opposing at 1,800 veh/h: 2.37.
+double left_turn_equivalent(double opposing_flow, double saturation_per_lane, double critical_headway,
+                            double follow_up_headway);
+
+// The approach facing `bound` (EB-WB, NB-SB, NE-SW, NW-SE); empty for any other.
+std::string opposite_bound(const std::string& bound);
 
 // The critical path of the plan for `volumes` (HCM 6th ed. ch. 19, critical-lane method): per
 // barrier the ring whose phases' flow ratios add up to more; `flow_ratio` is the sum Y over the

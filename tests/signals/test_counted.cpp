@@ -134,11 +134,15 @@ TEST(CountedTiming, PhasesOfTheCross) {
     EXPECT_EQ(in.lane_counts.at("WBL").lanes, 1);
     EXPECT_EQ(in.lane_counts.at("NBL").lanes, 0);
 
-    // Flow ratios at 1,800 veh/h per lane: EBL 300 / 3600; EBT with EBR 700 / 3600; WBT with WBR
-    // 580 / 3600 (WBL 50 / 1800 in its bay is less); NB 300 / 3600; SB 230 / 3600. Critical:
-    // barrier 1 ring 2 (D5 + D6 = 0.08333 + 0.16111), barrier 2 ring 1 (D4 = 0.08333). L = the
-    // three phases' clearances.
-    double y = 300.0 / 3600 + 580.0 / 3600 + 300.0 / 3600;
+    // Flow ratios at 1,800 veh/h per lane, a permitted left weighed as left_turn_equivalent
+    // throughs against the opposing through and right: EBL 300 / 3600; EBT with EBR 700 / 3600;
+    // WBT with WBR 580 / 3600 (WBL 50 x 2.37 / 1800 in its bay is less); NB 200 + 40 + 60 x 1.50
+    // (against SB's 200 veh/h) over 3600; SB 150 + 50 + 30 x E(240) over 3600. Critical: barrier
+    // 1 ring 2 (D5 + D6 = 0.08333 + 0.16111), barrier 2 ring 1 (D4 = 0.0917). L = the three
+    // phases' clearances.
+    double nb = 240 + 60 * signals::left_turn_equivalent(200, hourly);
+    EXPECT_NEAR(nb, 330, 1);
+    double y = 300.0 / 3600 + 580.0 / 3600 + nb / 3600;
     EXPECT_NEAR(site.webster.flow_ratio, y, 1e-9);
     double clearance = in.phases.at(5).yellow + in.phases.at(5).all_red;
     EXPECT_NEAR(in.phases.at(5).yellow, 1 + 13.89 / 6.1, 1e-9);
@@ -352,22 +356,26 @@ TEST(CountedTiming, LanesAreAddedUntilWebstersCycleFits) {
     no_capacity.max_capacity_lanes = 0;
     auto before = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), heavy, no_capacity);
     auto after = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), heavy);
-    // 2.8 times the test's flows: with the warrants' bays the critical flow ratio is 0.87 and
-    // Webster's optimum 226 s. A third westbound through lane lowers Y most (0.81), then a third
-    // eastbound one (0.72): the optimum is 104 s and no more lanes are added.
-    EXPECT_GT(before.webster.optimum, 150);
+    // 2.8 times the test's flows: with the warrants' bays the critical flow ratio is 1.01 (the
+    // northbound left's 168 veh/h, permitted, weighs as 2.6 throughs each against 672 veh/h), no
+    // cycle serves it. A second northbound left lane lowers Y most (0.89), then a third
+    // westbound through lane (0.83), then a third eastbound one (0.74): the optimum is 111 s and
+    // no more lanes are added.
+    EXPECT_TRUE(before.webster.over_capacity);
     EXPECT_LE(after.webster.optimum, 150);
+    EXPECT_NEAR(after.webster.flow_ratio, 0.74, 0.005);
     std::map<std::string, std::pair<int, int>> through;
     for (const auto& c : after.lanes)
         if (c.turn == 'T') through[c.approach] = {c.lanes_before, c.lanes_after};
     EXPECT_EQ(through, (std::map<std::string, std::pair<int, int>>{{"EB", {2, 3}}, {"WB", {2, 3}}}));
+    EXPECT_EQ(after.plan.lane_counts.at("NBL").lanes, 2);
     for (const auto& c : before.lanes) EXPECT_NE(c.turn, 'T');
     EXPECT_EQ(after.plan.lane_counts.at("EBT").lanes, 3);
     EXPECT_EQ(after.plan.lane_counts.at("WBT").lanes, 3);
     auto wb = std::find_if(after.lanes.begin(), after.lanes.end(),
                            [](const signals::LaneChange& c) { return c.approach == "WB" && c.turn == 'T'; });
     ASSERT_NE(wb, after.lanes.end());
-    EXPECT_NE(wb->reason.find("Webster's optimum cycle 226 s > 150 s: critical flow ratio 0.87 -> 0.81"),
+    EXPECT_NE(wb->reason.find("Webster's optimum cycle 260 s > 150 s: critical flow ratio 0.89 -> 0.83"),
               std::string::npos)
         << wb->reason;
 }
