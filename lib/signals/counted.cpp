@@ -34,10 +34,7 @@ double flow(const GroupVolumes& flows, const std::string& column) {
 // the kerb carries none of the counted cars and is no lane of theirs.
 void map_layout(const net::Network& net, Approach& a) {
     std::map<int, std::set<char>> by_lane;
-    const net::Edge* edge = net.find_edge(a.edge);
-    int kerb = edge ? edge->kerb_lanes_without_cars() : 0;
-    for (const net::Connection* c : net.connections_from(a.edge)) {
-        if (c->from_lane < kerb) continue;
+    for (const net::Connection* c : car_connections_from(net, a.edge)) {
         char t = movement_of(*c);
         by_lane[c->from_lane].insert(t == 'U' ? 'L' : t);
     }

@@ -26,6 +26,15 @@ char movement_of(const net::Connection& c) {
     return turn ? net::turn_letter(*turn) : 'T';
 }
 
+std::vector<const net::Connection*> car_connections_from(const net::Network& net, const std::string& edge) {
+    const net::Edge* e = net.find_edge(edge);
+    int kerb = e ? e->kerb_lanes_without_cars() : 0;
+    std::vector<const net::Connection*> out;
+    for (const auto* c : net.connections_from(edge))
+        if (c->from_lane >= kerb) out.push_back(c);
+    return out;
+}
+
 namespace {
 
 std::vector<int> range(int from, int to) {
@@ -192,8 +201,7 @@ std::optional<WidenedApproach> widen_approach(const net::Network& net, const sit
         // As many lanes as the map: laid out anew only where the timing gives a turn or
         // the through more lanes than the map's connections do.
         std::map<char, std::set<int>> mapped;
-        for (const auto* c : net.connections_from(edge_id))
-            if (c->from_lane >= w.kerb_lanes) mapped[movement_of(*c)].insert(c->from_lane);
+        for (const auto* c : car_connections_from(net, edge_id)) mapped[movement_of(*c)].insert(c->from_lane);
         bool short_of_lanes = false;
         for (char turn : {'L', 'T', 'R'}) {
             auto mine = w.lanes_of.find(turn);
@@ -404,10 +412,7 @@ std::map<char, size_t> lanes_per_movement(const net::Network& net, const std::st
         return out;
     }
     std::map<char, std::set<int>> lanes;
-    const net::Edge* e = net.find_edge(edge);
-    int kerb = e ? e->kerb_lanes_without_cars() : 0;
-    for (const auto* c : net.connections_from(edge))
-        if (c->from_lane >= kerb) lanes[movement_of(*c)].insert(c->from_lane);
+    for (const auto* c : car_connections_from(net, edge)) lanes[movement_of(*c)].insert(c->from_lane);
     for (const auto& [turn, set] : lanes)
         if (turn != 'U') out[turn] = set.size();
     return out;

@@ -76,6 +76,9 @@ struct LanePlan {
 std::string approach_edge(const std::vector<const movements::MappedMovement*>& moves);
 // The turn (L T R U) a connection makes, by its dir ('T' for anything else).
 char movement_of(const net::Connection& c);
+// The connections that leave an edge's car lanes: not those of a bus or bicycle lane at its kerb
+// (net::Edge::kerb_lanes_without_cars), which carry none of the counted cars.
+std::vector<const net::Connection*> car_connections_from(const net::Network& net, const std::string& edge);
 
 // Which approaches of the timed sites get more lanes, and how they are laid out. Sites without
 // timing (timing_id) are left out (build_programs warns about them).
