@@ -326,7 +326,7 @@ CountedSite counted_plan(const net::Network& net, const sites::SiteJunction& sit
         map_layout(net, a);
         a.map_through = a.through.lanes;
         if (o.add_lanes) {
-            double opposing = flow(flows, opposite_bound(bound) + "T") + flow(flows, opposite_bound(bound) + "R");
+            double opposing = opposing_flow(flows, bound);
             auto changes =
                 warrant_lanes(a, static_cast<int>(edge->lanes.size()) - edge->kerb_lanes_without_cars(), opposing, o);
             out.lanes.insert(out.lanes.end(), changes.begin(), changes.end());

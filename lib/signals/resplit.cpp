@@ -14,6 +14,11 @@ int lanes_of(const Intersection& in, const std::string& column) {
     return it == in.lane_counts.end() ? -1 : it->second.lanes;  // -1: the file does not say
 }
 
+double volume_of(const GroupVolumes& volumes, const std::string& column) {
+    auto it = volumes.find(column);
+    return it == volumes.end() ? 0.0 : it->second;
+}
+
 // Whether the approach's left runs in permitted phases only.
 bool left_permitted_only(const Intersection& in, const std::string& approach) {
     const LaneGroup* left = in.find_group(approach, 'L');
@@ -28,18 +33,12 @@ std::map<std::string, double> group_flows(const Intersection& in, const GroupVol
     std::map<std::string, double> flow;
     for (const char* approach : {"NB", "EB", "SB", "WB", "NE", "NW", "SE", "SW"}) {
         std::string a = approach;
-        auto volume_of = [&](const std::string& bound, char turn) {
-            auto it = volumes.find(bound + turn);
-            return it == volumes.end() ? 0.0 : it->second;
-        };
-        auto volume = [&](char turn) { return volume_of(a, turn); };
+        auto volume = [&](char turn) { return volume_of(volumes, a + turn); };
         double left = volume('L') + volume('U'), through = volume('T'), right = volume('R');
-        if (options.opposing_green_share > 0 && left_permitted_only(in, a)) {
-            std::string facing = opposite_bound(a);
-            double opposing = volume_of(facing, 'T') + volume_of(facing, 'R');
-            left *= left_turn_equivalent(opposing / options.opposing_green_share, options.saturation_per_lane,
-                                         options.left_critical_headway, options.left_follow_up_headway);
-        }
+        if (options.opposing_green_share > 0 && left_permitted_only(in, a))
+            left *= left_turn_equivalent(opposing_flow(volumes, a) / options.opposing_green_share,
+                                         options.saturation_per_lane, options.left_critical_headway,
+                                         options.left_follow_up_headway);
         bool has_through = lanes_of(in, a + "T") > 0;
         if (has_through && lanes_of(in, a + "L") == 0) through += left, left = 0;
         if (has_through && lanes_of(in, a + "R") == 0) through += right, right = 0;
@@ -147,11 +146,12 @@ double left_turn_equivalent(double opposing_flow, double saturation_per_lane, do
     return std::max(1.0, saturation_per_lane / permitted);
 }
 
-std::string opposite_bound(const std::string& bound) {
+double opposing_flow(const GroupVolumes& volumes, const std::string& bound) {
     static const std::map<std::string, std::string> facing{{"EB", "WB"}, {"WB", "EB"}, {"NB", "SB"}, {"SB", "NB"},
                                                            {"NE", "SW"}, {"SW", "NE"}, {"NW", "SE"}, {"SE", "NW"}};
     auto it = facing.find(bound);
-    return it == facing.end() ? std::string() : it->second;
+    if (it == facing.end()) return 0.0;
+    return volume_of(volumes, it->second + "T") + volume_of(volumes, it->second + "R");
 }
 
 CriticalPath critical_path(const Intersection& in, const GroupVolumes& volumes, const ResplitOptions& options) {

@@ -45,8 +45,9 @@ struct ResplitOptions {
 double left_turn_equivalent(double opposing_flow, double saturation_per_lane, double critical_headway,
                             double follow_up_headway);
 
-// The approach facing `bound` (EB-WB, NB-SB, NE-SW, NW-SE); empty for any other.
-std::string opposite_bound(const std::string& bound);
+// The flow a left turn of `bound` yields to: the through and right turn of the approach facing
+// it (EB-WB, NB-SB, NE-SW, NW-SE), veh/h; 0 for a bound without one.
+double opposing_flow(const GroupVolumes& volumes, const std::string& bound);
 
 // The critical path of the plan for `volumes` (HCM 6th ed. ch. 19, critical-lane method): per
 // barrier the ring whose phases' flow ratios add up to more; `flow_ratio` is the sum Y over the
