@@ -156,6 +156,10 @@ demand::RouteFile correct_routes(const demand::RouteFile& routes, const std::vec
     return out;
 }
 
+bool routes_may_grow(const geh::RunStats& run) {
+    return run.backlog == 0;
+}
+
 namespace {
 bool better(const geh::Statistics& a, const geh::Statistics& b) {
     if (a.share_geh5 != b.share_geh5) return a.share_geh5 > b.share_geh5;
@@ -252,10 +256,8 @@ CalibrationResult calibrate(const CalibrateOptions& options, geh::Scenario& scen
         }
         result.rounds.push_back(fig);
         if (fig.verdict.passed || round == options.rounds) break;
-        // A backlog above 1% of the route file's vehicles means entries or queues are saturated.
-        bool allow_growth = static_cast<double>(fig.run.backlog) <= 0.01 * fig.route_vehicles;
         scenario.routes = correct_routes(scenario.routes, report.rows, counted, options.max_step, round + 1,
-                                         &report.inserted, allow_growth);
+                                         &report.inserted, routes_may_grow(fig.run));
         demand::round_departures(scenario.routes);  // what SUMO reads of the file written next
         demand::write_routes(paths.routes(), scenario.routes);
     }

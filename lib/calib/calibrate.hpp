@@ -46,12 +46,18 @@ struct CalibrationResult {
 // A route-interval some of whose vehicles were never inserted (`inserted` given and lacking
 // them) is not scaled up: its entry is saturated, and more vehicles would only lengthen the
 // backlog and block the queues further.
-// With allow_growth false no route-interval grows (used when the run left a backlog: measured
-// on the Chattanooga corridor, growing under-served routes then only lengthened the backlog and
-// the queues, round after round, while shrinking over-served ones relieves them).
+// With allow_growth false no route-interval grows (used when the run left any vehicle outside:
+// measured on the Chattanooga corridor, growing under-served routes then only lengthened the
+// backlog and the queues, round after round, while shrinking over-served ones relieves them).
 demand::RouteFile correct_routes(const demand::RouteFile& routes, const std::vector<geh::ComparisonRow>& rows,
                                  const std::vector<geh::CountedMovement>& movements, double max_step, int round,
                                  const std::unordered_set<std::string>* inserted = nullptr, bool allow_growth = true);
+
+// Whether the next correction may grow route-intervals after this run: not when it left any
+// vehicle outside, since an entry or a queue is then saturated. (Up to 2026-12-25 growth stopped
+// only above a backlog of 1% of the vehicles; below it, on the Chattanooga evenings without
+// timing, one round of growth took 44-96 vehicles left outside to 281-616.)
+bool routes_may_grow(const geh::RunStats& run);
 
 // Runs the loop on the scenario directory in place. Prints one line per round on stderr.
 CalibrationResult calibrate(const CalibrateOptions& options);

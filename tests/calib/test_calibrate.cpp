@@ -66,6 +66,14 @@ TEST(Calibrate, CorrectionScalesRouteIntervalsWithinTheStepLimit) {
     }
 }
 
+TEST(Calibrate, RoutesGrowOnlyAfterARunThatLeftNoVehicleOutside) {
+    geh::RunStats run;
+    run.inserted = 11010;
+    EXPECT_TRUE(calib::routes_may_grow(run));
+    run.backlog = 1;  // one vehicle of 11,011 never inserted
+    EXPECT_FALSE(calib::routes_may_grow(run));
+}
+
 TEST(Calibrate, LoopReachesTheCountsAndRecordsEveryRound) {
     auto dir = test::cross_scenario("calib_loop", true);
     calib::CalibrateOptions options;
