@@ -22,7 +22,19 @@ struct Approach {
     LaneCount left, through, right;                       // the lane groups' own lanes (Synchro's layout)
     int map_through = 0;                                  // the map's through lanes (before any change)
     double flow_l = 0, flow_t = 0, flow_r = 0;            // veh/h, U-turns with the left
+    // Car lanes of the exit each turn leaves onto (0: not known, no limit).
+    int exit_lanes_l = 0, exit_lanes_r = 0;
 };
+
+// The most own lanes a turn may get: two turn lanes need two lanes to turn into (AASHTO's Green
+// Book on double left turns; the FHWA Signalized Intersections guide, sec. 11.2), else the
+// turning streams merge inside the junction and SUMO lets them lock it (Chattanooga 0413 on the
+// cropped net: two warranted westbound left lanes onto a one-lane side street, 3-6 teleports per
+// run inside the junction in the evening).
+int turn_lane_limit(const Approach& a, char turn, const CountedTimingOptions& o) {
+    int exit_lanes = turn == 'L' ? a.exit_lanes_l : a.exit_lanes_r;
+    return exit_lanes > 0 ? std::min(o.max_turn_lanes, exit_lanes) : o.max_turn_lanes;
+}
 
 double flow(const GroupVolumes& flows, const std::string& column) {
     auto it = flows.find(column);
@@ -80,9 +92,12 @@ std::vector<LaneChange> warrant_lanes(Approach& a, int edge_lanes, double opposi
     double equivalent = left_turn_equivalent(opposing_flow / o.opposing_green_share, o);
     double weighed_left = a.flow_l * equivalent;
     int left = a.flow_l >= o.dual_left_flow ? 2 : weighed_left >= o.left_bay_flow ? 1 : 0;
-    int right = a.flow_r >= o.right_bay_flow ? 1 : 0;
+    int right = std::min(a.flow_r >= o.right_bay_flow ? 1 : 0, turn_lane_limit(a, 'R', o));
     std::string left_rule = left == 2 ? rule("left turn", o.dual_left_flow) : rule("left turn", o.left_bay_flow);
-    if (left == 1 && a.flow_l < o.left_bay_flow)
+    if (left > turn_lane_limit(a, 'L', o)) {
+        left = turn_lane_limit(a, 'L', o);
+        left_rule += "; " + std::to_string(left) + ", as many as its exit has lanes to turn into";
+    } else if (left == 1 && a.flow_l < o.left_bay_flow)
         left_rule = "left turn " + format::csv_number(a.flow_l, 0) + " veh/h x " + format::csv_number(equivalent, 2) +
                     " through vehicles each against " + format::csv_number(opposing_flow, 0) + " veh/h opposing (" +
                     format::csv_number(opposing_flow / o.opposing_green_share, 0) +
@@ -186,8 +201,8 @@ LaneCount& lanes_of(Approach& a, char turn) {
 // Whether one more lane may serve `turn` of `a`: a turn that leaves from the approach edge up to
 // dual turn lanes, the through one lane over the map's (a flare at the stop line).
 bool can_widen(const Approach& a, char turn, const CountedTimingOptions& o) {
-    if (turn == 'L') return a.turn_on_edge_l && a.flow_l > 0 && a.left.lanes < o.max_turn_lanes;
-    if (turn == 'R') return a.turn_on_edge_r && a.flow_r > 0 && a.right.lanes < o.max_turn_lanes;
+    if (turn == 'L') return a.turn_on_edge_l && a.flow_l > 0 && a.left.lanes < turn_lane_limit(a, 'L', o);
+    if (turn == 'R') return a.turn_on_edge_r && a.flow_r > 0 && a.right.lanes < turn_lane_limit(a, 'R', o);
     return a.flow_t > 0 && a.through.lanes > 0 && a.through.lanes < a.map_through + o.max_added_through_lanes;
 }
 
@@ -314,8 +329,16 @@ CountedSite counted_plan(const net::Network& net, const sites::SiteJunction& sit
             char t = m->movement;
             a.turns.insert(t);
             if (m->from_edge != a.edge) continue;
-            if (t == 'L') a.turn_on_edge_l = true;
-            if (t == 'R') a.turn_on_edge_r = true;
+            const net::Edge* exit = net.find_edge(m->to_edge);
+            int exit_lanes = exit ? static_cast<int>(exit->lanes.size()) - exit->kerb_lanes_without_cars() : 0;
+            if (t == 'L') {
+                a.turn_on_edge_l = true;
+                a.exit_lanes_l = std::max(a.exit_lanes_l, exit_lanes);
+            }
+            if (t == 'R') {
+                a.turn_on_edge_r = true;
+                a.exit_lanes_r = std::max(a.exit_lanes_r, exit_lanes);
+            }
         }
         const net::Edge* edge = net.find_edge(a.edge);
         if (!edge) continue;

@@ -163,6 +163,22 @@ TEST(CountedTiming, PhasesOfTheCross) {
     EXPECT_NEAR(in.plan.cycle, site.cycle, 1e-9);
 }
 
+TEST(CountedTiming, TwoLeftTurnLanesNeedTwoLanesToTurnInto) {
+    // As the cross, but the north leg leaves on one lane: EBL's 300 veh/h warrant two lanes, and
+    // get the one its exit can take (two would merge inside the junction).
+    auto net = net::Network::load(test::fixture_net("cross-narrow"));
+    signals::CountedTimingOptions options;
+    auto site = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), kFlows, options);
+    const signals::LaneChange* eb_left = nullptr;
+    for (const auto& change : site.lanes)
+        if (change.approach == "EB" && change.turn == 'L') eb_left = &change;
+    ASSERT_NE(eb_left, nullptr);
+    EXPECT_EQ(eb_left->lanes_before, 0);
+    EXPECT_EQ(eb_left->lanes_after, 1);
+    EXPECT_NE(eb_left->reason.find("as many as its exit has lanes to turn into"), std::string::npos) << eb_left->reason;
+    EXPECT_EQ(site.plan.lane_counts.at("EBL").lanes, 1);
+}
+
 TEST(CountedTiming, ABusLaneAtTheKerbIsNoLaneOfTheCountedCars) {
     // W2C's kerb lane is a bus lane: eastbound's 600 veh/h of through cars have one lane, not
     // the cross's two, and its flow ratio is theirs over one lane.
