@@ -382,11 +382,6 @@ CountedSite counted_plan(const net::Network& net, const sites::SiteJunction& sit
     CriticalPath path = critical_path(in, flows, resplit_options);
     out.webster = webster_cycle(path.flow_ratio, path.lost_time, o);
     in.plan.control_type = 1;
-    // The busier axis's through phases run on maximum recall: their maximum green every cycle,
-    // as an arterial's coordinated phases are held (docs/signals.md). Gapping out on a detector
-    // gap they ended while platoons from the signal upstream were still on the link between.
-    for (int p : {2, 6})
-        if (auto it = in.phases.find(p); it != in.phases.end()) it->second.recall = 2;
     in.plan.cycle = out.webster.cycle;
     std::vector<std::string> notes;
     in = resplit(in, flows, resplit_options, notes);

@@ -234,30 +234,6 @@ TEST(CountedTiming, ProgramsOfTheCrossAddUpAndFollowThePhases) {
     EXPECT_EQ(greens, (std::vector<std::string>{"2+5", "2+6", "4+8"}));
 }
 
-TEST(CountedTiming, TheBusierAxisThroughsRunOnMaximumRecall) {
-    auto net = net::Network::load(test::fixture_net("cross"));
-    signals::CountedTimingOptions options;
-    options.add_lanes = false;
-    auto counted = signals::timing_from_counts(net, {kSite}, {{"site-c", kFlows}}, movements::classify_site, options);
-    auto set = signals::build_programs(net, {kSite}, counted.timing, movements::classify_site);
-    ASSERT_EQ(set.programs.size(), 1u);
-    // 2+6 (both main-road throughs) keeps its green every cycle; the left-turn stage 2+5 and the
-    // cross street's 4+8 gap out from their minimum.
-    std::map<std::string, const signals::ProgramPhase*> greens;
-    for (const auto& phase : set.programs[0].phases)
-        if (phase.green()) greens[phase.name] = &phase;
-    ASSERT_EQ(greens.size(), 3u);
-    const auto& held = *greens.at("2+6");
-    EXPECT_DOUBLE_EQ(held.min_duration, held.duration);
-    EXPECT_DOUBLE_EQ(held.max_duration, held.duration);
-    for (const char* name : {"2+5", "4+8"}) {
-        const auto& actuated = *greens.at(name);
-        EXPECT_DOUBLE_EQ(actuated.min_duration, options.min_green) << name;
-        EXPECT_DOUBLE_EQ(actuated.max_duration, actuated.duration) << name;
-        EXPECT_GT(actuated.duration, actuated.min_duration) << name;
-    }
-}
-
 TEST(CountedTiming, OverlappingFansOfThroughLanesGreenNoTwoFoes) {
     // The eastbound lanes fan out as 0 -> 0 and 1, 1 -> 1 and 2 (cross-fan): both reach exit lane
     // 1, and the junction's logic makes lane 0's link there yield to lane 1's. With both 'G' the
