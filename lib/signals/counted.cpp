@@ -308,6 +308,30 @@ WebsterCycle webster_cycle(double flow_ratio, double lost_time, const CountedTim
     return w;
 }
 
+// The lanes cars may use on an edge (not a bus or bicycle lane at its kerb).
+int car_lanes(const net::Edge& edge) {
+    return static_cast<int>(edge.lanes.size()) - edge.kerb_lanes_without_cars();
+}
+
+// One approach's edge, movements, and the turns that leave from that edge with their exits' lanes.
+Approach approach_of(const net::Network& net, const std::string& bound,
+                     const std::vector<const movements::MappedMovement*>& moves) {
+    Approach a;
+    a.bound = bound;
+    a.edge = approach_edge(moves);
+    for (const auto* m : moves) {
+        char t = m->movement;
+        a.turns.insert(t);
+        if (m->from_edge != a.edge || (t != 'L' && t != 'R')) continue;
+        const net::Edge* exit = net.find_edge(m->to_edge);
+        int exit_lanes = exit ? car_lanes(*exit) : 0;
+        (t == 'L' ? a.turn_on_edge_l : a.turn_on_edge_r) = true;
+        int& most = t == 'L' ? a.exit_lanes_l : a.exit_lanes_r;
+        most = std::max(most, exit_lanes);
+    }
+    return a;
+}
+
 CountedSite counted_plan(const net::Network& net, const sites::SiteJunction& site,
                          const std::vector<movements::MappedMovement>& moves, const GroupVolumes& flows,
                          const CountedTimingOptions& o) {
@@ -322,24 +346,7 @@ CountedSite counted_plan(const net::Network& net, const sites::SiteJunction& sit
     for (const auto& m : moves) by_bound[m.approach].push_back(&m);
     std::map<std::string, Approach> approaches;
     for (const auto& [bound, list] : by_bound) {
-        Approach a;
-        a.bound = bound;
-        a.edge = approach_edge(list);
-        for (const auto* m : list) {
-            char t = m->movement;
-            a.turns.insert(t);
-            if (m->from_edge != a.edge) continue;
-            const net::Edge* exit = net.find_edge(m->to_edge);
-            int exit_lanes = exit ? static_cast<int>(exit->lanes.size()) - exit->kerb_lanes_without_cars() : 0;
-            if (t == 'L') {
-                a.turn_on_edge_l = true;
-                a.exit_lanes_l = std::max(a.exit_lanes_l, exit_lanes);
-            }
-            if (t == 'R') {
-                a.turn_on_edge_r = true;
-                a.exit_lanes_r = std::max(a.exit_lanes_r, exit_lanes);
-            }
-        }
+        Approach a = approach_of(net, bound, list);
         const net::Edge* edge = net.find_edge(a.edge);
         if (!edge) continue;
         a.speed = edge->speed();
@@ -350,8 +357,7 @@ CountedSite counted_plan(const net::Network& net, const sites::SiteJunction& sit
         a.map_through = a.through.lanes;
         if (o.add_lanes) {
             double opposing = opposing_flow(flows, bound);
-            auto changes =
-                warrant_lanes(a, static_cast<int>(edge->lanes.size()) - edge->kerb_lanes_without_cars(), opposing, o);
+            auto changes = warrant_lanes(a, car_lanes(*edge), opposing, o);
             out.lanes.insert(out.lanes.end(), changes.begin(), changes.end());
         }
         in.lane_counts[bound + "L"] = a.left;
