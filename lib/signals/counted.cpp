@@ -29,8 +29,7 @@ struct Approach {
 // The most own lanes a turn may get: two turn lanes need two lanes to turn into (AASHTO's Green
 // Book on double left turns; the FHWA Signalized Intersections guide, sec. 11.2), else the
 // turning streams merge inside the junction and SUMO lets them lock it (Chattanooga 0413 on the
-// cropped net: two warranted westbound left lanes onto a one-lane side street, 3-6 teleports per
-// run inside the junction in the evening).
+// cropped net: two warranted westbound left lanes onto a one-lane side street; docs/signals.md).
 int turn_lane_limit(const Approach& a, char turn, const CountedTimingOptions& o) {
     int exit_lanes = turn == 'L' ? a.exit_lanes_l : a.exit_lanes_r;
     return exit_lanes > 0 ? std::min(o.max_turn_lanes, exit_lanes) : o.max_turn_lanes;
