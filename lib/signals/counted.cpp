@@ -35,11 +35,6 @@ int turn_lane_limit(const Approach& a, char turn, const CountedTimingOptions& o)
     return exit_lanes > 0 ? std::min(o.max_turn_lanes, exit_lanes) : o.max_turn_lanes;
 }
 
-double flow(const GroupVolumes& flows, const std::string& column) {
-    auto it = flows.find(column);
-    return it == flows.end() ? 0.0 : it->second;
-}
-
 // The map's stop-bar layout of one approach edge: own left lanes (only L/U), through lanes
 // (with the shared code for turns on them), own right lanes (only R). A bus or bicycle lane at
 // the kerb carries none of the counted cars and is no lane of theirs.
@@ -349,9 +344,9 @@ CountedSite counted_plan(const net::Network& net, const sites::SiteJunction& sit
         const net::Edge* edge = net.find_edge(a.edge);
         if (!edge) continue;
         a.speed = edge->speed();
-        a.flow_l = flow(flows, bound + "L") + flow(flows, bound + "U");
-        a.flow_t = flow(flows, bound + "T");
-        a.flow_r = flow(flows, bound + "R");
+        a.flow_l = volume_of(flows, bound + "L") + volume_of(flows, bound + "U");
+        a.flow_t = volume_of(flows, bound + "T");
+        a.flow_r = volume_of(flows, bound + "R");
         map_layout(net, a);
         a.map_through = a.through.lanes;
         if (o.add_lanes) {

@@ -1,6 +1,7 @@
 #include "signals/lanes.hpp"
 
 #include "core/output.hpp"
+#include "signals/resplit.hpp"
 #include "sumo/tools.hpp"
 #include "sumo/xml.hpp"
 
@@ -421,10 +422,7 @@ std::map<char, size_t> lanes_per_movement(const net::Network& net, const std::st
 // The storage (m) one approach needs: twice a cycle's queue of its busiest lane (see lanes.hpp).
 double needed_storage(const std::string& approach, const std::map<char, size_t>& lanes,
                       const std::map<std::string, double>& flows, double cycle) {
-    auto flow = [&](char turn) {
-        auto it = flows.find(approach + turn);
-        return it == flows.end() ? 0.0 : it->second;
-    };
+    auto flow = [&](char turn) { return volume_of(flows, approach + turn); };
     double per_lane = 0;  // veh/h
     for (char turn : {'L', 'T', 'R'}) {
         auto it = lanes.find(turn);

@@ -14,11 +14,6 @@ int lanes_of(const Intersection& in, const std::string& column) {
     return it == in.lane_counts.end() ? -1 : it->second.lanes;  // -1: the file does not say
 }
 
-double volume_of(const GroupVolumes& volumes, const std::string& column) {
-    auto it = volumes.find(column);
-    return it == volumes.end() ? 0.0 : it->second;
-}
-
 // Whether the approach's left runs in permitted phases only.
 bool left_permitted_only(const Intersection& in, const std::string& approach) {
     const LaneGroup* left = in.find_group(approach, 'L');
@@ -137,6 +132,11 @@ std::vector<double> share_by_ratio(double total, const std::vector<double>& rati
 }
 
 }  // namespace
+
+double volume_of(const GroupVolumes& volumes, const std::string& column) {
+    auto it = volumes.find(column);
+    return it == volumes.end() ? 0.0 : it->second;
+}
 
 double left_turn_equivalent(double opposing_flow, double saturation_per_lane, double critical_headway,
                             double follow_up_headway) {

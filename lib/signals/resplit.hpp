@@ -45,6 +45,9 @@ struct ResplitOptions {
 double left_turn_equivalent(double opposing_flow, double saturation_per_lane, double critical_headway,
                             double follow_up_headway);
 
+// The counted flow of one column (bound + turn, e.g. "EBL"), veh/h; 0 where it has none.
+double volume_of(const GroupVolumes& volumes, const std::string& column);
+
 // The flow a left turn of `bound` yields to: the through and right turn of the approach facing
 // it (EB-WB, NB-SB, NE-SW, NW-SE), veh/h; 0 for a bound without one.
 double opposing_flow(const GroupVolumes& volumes, const std::string& bound);

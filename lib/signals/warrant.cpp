@@ -17,8 +17,7 @@ constexpr Headways kMinorThrough{6.5, 4.0};
 constexpr Headways kMinorLeft{7.1, 3.5};
 
 double flow(const GroupVolumes& flows, const std::string& bound, char turn) {
-    auto it = flows.find(bound + turn);
-    return it == flows.end() ? 0.0 : it->second;
+    return volume_of(flows, bound + turn);
 }
 
 // A bound's left and U-turns: both cross the opposing stream.
