@@ -55,6 +55,8 @@ struct Edge {
     // The lanes at the kerb (from lane 0) that cars may not use, a bus or bicycle lane; 0 where
     // lane 0 is a car lane or no lane is.
     int kerb_lanes_without_cars() const;
+    // The lanes cars may use: all but those kerb lanes.
+    int car_lanes() const { return static_cast<int>(lanes.size()) - kerb_lanes_without_cars(); }
 };
 
 // The speed of a road that states none: netconvert's default (--default.speed, 13.89 m/s =

@@ -302,11 +302,6 @@ WebsterCycle webster_cycle(double flow_ratio, double lost_time, const CountedTim
     return w;
 }
 
-// The lanes cars may use on an edge (not a bus or bicycle lane at its kerb).
-int car_lanes(const net::Edge& edge) {
-    return static_cast<int>(edge.lanes.size()) - edge.kerb_lanes_without_cars();
-}
-
 // One approach's edge, movements, and the turns that leave from that edge with their exits' lanes.
 Approach approach_of(const net::Network& net, const std::string& bound,
                      const std::vector<const movements::MappedMovement*>& moves) {
@@ -318,7 +313,7 @@ Approach approach_of(const net::Network& net, const std::string& bound,
         a.turns.insert(t);
         if (m->from_edge != a.edge || (t != 'L' && t != 'R')) continue;
         const net::Edge* exit = net.find_edge(m->to_edge);
-        int exit_lanes = exit ? car_lanes(*exit) : 0;
+        int exit_lanes = exit ? exit->car_lanes() : 0;
         (t == 'L' ? a.turn_on_edge_l : a.turn_on_edge_r) = true;
         int& most = t == 'L' ? a.exit_lanes_l : a.exit_lanes_r;
         most = std::max(most, exit_lanes);
@@ -351,7 +346,7 @@ CountedSite counted_plan(const net::Network& net, const sites::SiteJunction& sit
         a.map_through = a.through.lanes;
         if (o.add_lanes) {
             double opposing = opposing_flow(flows, bound);
-            auto changes = warrant_lanes(a, car_lanes(*edge), opposing, o);
+            auto changes = warrant_lanes(a, edge->car_lanes(), opposing, o);
             out.lanes.insert(out.lanes.end(), changes.begin(), changes.end());
         }
         in.lane_counts[bound + "L"] = a.left;

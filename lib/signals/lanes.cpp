@@ -229,8 +229,8 @@ std::vector<WidenedApproach> exit_stubs(const net::Network& net, const std::vect
         for (const auto& exit_id : exits) {
             const net::Edge* exit = net.find_edge(exit_id);
             if (!exit || approach_edges.count(exit_id)) continue;
-            int kerb = exit->kerb_lanes_without_cars();
-            if (static_cast<int>(exit->lanes.size()) - kerb >= w.through) continue;
+            const int kerb = exit->kerb_lanes_without_cars();
+            if (exit->car_lanes() >= w.through) continue;
             if (exit->length() >= kExitStubLength) continue;
             int next_lanes = 0;
             for (const auto* c : net.connections_from(exit_id))
