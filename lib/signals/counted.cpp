@@ -4,6 +4,7 @@
 #include "signals/lanes.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -149,14 +150,34 @@ PhaseTiming phase(int number, int barrier, int position, double speed, double wi
     return t;
 }
 
+// How one barrier serves its two approaches (choose_phasing picks it).
+struct BarrierPhasing {
+    // Each approach alone, one after the other in one ring, its left protected (split
+    // phasing): a left that would wait for gaps in the opposing traffic does not.
+    bool split = false;
+    // Dual ring, and a left the guidance leaves permitted runs protected too where the
+    // opposing left is protected anyway (dual leading lefts).
+    bool pair_lefts = false;
+};
+
+// Whether `a`'s left, which the guidance leaves permitted, is one for pair_lefts: opposed, at
+// least a bay's flow (left_bay_flow), and facing an approach whose left the guidance protects.
+bool pairs_with_opposing_left(const Approach* a, const Approach* opposing, const CountedTimingOptions& o) {
+    if (!a || !opposing || a->flow_l < o.left_bay_flow) return false;
+    bool opposed = opposing->flow_t + opposing->flow_r > 0;
+    bool opposing_opposed = a->flow_t + a->flow_r > 0;
+    return opposed && opposing_opposed && !protect_left(*a, opposing, o) && protect_left(*opposing, a, o);
+}
+
 // The lane groups and phases of one barrier: approaches p (through phase base+2, its left
-// base+5) and q (through base+6, its left base+1), either of which may be missing.
+// base+5) and q (through base+6, its left base+1), either of which may be missing. Split:
+// p in base+2, then q in base+1, both in ring 1 (as Synchro writes split phases).
 void barrier_phases(Intersection& in, int barrier, const Approach* p, const Approach* q, double width,
-                    const CountedTimingOptions& o, std::vector<std::string>& notes) {
+                    const BarrierPhasing& how, const CountedTimingOptions& o, std::vector<std::string>& notes) {
     int base = barrier == 1 ? 0 : 2;
-    auto add = [&](const Approach* a, const Approach* opposing, int through_phase, int left_phase) {
+    auto add = [&](const Approach* a, const Approach* opposing, int through_phase, int left_phase, int position) {
         if (!a) return;
-        in.phases[through_phase] = phase(through_phase, barrier, 2, a->speed, width, o);
+        in.phases[through_phase] = phase(through_phase, barrier, position, a->speed, width, o);
         for (char turn : {'T', 'R'})
             if (a->turns.count(turn)) {
                 LaneGroup g;
@@ -171,21 +192,76 @@ void barrier_phases(Intersection& in, int barrier, const Approach* p, const Appr
         LaneGroup left;
         left.approach = a->bound;
         left.turn = 'L';
-        bool opposed = opposing && opposing->flow_t + opposing->flow_r > 0;
+        bool opposed = !how.split && opposing && opposing->flow_t + opposing->flow_r > 0;
+        bool paired = how.pair_lefts && pairs_with_opposing_left(a, opposing, o);
         if (!opposed) {
             left.protected_phases = {through_phase};
-        } else if (protect_left(*a, opposing, o)) {
+        } else if (protect_left(*a, opposing, o) || paired) {
             in.phases[left_phase] = phase(left_phase, barrier, 1, a->speed, width, o);
             left.protected_phases = {left_phase};
             left.permitted_phases = {through_phase};
-            notes.push_back(a->bound + "L protected (" + format::csv_number(a->flow_l, 0) + " veh/h)");
+            notes.push_back(a->bound + "L protected (" + format::csv_number(a->flow_l, 0) + " veh/h" +
+                            (paired ? ", beside " + opposing->bound + "L: dual lefts" : "") + ")");
         } else {
             left.permitted_phases = {through_phase};
         }
         in.lane_groups.push_back(left);
     };
-    add(p, q, base + 2, base + 5);
-    add(q, p, base + 6, base + 1);
+    if (how.split) {
+        add(p, q, base + 2, 0, 1);
+        add(q, p, base + 1, 0, 2);
+        return;
+    }
+    add(p, q, base + 2, base + 5, 2);
+    add(q, p, base + 6, base + 1, 2);
+}
+
+// The phasing of both barriers whose Webster optimum cycle is the shortest (HCM 6th ed. ch. 19:
+// the critical-lane method compares phasing plans by their critical flow ratios and lost time),
+// `with_lanes` being the plan with its lane counts and no phases yet. Per barrier, against the
+// other's choice: the left-turn guidance's dual ring; dual leading lefts where one left is
+// protected and the facing one is not (pair_lefts: no longer a cycle, and the left no longer
+// waits for gaps); split phasing, only where it is shorter. `notes` gets the choice's notes.
+Intersection choose_phasing(const Intersection& with_lanes, const std::array<const Approach*, 4>& legs, double width,
+                            const GroupVolumes& flows, const CountedTimingOptions& o, std::vector<std::string>& notes) {
+    // legs: barrier 1's p and q, then barrier 2's.
+    std::array<BarrierPhasing, 2> how{};
+    auto build = [&](const std::array<BarrierPhasing, 2>& h, std::vector<std::string>& out_notes) {
+        Intersection in = with_lanes;
+        barrier_phases(in, 1, legs[0], legs[1], width, h[0], o, out_notes);
+        barrier_phases(in, 2, legs[2], legs[3], width, h[1], o, out_notes);
+        return in;
+    };
+    auto optimum = [&](const std::array<BarrierPhasing, 2>& h) {
+        std::vector<std::string> ignored;
+        CriticalPath path = critical_path(build(h, ignored), flows, resplit_options_of(o));
+        return webster_cycle(path.flow_ratio, path.lost_time, o).optimum;
+    };
+    for (int b = 0; b < 2; ++b) {
+        const Approach *p = legs[2 * b], *q = legs[2 * b + 1];
+        std::vector<BarrierPhasing> candidates;
+        if (pairs_with_opposing_left(p, q, o) || pairs_with_opposing_left(q, p, o)) candidates.push_back({false, true});
+        candidates.push_back({});
+        if (p && q) candidates.push_back({true, false});
+        auto trial = how;
+        double best = std::numeric_limits<double>::infinity();
+        bool first = true;
+        for (const auto& c : candidates) {
+            trial[b] = c;
+            double cycle = optimum(trial);
+            if (first || cycle < best - 1e-9) how[b] = c, best = cycle;
+            first = false;
+        }
+        if (how[b].split) {
+            BarrierPhasing dual;
+            auto guidance = how;
+            guidance[b] = dual;
+            notes.push_back(p->bound + " and " + q->bound + " split phasing (Webster's optimum cycle " +
+                            format::csv_number(best, 0) + " s, with the two approaches side by side " +
+                            format::csv_number(optimum(guidance), 0) + " s)");
+        }
+    }
+    return build(how, notes);
 }
 
 LaneCount& lanes_of(Approach& a, char turn) {
@@ -368,8 +444,10 @@ CountedSite counted_plan(const net::Network& net, const sites::SiteJunction& sit
     bool east_west_first = total("EB", "WB") >= total("NB", "SB");
     const net::Junction* junction = net.find_junction(site.junction);
     double width = junction ? crossing_width(net, *junction) : 20.0;
-    barrier_phases(in, east_west_first ? 1 : 2, find("EB"), find("WB"), width, o, out.notes);
-    barrier_phases(in, east_west_first ? 2 : 1, find("NB"), find("SB"), width, o, out.notes);
+    std::array<const Approach*, 4> legs =
+        east_west_first ? std::array<const Approach*, 4>{find("EB"), find("WB"), find("NB"), find("SB")}
+                        : std::array<const Approach*, 4>{find("NB"), find("SB"), find("EB"), find("WB")};
+    in = choose_phasing(in, legs, width, flows, o, out.notes);
     if (o.add_lanes) widen_for_cycle(in, approaches, flows, o, out.lanes);
 
     // The cycle (Webster) and the greens (resplit), then the actuated maxima.

@@ -12,7 +12,9 @@
 //   phase (5, 1, 7, 3: the opposing through's ring) where the left-turn phasing guidance asks
 //   for it (left >= kProtectedLeftFlow veh/h, or left x opposing flow above the cross-product
 //   threshold for the opposing lanes). A left without opposing traffic runs protected with its
-//   through. Right turns may go on red.
+//   through. Right turns may go on red. Each barrier then takes, of the guidance's plan, dual
+//   leading lefts (a permitted left beside the facing protected one) and split phasing, the one
+//   with the shortest Webster optimum cycle (dual lefts win a tie, split only where shorter).
 // - Cycle: Webster's optimum C0 = (1.5 L + 5) / (1 - Y) (Webster 1958, Road Research Technical
 //   Paper 39), Y the sum of the critical flow ratios (per barrier the ring with the larger sum,
 //   resplit.hpp critical_path), L the lost time (yellow + all-red of the critical phases: HCM

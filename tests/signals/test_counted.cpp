@@ -163,6 +163,73 @@ TEST(CountedTiming, PhasesOfTheCross) {
     EXPECT_NEAR(in.plan.cycle, site.cycle, 1e-9);
 }
 
+TEST(CountedTiming, APermittedLeftThatWouldSetItsGreenRunsBesideTheOpposingProtectedLeft) {
+    // EBL 300 veh/h is protected (>= 240); WBL 120 x EB's 700 = 84,000 is under the cross
+    // product for two opposing lanes, so the guidance leaves it permitted. Waiting for gaps in
+    // 1,400 veh/h (EB's rate in its green) it weighs as left_turn_equivalent(1400) = 4.6 throughs,
+    // 120 x 4.6 / 1800 = 0.31 in its bay: more than WB's through and right (580 / 3600) and the
+    // critical ratio of the barrier (ring 2: D5 0.083 + D6 0.31). Protected in D1 beside D5 (dual
+    // leading lefts) it needs 120 / 1800 = 0.067: ring 1 (D1 0.067 + D2 700 / 3600) is critical
+    // at 0.261, and Webster's optimum cycle is shorter.
+    auto net = net::Network::load(test::fixture_net("cross"));
+    const signals::GroupVolumes flows{{"EBL", 300}, {"EBT", 600}, {"EBR", 100}, {"WBL", 120},
+                                      {"WBT", 500}, {"WBR", 80},  {"NBT", 200}, {"SBT", 150}};
+    auto site = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), flows);
+    const auto& in = site.plan;
+    ASSERT_TRUE(group(in, "WB", 'L'));
+    EXPECT_EQ(group(in, "WB", 'L')->protected_phases, std::vector<int>{1});
+    EXPECT_EQ(group(in, "WB", 'L')->permitted_phases, std::vector<int>{6});
+    EXPECT_EQ(group(in, "EB", 'L')->protected_phases, std::vector<int>{5});
+    EXPECT_EQ(in.lane_counts.at("WBL").lanes, 1);
+    EXPECT_GT(120 * signals::left_turn_equivalent(1400) / 1800, 580.0 / 3600);
+    double barrier1 = 120.0 / 1800 + 700.0 / 3600, barrier2 = 200.0 / 3600;
+    EXPECT_NEAR(site.webster.flow_ratio, barrier1 + barrier2, 1e-9);
+    EXPECT_NE(std::find(site.notes.begin(), site.notes.end(), "WBL protected (120 veh/h, beside EBL: dual lefts)"),
+              site.notes.end());
+}
+
+TEST(CountedTiming, SplitPhasingWhereItShortensTheCycle) {
+    // North-south: NBL 400 veh/h (two lanes, protected), NB through and right 500 on two lanes;
+    // SBL 90 in its bay waits for gaps in NB's 500 veh/h (1,000 in its green) and weighs as
+    // left_turn_equivalent(1000) = 3.1 throughs: side by side, ring 2 runs D7 (NBL 0.111) and D8
+    // (SBL 0.157) against ring 1's D4 (0.139), 0.268 in all. One after the other, each with its
+    // left protected, NB (0.139) then SB (SBL 90 / 1800 = 0.05): 0.189, with the same two
+    // clearances, so the barrier runs split (both phases in ring 1, NB first).
+    auto net = net::Network::load(test::fixture_net("cross"));
+    const signals::GroupVolumes flows{{"EBT", 800}, {"WBT", 800}, {"NBL", 400}, {"NBT", 400},
+                                      {"NBR", 100}, {"SBL", 90},  {"SBT", 80}};
+    auto site = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), flows);
+    const auto& in = site.plan;
+    std::vector<int> phases;
+    for (const auto& [n, t] : in.phases) phases.push_back(n);
+    EXPECT_EQ(phases, (std::vector<int>{2, 3, 4, 6}));
+    EXPECT_EQ(in.phases.at(4).ring, 1);
+    EXPECT_EQ(in.phases.at(4).position, 1);
+    EXPECT_EQ(in.phases.at(3).ring, 1);
+    EXPECT_EQ(in.phases.at(3).position, 2);
+    EXPECT_EQ(group(in, "NB", 'L')->protected_phases, std::vector<int>{4});
+    EXPECT_TRUE(group(in, "NB", 'L')->permitted_phases.empty());
+    EXPECT_EQ(group(in, "SB", 'L')->protected_phases, std::vector<int>{3});
+    EXPECT_EQ(group(in, "SB", 'T')->protected_phases, std::vector<int>{3});
+    EXPECT_EQ(in.lane_counts.at("NBL").lanes, 2);
+    EXPECT_EQ(in.lane_counts.at("SBL").lanes, 1);
+    double side_by_side = 400.0 / 3600 + 90 * signals::left_turn_equivalent(1000) / 1800;
+    EXPECT_NEAR(side_by_side, 0.268, 0.001);
+    EXPECT_NEAR(site.webster.flow_ratio, 800.0 / 3600 + 500.0 / 3600 + 90.0 / 1800, 1e-9);
+    bool noted = false;
+    for (const auto& note : site.notes) noted = noted || note.rfind("NB and SB split phasing", 0) == 0;
+    EXPECT_TRUE(noted);
+
+    // The program runs the two as stages of their own: 2+6, then 4, then 3.
+    auto counted = signals::timing_from_counts(net, {kSite}, {{"site-c", flows}}, movements::classify_site);
+    auto set = signals::build_programs(net, {kSite}, counted.timing, movements::classify_site);
+    ASSERT_EQ(set.programs.size(), 1u);
+    std::vector<std::string> greens;
+    for (const auto& phase : set.programs[0].phases)
+        if (phase.green()) greens.push_back(phase.name);
+    EXPECT_EQ(greens, (std::vector<std::string>{"2+6", "4", "3"}));
+}
+
 TEST(CountedTiming, TwoLeftTurnLanesNeedTwoLanesToTurnInto) {
     // As the cross, but the north leg leaves on one lane: EBL's 300 veh/h warrant two lanes, and
     // get the one its exit can take (two would merge inside the junction).
