@@ -136,32 +136,30 @@ bool protect_left(const Approach& a, const Approach* opposing, const CountedTimi
     return a.flow_l >= o.protected_left_flow || a.flow_l * against > threshold;
 }
 
-PhaseTiming phase(int number, int barrier, int position, double speed, double width, const CountedTimingOptions& o) {
+// One phase of the plan: `left` a protected left-turn phase (its own minimum green).
+PhaseTiming phase(int number, int barrier, int position, bool left, double speed, double width,
+                  const CountedTimingOptions& o) {
     PhaseTiming t;
     t.number = number;
     t.barrier = barrier;
     t.ring = number <= 4 ? 1 : 2;
     t.position = position;
-    t.min_green = o.min_green;
-    t.max_green = o.min_green;  // > 0: the phase runs; resplit gives the green
+    t.min_green = left ? o.min_green_left : o.min_green;
+    t.max_green = t.min_green;  // > 0: the phase runs; resplit gives the green
     t.vehicle_extension = o.vehicle_extension;
     t.yellow = ite_yellow(speed, o);
     t.all_red = ite_all_red(width, speed, o);
     return t;
 }
 
-// How one barrier serves its two approaches (choose_phasing picks it).
-struct BarrierPhasing {
-    // Each approach alone, one after the other in one ring, its left protected (split
-    // phasing): a left that would wait for gaps in the opposing traffic does not.
-    bool split = false;
-    // Dual ring, and a left the guidance leaves permitted runs protected too where the
-    // opposing left is protected anyway (dual leading lefts).
-    bool pair_lefts = false;
-};
+// Which lefts of a barrier run protected (and permitted in their through phase; choose_phasing
+// picks it): those the guidance protects; and also one the guidance leaves permitted where the
+// opposing left is protected anyway (pair: dual leading lefts); or every opposed left.
+enum class LeftPhasing { guidance, pair, all };
 
-// Whether `a`'s left, which the guidance leaves permitted, is one for pair_lefts: opposed, at
-// least a bay's flow (left_bay_flow), and facing an approach whose left the guidance protects.
+// Whether `a`'s left, which the guidance leaves permitted, is one for LeftPhasing::pair:
+// opposed, at least a bay's flow (left_bay_flow), facing an approach whose left the guidance
+// protects.
 bool pairs_with_opposing_left(const Approach* a, const Approach* opposing, const CountedTimingOptions& o) {
     if (!a || !opposing || a->flow_l < o.left_bay_flow) return false;
     bool opposed = opposing->flow_t + opposing->flow_r > 0;
@@ -170,14 +168,13 @@ bool pairs_with_opposing_left(const Approach* a, const Approach* opposing, const
 }
 
 // The lane groups and phases of one barrier: approaches p (through phase base+2, its left
-// base+5) and q (through base+6, its left base+1), either of which may be missing. Split:
-// p in base+2, then q in base+1, both in ring 1 (as Synchro writes split phases).
+// base+5) and q (through base+6, its left base+1), either of which may be missing.
 void barrier_phases(Intersection& in, int barrier, const Approach* p, const Approach* q, double width,
-                    const BarrierPhasing& how, const CountedTimingOptions& o, std::vector<std::string>& notes) {
+                    LeftPhasing lefts, const CountedTimingOptions& o, std::vector<std::string>& notes) {
     int base = barrier == 1 ? 0 : 2;
-    auto add = [&](const Approach* a, const Approach* opposing, int through_phase, int left_phase, int position) {
+    auto add = [&](const Approach* a, const Approach* opposing, int through_phase, int left_phase) {
         if (!a) return;
-        in.phases[through_phase] = phase(through_phase, barrier, position, a->speed, width, o);
+        in.phases[through_phase] = phase(through_phase, barrier, 2, false, a->speed, width, o);
         for (char turn : {'T', 'R'})
             if (a->turns.count(turn)) {
                 LaneGroup g;
@@ -192,76 +189,73 @@ void barrier_phases(Intersection& in, int barrier, const Approach* p, const Appr
         LaneGroup left;
         left.approach = a->bound;
         left.turn = 'L';
-        bool opposed = !how.split && opposing && opposing->flow_t + opposing->flow_r > 0;
-        bool paired = how.pair_lefts && pairs_with_opposing_left(a, opposing, o);
+        bool opposed = opposing && opposing->flow_t + opposing->flow_r > 0;
+        bool guided = opposed && protect_left(*a, opposing, o);
+        bool paired = lefts == LeftPhasing::pair && pairs_with_opposing_left(a, opposing, o);
+        bool every = lefts == LeftPhasing::all && a->flow_l > 0;
         if (!opposed) {
             left.protected_phases = {through_phase};
-        } else if (protect_left(*a, opposing, o) || paired) {
-            in.phases[left_phase] = phase(left_phase, barrier, 1, a->speed, width, o);
+        } else if (guided || paired || every) {
+            in.phases[left_phase] = phase(left_phase, barrier, 1, true, a->speed, width, o);
             left.protected_phases = {left_phase};
             left.permitted_phases = {through_phase};
-            notes.push_back(a->bound + "L protected (" + format::csv_number(a->flow_l, 0) + " veh/h" +
-                            (paired ? ", beside " + opposing->bound + "L: dual lefts" : "") + ")");
+            std::string why = guided   ? ""
+                              : paired ? ", beside " + opposing->bound + "L: dual lefts"
+                                       : ", not waiting for gaps in " +
+                                             format::csv_number(opposing->flow_t + opposing->flow_r, 0) +
+                                             " veh/h: a shorter cycle";
+            notes.push_back(a->bound + "L protected (" + format::csv_number(a->flow_l, 0) + " veh/h" + why + ")");
         } else {
             left.permitted_phases = {through_phase};
         }
         in.lane_groups.push_back(left);
     };
-    if (how.split) {
-        add(p, q, base + 2, 0, 1);
-        add(q, p, base + 1, 0, 2);
-        return;
-    }
-    add(p, q, base + 2, base + 5, 2);
-    add(q, p, base + 6, base + 1, 2);
+    add(p, q, base + 2, base + 5);
+    add(q, p, base + 6, base + 1);
 }
 
-// The phasing of both barriers whose Webster optimum cycle is the shortest (HCM 6th ed. ch. 19:
-// the critical-lane method compares phasing plans by their critical flow ratios and lost time),
-// `with_lanes` being the plan with its lane counts and no phases yet. Per barrier, against the
-// other's choice: the left-turn guidance's dual ring; dual leading lefts where one left is
-// protected and the facing one is not (pair_lefts: no longer a cycle, and the left no longer
-// waits for gaps); split phasing, only where it is shorter. `notes` gets the choice's notes.
+// The left-turn phasing of both barriers whose Webster optimum cycle is the shortest (HCM 6th
+// ed. ch. 19: the critical-lane method compares phasing plans by their critical flow ratios and
+// lost time), `with_lanes` being the plan with its lane counts and no phases yet. Per barrier,
+// against the other's choice: dual leading lefts where the guidance protects one left and not
+// the facing one (LeftPhasing::pair: its ring then has as many phases as the other, so it costs
+// no cycle while the other ring is critical, and the left no longer waits for gaps; it wins a
+// tie); the guidance's; every opposed left protected, only where shorter (a permitted left
+// that weighs as many throughs, E_L, sets its phase's green). Where no cycle serves the flows,
+// the lower critical flow ratio decides. `notes` gets the choice's notes.
 Intersection choose_phasing(const Intersection& with_lanes, const std::array<const Approach*, 4>& legs, double width,
                             const GroupVolumes& flows, const CountedTimingOptions& o, std::vector<std::string>& notes) {
     // legs: barrier 1's p and q, then barrier 2's.
-    std::array<BarrierPhasing, 2> how{};
-    auto build = [&](const std::array<BarrierPhasing, 2>& h, std::vector<std::string>& out_notes) {
+    std::array<LeftPhasing, 2> lefts{LeftPhasing::guidance, LeftPhasing::guidance};
+    auto build = [&](const std::array<LeftPhasing, 2>& l, std::vector<std::string>& out_notes) {
         Intersection in = with_lanes;
-        barrier_phases(in, 1, legs[0], legs[1], width, h[0], o, out_notes);
-        barrier_phases(in, 2, legs[2], legs[3], width, h[1], o, out_notes);
+        barrier_phases(in, 1, legs[0], legs[1], width, l[0], o, out_notes);
+        barrier_phases(in, 2, legs[2], legs[3], width, l[1], o, out_notes);
         return in;
     };
-    auto optimum = [&](const std::array<BarrierPhasing, 2>& h) {
+    // Webster's optimum, then (where no cycle serves the flows) the critical flow ratio.
+    auto score = [&](const std::array<LeftPhasing, 2>& l) {
         std::vector<std::string> ignored;
-        CriticalPath path = critical_path(build(h, ignored), flows, resplit_options_of(o));
-        return webster_cycle(path.flow_ratio, path.lost_time, o).optimum;
+        CriticalPath path = critical_path(build(l, ignored), flows, resplit_options_of(o));
+        return std::pair{webster_cycle(path.flow_ratio, path.lost_time, o).optimum, path.flow_ratio};
     };
     for (int b = 0; b < 2; ++b) {
         const Approach *p = legs[2 * b], *q = legs[2 * b + 1];
-        std::vector<BarrierPhasing> candidates;
-        if (pairs_with_opposing_left(p, q, o) || pairs_with_opposing_left(q, p, o)) candidates.push_back({false, true});
-        candidates.push_back({});
-        if (p && q) candidates.push_back({true, false});
-        auto trial = how;
-        double best = std::numeric_limits<double>::infinity();
-        bool first = true;
-        for (const auto& c : candidates) {
-            trial[b] = c;
-            double cycle = optimum(trial);
-            if (first || cycle < best - 1e-9) how[b] = c, best = cycle;
-            first = false;
-        }
-        if (how[b].split) {
-            BarrierPhasing dual;
-            auto guidance = how;
-            guidance[b] = dual;
-            notes.push_back(p->bound + " and " + q->bound + " split phasing (Webster's optimum cycle " +
-                            format::csv_number(best, 0) + " s, with the two approaches side by side " +
-                            format::csv_number(optimum(guidance), 0) + " s)");
+        std::vector<LeftPhasing> candidates;
+        if (pairs_with_opposing_left(p, q, o) || pairs_with_opposing_left(q, p, o))
+            candidates.push_back(LeftPhasing::pair);
+        candidates.push_back(LeftPhasing::guidance);
+        if (p && q) candidates.push_back(LeftPhasing::all);
+        auto trial = lefts;
+        std::pair<double, double> best;
+        for (size_t i = 0; i < candidates.size(); ++i) {
+            trial[b] = candidates[i];
+            auto s = score(trial);
+            bool shorter = s.first < best.first - 1e-9 || (s.first == best.first && s.second < best.second - 1e-9);
+            if (i == 0 || shorter) lefts[b] = candidates[i], best = s;
         }
     }
-    return build(how, notes);
+    return build(lefts, notes);
 }
 
 LaneCount& lanes_of(Approach& a, char turn) {

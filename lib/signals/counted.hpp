@@ -12,9 +12,10 @@
 //   phase (5, 1, 7, 3: the opposing through's ring) where the left-turn phasing guidance asks
 //   for it (left >= kProtectedLeftFlow veh/h, or left x opposing flow above the cross-product
 //   threshold for the opposing lanes). A left without opposing traffic runs protected with its
-//   through. Right turns may go on red. Each barrier then takes, of the guidance's plan, dual
-//   leading lefts (a permitted left beside the facing protected one) and split phasing, the one
-//   with the shortest Webster optimum cycle (dual lefts win a tie, split only where shorter).
+//   through. Right turns may go on red. Each barrier then takes, of the guidance's lefts, dual
+//   leading lefts (a permitted left beside the facing protected one) and every opposed left
+//   protected, the one with the shortest Webster optimum cycle (dual lefts win a tie, every
+//   left only where shorter).
 // - Cycle: Webster's optimum C0 = (1.5 L + 5) / (1 - Y) (Webster 1958, Road Research Technical
 //   Paper 39), Y the sum of the critical flow ratios (per barrier the ring with the larger sum,
 //   resplit.hpp critical_path), L the lost time (yellow + all-red of the critical phases: HCM
@@ -46,8 +47,12 @@ struct CountedTimingOptions {
     double min_cycle = 40, max_cycle = 150;  // s
     double max_flow_ratio = 0.95;            // Y at or above: the cycle is max_cycle
     double min_green = 7;                    // s (TSTM: 7-10 s for a through phase)
-    double vehicle_extension = 1.0;          // s, VehExt (+ BuildOptions::gap_occupancy = max-gap)
-    double max_green_factor = 1.25;          // MaxGreen over the Webster green
+    // A protected left-turn phase's minimum green (FHWA Traffic Signal Timing Manual 2008, table
+    // 5-3: 2-5 s for a left-turn phase): a through phase's 7 s took time from the through traffic
+    // for lefts of 50-80 veh/h.
+    double min_green_left = 5;       // s
+    double vehicle_extension = 1.0;  // s, VehExt (+ BuildOptions::gap_occupancy = max-gap)
+    double max_green_factor = 1.25;  // MaxGreen over the Webster green
     // Left-turn phasing (FHWA Traffic Signal Timing Manual 2008, sec. 4.4.1): protected when
     // the left flow reaches this, or left x opposing flow (veh/h)^2 exceeds the cross product
     // for one opposing lane (50,000) or two and more (100,000).

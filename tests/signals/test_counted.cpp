@@ -153,9 +153,13 @@ TEST(CountedTiming, PhasesOfTheCross) {
     EXPECT_GT(site.webster.cycle, 40);
     EXPECT_LT(site.webster.cycle, 60);
 
-    // Greens: the cycle shared by the ratios above the 7 s minimums (resplit), then 1.25x as
-    // the actuated maximum; the nominal cycle is the sum at the maxima, per barrier the longer ring.
-    for (const auto& [n, t] : in.phases) EXPECT_GE(t.max_green, 7 * 1.25 - 1e-9) << n;
+    // Greens: the cycle shared by the ratios above the minimums (7 s, 5 s for the left-turn
+    // phase 5: min_green_left), then 1.25x as the actuated maximum; the nominal cycle is the sum
+    // at the maxima, per barrier the longer ring.
+    for (const auto& [n, t] : in.phases) {
+        EXPECT_DOUBLE_EQ(t.min_green, n == 5 ? 5 : 7) << n;
+        EXPECT_GE(t.max_green, t.min_green * 1.25 - 1e-9) << n;
+    }
     EXPECT_GT(in.phases.at(6).max_green, in.phases.at(5).max_green);
     double ring1 = in.phases.at(2).split(), ring2 = in.phases.at(5).split() + in.phases.at(6).split();
     double barrier2 = std::max(in.phases.at(4).split(), in.phases.at(8).split());
@@ -188,46 +192,41 @@ TEST(CountedTiming, APermittedLeftThatWouldSetItsGreenRunsBesideTheOpposingProte
               site.notes.end());
 }
 
-TEST(CountedTiming, SplitPhasingWhereItShortensTheCycle) {
-    // North-south: NBL 400 veh/h (two lanes, protected), NB through and right 500 on two lanes;
-    // SBL 90 in its bay waits for gaps in NB's 500 veh/h (1,000 in its green) and weighs as
-    // left_turn_equivalent(1000) = 3.1 throughs: side by side, ring 2 runs D7 (NBL 0.111) and D8
-    // (SBL 0.157) against ring 1's D4 (0.139), 0.268 in all. One after the other, each with its
-    // left protected, NB (0.139) then SB (SBL 90 / 1800 = 0.05): 0.189, with the same two
-    // clearances, so the barrier runs split (both phases in ring 1, NB first).
+TEST(CountedTiming, LeftsThatWaitForGapsInHeavyTrafficAreProtectedWhereThatShortensTheCycle) {
+    // EBL and WBL 70 veh/h each: under 240 veh/h, and 70 x 1,350 = 94,500 under the cross
+    // product for two opposing lanes, so the guidance leaves both permitted. Against 2,700
+    // veh/h (the opposing 1,350 at its rate in its green) each weighs as
+    // left_turn_equivalent(2700) = 16.5 throughs: 70 x 16.5 / 1800 = 0.64 in its bay, which
+    // would set the main road's green (Y 0.64 + 0.04, L two clearances: Webster 66.6 s). Both
+    // protected (D1 + D5), each ring runs its left and its through: 70 / 1800 + 1350 / 3600 =
+    // 0.41, and with a third clearance Webster's optimum is shorter (53.5 s).
     auto net = net::Network::load(test::fixture_net("cross"));
-    const signals::GroupVolumes flows{{"EBT", 800}, {"WBT", 800}, {"NBL", 400}, {"NBT", 400},
-                                      {"NBR", 100}, {"SBL", 90},  {"SBT", 80}};
+    const signals::GroupVolumes flows{{"EBL", 70},   {"EBT", 1300}, {"EBR", 50},  {"WBL", 70},
+                                      {"WBT", 1300}, {"WBR", 50},   {"NBT", 150}, {"SBT", 150}};
+    EXPECT_NEAR(70 * signals::left_turn_equivalent(2700) / 1800, 0.64, 0.01);
     auto site = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), flows);
     const auto& in = site.plan;
-    std::vector<int> phases;
-    for (const auto& [n, t] : in.phases) phases.push_back(n);
-    EXPECT_EQ(phases, (std::vector<int>{2, 3, 4, 6}));
-    EXPECT_EQ(in.phases.at(4).ring, 1);
-    EXPECT_EQ(in.phases.at(4).position, 1);
-    EXPECT_EQ(in.phases.at(3).ring, 1);
-    EXPECT_EQ(in.phases.at(3).position, 2);
-    EXPECT_EQ(group(in, "NB", 'L')->protected_phases, std::vector<int>{4});
-    EXPECT_TRUE(group(in, "NB", 'L')->permitted_phases.empty());
-    EXPECT_EQ(group(in, "SB", 'L')->protected_phases, std::vector<int>{3});
-    EXPECT_EQ(group(in, "SB", 'T')->protected_phases, std::vector<int>{3});
-    EXPECT_EQ(in.lane_counts.at("NBL").lanes, 2);
-    EXPECT_EQ(in.lane_counts.at("SBL").lanes, 1);
-    double side_by_side = 400.0 / 3600 + 90 * signals::left_turn_equivalent(1000) / 1800;
-    EXPECT_NEAR(side_by_side, 0.268, 0.001);
-    EXPECT_NEAR(site.webster.flow_ratio, 800.0 / 3600 + 500.0 / 3600 + 90.0 / 1800, 1e-9);
-    bool noted = false;
-    for (const auto& note : site.notes) noted = noted || note.rfind("NB and SB split phasing", 0) == 0;
-    EXPECT_TRUE(noted);
-
-    // The program runs the two as stages of their own: 2+6, then 4, then 3.
-    auto counted = signals::timing_from_counts(net, {kSite}, {{"site-c", flows}}, movements::classify_site);
-    auto set = signals::build_programs(net, {kSite}, counted.timing, movements::classify_site);
-    ASSERT_EQ(set.programs.size(), 1u);
-    std::vector<std::string> greens;
-    for (const auto& phase : set.programs[0].phases)
-        if (phase.green()) greens.push_back(phase.name);
-    EXPECT_EQ(greens, (std::vector<std::string>{"2+6", "4", "3"}));
+    EXPECT_EQ(group(in, "EB", 'L')->protected_phases, std::vector<int>{5});
+    EXPECT_EQ(group(in, "EB", 'L')->permitted_phases, std::vector<int>{2});
+    EXPECT_EQ(group(in, "WB", 'L')->protected_phases, std::vector<int>{1});
+    EXPECT_EQ(group(in, "WB", 'L')->permitted_phases, std::vector<int>{6});
+    EXPECT_EQ(in.lane_counts.at("EBL").lanes, 1);
+    EXPECT_EQ(in.lane_counts.at("WBL").lanes, 1);
+    EXPECT_NEAR(site.webster.flow_ratio, 70.0 / 1800 + 1350.0 / 3600 + 150.0 / 3600, 1e-9);
+    // Three clearances now (D1 or D5, D2 or D6, D4 or D8), two with the lefts permitted.
+    double y_permitted = 70 * signals::left_turn_equivalent(2700) / 1800 + 150.0 / 3600;
+    double l_permitted = site.webster.lost_time * 2 / 3;
+    EXPECT_NEAR(site.webster.optimum, 53.5, 0.1);
+    EXPECT_NEAR((1.5 * l_permitted + 5) / (1 - y_permitted), 66.6, 0.1);
+    EXPECT_NE(std::find(site.notes.begin(), site.notes.end(),
+                        "EBL protected (70 veh/h, not waiting for gaps in 1350 veh/h: a shorter cycle)"),
+              site.notes.end());
+    // A light main road keeps its lefts permitted: the guidance's plan is the shorter there
+    // (PhasesOfTheCross has WBL 50 veh/h permitted against 700).
+    const signals::GroupVolumes light{{"EBL", 70}, {"EBT", 400}, {"WBL", 70}, {"WBT", 400}, {"NBT", 150}, {"SBT", 150}};
+    auto quiet = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), light);
+    EXPECT_TRUE(group(quiet.plan, "EB", 'L')->protected_phases.empty());
+    EXPECT_TRUE(group(quiet.plan, "WB", 'L')->protected_phases.empty());
 }
 
 TEST(CountedTiming, TwoLeftTurnLanesNeedTwoLanesToTurnInto) {
@@ -439,26 +438,28 @@ TEST(CountedTiming, LanesAreAddedUntilWebstersCycleFits) {
     no_capacity.max_capacity_lanes = 0;
     auto before = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), heavy, no_capacity);
     auto after = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), heavy);
-    // 2.8 times the test's flows: with the warrants' bays the critical flow ratio is 1.01 (the
-    // northbound left's 168 veh/h, permitted, weighs as 2.6 throughs each against 672 veh/h), no
-    // cycle serves it. A second northbound left lane lowers Y most (0.89), then a third
-    // westbound through lane (0.83), then a third eastbound one (0.74): the optimum is 111 s and
-    // no more lanes are added.
-    EXPECT_TRUE(before.webster.over_capacity);
+    // 2.8 times the test's flows: with the warrants' bays and every left protected (the lefts
+    // that wait for gaps weigh as many throughs: choose_phasing) the critical flow ratio is 0.93,
+    // and Webster's optimum 558 s. A third westbound through lane lowers Y most (0.87), then a
+    // third eastbound one (0.78), then a westbound right-turn lane (0.74): the optimum is 144 s
+    // and no more lanes are added.
+    EXPECT_GT(before.webster.optimum, 150);
+    EXPECT_NEAR(before.webster.flow_ratio, 0.93, 0.005);
     EXPECT_LE(after.webster.optimum, 150);
     EXPECT_NEAR(after.webster.flow_ratio, 0.74, 0.005);
     std::map<std::string, std::pair<int, int>> through;
     for (const auto& c : after.lanes)
         if (c.turn == 'T') through[c.approach] = {c.lanes_before, c.lanes_after};
     EXPECT_EQ(through, (std::map<std::string, std::pair<int, int>>{{"EB", {2, 3}}, {"WB", {2, 3}}}));
-    EXPECT_EQ(after.plan.lane_counts.at("NBL").lanes, 2);
+    EXPECT_EQ(after.plan.lane_counts.at("NBL").lanes, 1);
+    EXPECT_EQ(after.plan.lane_counts.at("WBR").lanes, 1);
     for (const auto& c : before.lanes) EXPECT_NE(c.turn, 'T');
     EXPECT_EQ(after.plan.lane_counts.at("EBT").lanes, 3);
     EXPECT_EQ(after.plan.lane_counts.at("WBT").lanes, 3);
     auto wb = std::find_if(after.lanes.begin(), after.lanes.end(),
                            [](const signals::LaneChange& c) { return c.approach == "WB" && c.turn == 'T'; });
     ASSERT_NE(wb, after.lanes.end());
-    EXPECT_NE(wb->reason.find("Webster's optimum cycle 260 s > 150 s: critical flow ratio 0.89 -> 0.83"),
+    EXPECT_NE(wb->reason.find("Webster's optimum cycle 558 s > 150 s: critical flow ratio 0.93 -> 0.87"),
               std::string::npos)
         << wb->reason;
 }
