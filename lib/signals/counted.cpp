@@ -127,6 +127,11 @@ double crossing_width(const net::Network& net, const net::Junction& junction) {
     return 2 * radius;
 }
 
+// Whether a left facing `opposing` waits for gaps in its through and right-turn traffic.
+bool faces_traffic(const Approach* opposing) {
+    return opposing && opposing->flow_t + opposing->flow_r > 0;
+}
+
 // Whether a left turn gets a protected phase (the FHWA guidance in CountedTimingOptions).
 bool protect_left(const Approach& a, const Approach* opposing, const CountedTimingOptions& o) {
     if (a.flow_l <= 0) return false;
@@ -161,10 +166,8 @@ enum class LeftPhasing { guidance, pair, all };
 // opposed, at least a bay's flow (left_bay_flow), facing an approach whose left the guidance
 // protects.
 bool pairs_with_opposing_left(const Approach* a, const Approach* opposing, const CountedTimingOptions& o) {
-    if (!a || !opposing || a->flow_l < o.left_bay_flow) return false;
-    bool opposed = opposing->flow_t + opposing->flow_r > 0;
-    bool opposing_opposed = a->flow_t + a->flow_r > 0;
-    return opposed && opposing_opposed && !protect_left(*a, opposing, o) && protect_left(*opposing, a, o);
+    if (!a || !faces_traffic(opposing) || !faces_traffic(a) || a->flow_l < o.left_bay_flow) return false;
+    return !protect_left(*a, opposing, o) && protect_left(*opposing, a, o);
 }
 
 // The lane groups and phases of one barrier: approaches p (through phase base+2, its left
@@ -189,7 +192,7 @@ void barrier_phases(Intersection& in, int barrier, const Approach* p, const Appr
         LaneGroup left;
         left.approach = a->bound;
         left.turn = 'L';
-        bool opposed = opposing && opposing->flow_t + opposing->flow_r > 0;
+        bool opposed = faces_traffic(opposing);
         bool guided = opposed && protect_left(*a, opposing, o);
         bool paired = lefts == LeftPhasing::pair && pairs_with_opposing_left(a, opposing, o);
         bool every = lefts == LeftPhasing::all && a->flow_l > 0;
