@@ -217,15 +217,16 @@ void barrier_phases(Intersection& in, int barrier, const Approach* p, const Appr
     add(q, p, base + 6, base + 1);
 }
 
-// The left-turn phasing of both barriers whose Webster optimum cycle is the shortest (HCM 6th
-// ed. ch. 19: the critical-lane method compares phasing plans by their critical flow ratios and
-// lost time), `with_lanes` being the plan with its lane counts and no phases yet. Per barrier,
-// against the other's choice: dual leading lefts where the guidance protects one left and not
-// the facing one (LeftPhasing::pair: its ring then has as many phases as the other, so it costs
-// no cycle while the other ring is critical, and the left no longer waits for gaps; it wins a
-// tie); the guidance's; every opposed left protected, only where shorter (a permitted left
-// that weighs as many throughs, E_L, sets its phase's green). Where no cycle serves the flows,
-// the lower critical flow ratio decides. `notes` gets the choice's notes.
+// The left-turn phasing of both barriers whose Webster optimum cycle (at least the cycle its
+// minimum greens and clearances need) is the shortest (HCM 6th ed. ch. 19: the critical-lane
+// method compares phasing plans by their critical flow ratios and lost time), `with_lanes`
+// being the plan with its lane counts and no phases yet. Per barrier, against the other's
+// choice: dual leading lefts where the guidance protects one left and not the facing one
+// (LeftPhasing::pair: its ring then has as many phases as the other, so it costs no cycle while
+// the other ring is critical, and the left no longer waits for gaps; it wins a tie); the
+// guidance's; every opposed left protected, only where shorter (a permitted left that weighs as
+// many throughs, E_L, sets its phase's green). Where no cycle serves the flows, the lower
+// critical flow ratio decides. `notes` gets the choice's notes.
 Intersection choose_phasing(const Intersection& with_lanes, const std::array<const Approach*, 4>& legs, double width,
                             const GroupVolumes& flows, const CountedTimingOptions& o, std::vector<std::string>& notes) {
     // legs: barrier 1's p and q, then barrier 2's.
@@ -236,11 +237,15 @@ Intersection choose_phasing(const Intersection& with_lanes, const std::array<con
         barrier_phases(in, 2, legs[2], legs[3], width, l[1], o, out_notes);
         return in;
     };
-    // Webster's optimum, then (where no cycle serves the flows) the critical flow ratio.
+    // Webster's optimum, or the cycle the phases' minimums need where that is longer (a left
+    // phase in a short cycle takes its minimum from the others); then, where no cycle serves
+    // the flows, the critical flow ratio.
     auto score = [&](const std::array<LeftPhasing, 2>& l) {
         std::vector<std::string> ignored;
-        CriticalPath path = critical_path(build(l, ignored), flows, resplit_options_of(o));
-        return std::pair{webster_cycle(path.flow_ratio, path.lost_time, o).optimum, path.flow_ratio};
+        Intersection plan = build(l, ignored);
+        CriticalPath path = critical_path(plan, flows, resplit_options_of(o));
+        double optimum = webster_cycle(path.flow_ratio, path.lost_time, o).optimum;
+        return std::pair{std::max(optimum, minimum_cycle(plan)), path.flow_ratio};
     };
     for (int b = 0; b < 2; ++b) {
         const Approach *p = legs[2 * b], *q = legs[2 * b + 1];

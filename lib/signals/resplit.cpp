@@ -166,6 +166,17 @@ CriticalPath critical_path(const Intersection& in, const GroupVolumes& volumes, 
     return path;
 }
 
+double minimum_cycle(const Intersection& in) {
+    std::map<int, double> no_ratios;
+    double cycle = 0;
+    for (const auto& [b, by_ring] : rings_of(in, no_ratios)) {
+        double longest = 0;
+        for (const auto& [r, ring] : by_ring) longest = std::max(longest, ring.minimum);
+        cycle += longest;
+    }
+    return cycle;
+}
+
 Intersection resplit(const Intersection& in, const GroupVolumes& volumes, const ResplitOptions& options,
                      std::vector<std::string>& notes) {
     const std::string where = "INTID " + in.id + ": ";

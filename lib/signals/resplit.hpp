@@ -63,6 +63,10 @@ struct CriticalPath {
 };
 CriticalPath critical_path(const Intersection& in, const GroupVolumes& volumes, const ResplitOptions& options);
 
+// The shortest cycle the plan's phases allow: per barrier the ring whose minimum greens,
+// yellows and all-reds add up to most, summed over the barriers.
+double minimum_cycle(const Intersection& in);
+
 // `in` with its MaxGreens re-timed for `volumes`. Returns `in` unchanged, with a note, when
 // the counted volumes give no phase any flow, or when the minimum greens and clearances
 // already fill the cycle. `notes` gets one line per changed intersection (old -> new greens).

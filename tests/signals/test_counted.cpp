@@ -229,6 +229,23 @@ TEST(CountedTiming, LeftsThatWaitForGapsInHeavyTrafficAreProtectedWhereThatShort
     EXPECT_TRUE(group(quiet.plan, "WB", 'L')->protected_phases.empty());
 }
 
+TEST(CountedTiming, ALeftPhaseIsNotAddedWhereItsMinimumGreenWouldLengthenAShortCycle) {
+    // A light side street: SBL 70 veh/h waits for gaps in NB's 55 veh/h and weighs as a little
+    // more than a through (left_turn_equivalent(110) = 1.2). Protected, it would lower the flow
+    // ratios a little (Webster's optimum about 25 s either way), but its 5 s phase and clearance
+    // beside NB's 7 s in one ring need a longer cycle than Webster's: the guidance's plan stays.
+    auto net = net::Network::load(test::fixture_net("cross"));
+    const signals::GroupVolumes flows{{"EBT", 500}, {"WBT", 500}, {"NBT", 40}, {"NBR", 15}, {"SBL", 70}, {"SBT", 30}};
+    auto site = signals::counted_plan(net, kSite, movements::classify_site(net, kSite), flows);
+    EXPECT_TRUE(group(site.plan, "SB", 'L')->protected_phases.empty());
+    EXPECT_EQ(group(site.plan, "SB", 'L')->permitted_phases, std::vector<int>{8});
+    EXPECT_LT(site.webster.optimum, 30);
+    // The plan's own minimum: one phase per ring and barrier, 7 s and its clearance each.
+    double floor = 0;
+    for (int n : {2, 4}) floor += 7 + site.plan.phases.at(n).yellow + site.plan.phases.at(n).all_red;
+    EXPECT_NEAR(signals::minimum_cycle(site.plan), floor, 1e-9);
+}
+
 TEST(CountedTiming, TwoLeftTurnLanesNeedTwoLanesToTurnInto) {
     // As the cross, but the north leg leaves on one lane: EBL's 300 veh/h warrant two lanes, and
     // get the one its exit can take (two would merge inside the junction).
