@@ -127,15 +127,19 @@ double crossing_width(const net::Network& net, const net::Junction& junction) {
     return 2 * radius;
 }
 
-// Whether a left facing `opposing` waits for gaps in its through and right-turn traffic.
+// The traffic a left facing `opposing` waits for gaps in: its through and right turn, veh/h.
+double opposing_traffic(const Approach* opposing) {
+    return opposing ? opposing->flow_t + opposing->flow_r : 0;
+}
+
 bool faces_traffic(const Approach* opposing) {
-    return opposing && opposing->flow_t + opposing->flow_r > 0;
+    return opposing_traffic(opposing) > 0;
 }
 
 // Whether a left turn gets a protected phase (the FHWA guidance in CountedTimingOptions).
 bool protect_left(const Approach& a, const Approach* opposing, const CountedTimingOptions& o) {
     if (a.flow_l <= 0) return false;
-    double against = opposing ? opposing->flow_t + opposing->flow_r : 0;
+    double against = opposing_traffic(opposing);
     int lanes = opposing ? opposing->through.lanes : 0;
     double threshold = lanes >= 2 ? o.cross_product_more_lanes : o.cross_product_one_lane;
     return a.flow_l >= o.protected_left_flow || a.flow_l * against > threshold;
@@ -202,11 +206,11 @@ void barrier_phases(Intersection& in, int barrier, const Approach* p, const Appr
             in.phases[left_phase] = phase(left_phase, barrier, 1, true, a->speed, width, o);
             left.protected_phases = {left_phase};
             left.permitted_phases = {through_phase};
-            std::string why = guided   ? ""
-                              : paired ? ", beside " + opposing->bound + "L: dual lefts"
-                                       : ", not waiting for gaps in " +
-                                             format::csv_number(opposing->flow_t + opposing->flow_r, 0) +
-                                             " veh/h: a shorter cycle";
+            std::string why = guided ? ""
+                              : paired
+                                  ? ", beside " + opposing->bound + "L: dual lefts"
+                                  : ", not waiting for gaps in " + format::csv_number(opposing_traffic(opposing), 0) +
+                                        " veh/h: a shorter cycle";
             notes.push_back(a->bound + "L protected (" + format::csv_number(a->flow_l, 0) + " veh/h" + why + ")");
         } else {
             left.permitted_phases = {through_phase};

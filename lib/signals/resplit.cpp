@@ -81,6 +81,13 @@ Rings rings_of(const Intersection& in, std::map<int, double>& ratio) {
     return rings;
 }
 
+// A barrier's shortest length: its ring whose minimum greens and clearances add up to most.
+double barrier_minimum(const std::map<int, Ring>& by_ring) {
+    double minimum = 0;
+    for (const auto& [r, ring] : by_ring) minimum = std::max(minimum, ring.minimum);
+    return minimum;
+}
+
 // The ring of a barrier whose ratios add up to more (on a tie, the one with more clearance).
 const Ring& critical_ring(const std::map<int, Ring>& by_ring) {
     const Ring* critical = nullptr;
@@ -170,9 +177,7 @@ double minimum_cycle(const Intersection& in) {
     std::map<int, double> no_ratios;
     double cycle = 0;
     for (const auto& [b, by_ring] : rings_of(in, no_ratios)) {
-        double longest = 0;
-        for (const auto& [r, ring] : by_ring) longest = std::max(longest, ring.minimum);
-        cycle += longest;
+        cycle += barrier_minimum(by_ring);
     }
     return cycle;
 }
@@ -187,8 +192,7 @@ Intersection resplit(const Intersection& in, const GroupVolumes& volumes, const 
     std::vector<double> barrier_ratios, barrier_floors, barrier_clearances;
     double total_ratio = 0, minimum_cycle = 0;
     for (const auto& [b, by_ring] : rings) {
-        double minimum = 0;
-        for (const auto& [r, ring] : by_ring) minimum = std::max(minimum, ring.minimum);
+        double minimum = barrier_minimum(by_ring);
         const Ring& critical = critical_ring(by_ring);
         barrier_ratios.push_back(critical.ratio);
         barrier_clearances.push_back(critical.clearance);
